@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(Unison VERSION 0.1.0 LANGUAGES CXX)
+
+# Unison: a RoboCup Soccer Simulation 2D team, its bundled server, learning code and log tools.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(UNISON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(UNISON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(UNISON_TESTS "Build the tests" ON)
+option(UNISON_BENCH "Build the benchmarks" ON)
+
+include(cmake/UnisonHelpers.cmake)
+
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+if(UNISON_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+if(UNISON_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Where tests find the real-server recordings (../shared/fixtures beside the checkout).
+set(UNISON_FIXTURES_DIR "${CMAKE_SOURCE_DIR}/../shared/fixtures" CACHE PATH "rcssserver fixtures folder")
+
+add_subdirectory(core)
+foreach(dir agent server-mini learning tools)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+# tests/ also holds the benchmarks and fuzzers, each switched by its own option.
+add_subdirectory(tests)

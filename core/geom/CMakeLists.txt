@@ -1,0 +1,1 @@
+unison_add_library(geom DEPS Eigen3::Eigen)

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds into build/, and runs every test:
+#   1. the full test suite (unit + golden + integration) on the optimized build,
+#   2. the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/),
+#   3. each libFuzzer target for UNISON_FUZZ_SECONDS (default 60) s (build-fuzz/, clang).
+# Options: --fast  only step 1.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+fast=0
+[ "${1:-}" = "--fast" ] && fast=1
+jobs="${UNISON_JOBS:-$(nproc)}"
+"$root/scripts/setup.sh"
+
+echo "== build (build/)"
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$root/build" -j "$jobs"
+echo "== tests"
+ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
+[ $fast -eq 1 ] && exit 0
+
+echo "== unit tests under ASan + UBSan (build-asan/)"
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DUNISON_SANITIZE=ON -DUNISON_BENCH=OFF >/dev/null
+cmake --build "$root/build-asan" -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L unit
+
+echo "== fuzzing (build-fuzz/, ${UNISON_FUZZ_SECONDS:-60} s per target)"
+CC=clang CXX=clang++ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DUNISON_FUZZ=ON -DUNISON_TESTS=OFF -DUNISON_BENCH=OFF >/dev/null
+cmake --build "$root/build-fuzz" -j "$jobs"
+shopt -s nullglob
+for fuzzer in "$root"/build-fuzz/fuzz/*; do
+  [ -x "$fuzzer" ] || continue
+  name="$(basename "$fuzzer")"
+  corpus="$root/build-fuzz/corpus/$name"
+  mkdir -p "$corpus"
+  seeds="$root/tests/fuzz/seeds/$name"
+  echo "-- $name"
+  "$fuzzer" -max_total_time="${UNISON_FUZZ_SECONDS:-60}" -max_len=16384 -print_final_stats=1 \
+    "$corpus" $( [ -d "$seeds" ] && echo "$seeds" ) 2>&1 | tail -n 12
+done
+echo "== all tests passed"
