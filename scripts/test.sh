@@ -27,7 +27,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 echo "== fuzzing (build-fuzz/, ${UNISON_FUZZ_SECONDS:-60} s per target)"
 CC=clang CXX=clang++ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DUNISON_FUZZ=ON -DUNISON_TESTS=OFF -DUNISON_BENCH=OFF >/dev/null
-cmake --build "$root/build-fuzz" -j "$jobs"
+cmake --build "$root/build-fuzz" -j "$jobs" --target fuzzers
 shopt -s nullglob
 for fuzzer in "$root"/build-fuzz/fuzz/*; do
   [ -x "$fuzzer" ] || continue

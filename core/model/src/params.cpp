@@ -19,6 +19,10 @@ PlayerType PlayerType::default_type(const ServerParams& sp) {
   t.effort_min = sp.effort_min;
   t.kick_power_rate = sp.kick_power_rate;
   t.foul_detect_probability = sp.foul_detect_probability;
+  t.dist_noise_rate = sp.dist_noise_rate;
+  t.focus_dist_noise_rate = sp.focus_dist_noise_rate;
+  t.land_dist_noise_rate = sp.land_dist_noise_rate;
+  t.land_focus_dist_noise_rate = sp.land_focus_dist_noise_rate;
   return t;
 }
 

@@ -1,0 +1,32 @@
+#pragma once
+// The team's say message: what a player tells its teammates each time it speaks, packed into
+// rcssserver's 10-character say limit (say_msg_size) with the legal say characters.
+//
+// Layout (header letter + mixed-radix number in base 71 over "0-9a-zA-Z-.+*/?<>_", no space or
+// parentheses so that the message survives any hear form):
+//   'u' + 8 chars: ball position (0.2 m grid), ball velocity (0.1 m/cycle grid), sender position
+//   'v' + 3 chars: sender position only (the sender does not know where the ball is)
+// Frame: global (rcssserver's left-team frame), so both sides decode the same numbers.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "unison/geom/vec2.hpp"
+
+namespace unison {
+
+/// The key features a teammate broadcasts (the coordination issue reads them as evidence).
+struct TeamSay {
+  Vec2 sender_pos{};            ///< [m, global]
+  std::optional<Vec2> ball{};   ///< [m, global]
+  std::optional<Vec2> ball_vel{};  ///< [m/cycle, global]; only together with ball
+  friend bool operator==(const TeamSay&, const TeamSay&) = default;
+};
+
+/// At most 9 characters. Out-of-range values are clamped to the grid (pitch + 5 m margin, |v| <= 3).
+std::string encode_say(const TeamSay& say);
+/// nullopt for anything that is not one of our messages (other teams' say, garbage).
+std::optional<TeamSay> decode_say(std::string_view text);
+
+}  // namespace unison

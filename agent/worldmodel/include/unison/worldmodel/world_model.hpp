@@ -1,0 +1,198 @@
+#pragma once
+// WorldModel: one player's belief about the match, fed by the typed server messages.
+//
+// Frame: everything is kept in rcssserver's GLOBAL frame (the left team's view, x towards the
+// right goal, y down), as core/model's state structs; a right-side player's landmark names are
+// mirrored by the server, so the localization works in the player's own frame and converts.
+//
+// Per cycle the server sends sense_body, [fullstate], [hear], [see], think (SPEC §0.1). The model:
+//  * on sense_body: moves every estimate one step with core/sim (self with the command sent last
+//    cycle, ball with the decay model, players with their decayed velocity), then takes the
+//    measured speed, neck, stamina, effort and capacity of the body sensor;
+//  * on see: localizes (localize(), seeded with the predicted pose), fuses the seen ball (position
+//    and, from dist_chg/dir_chg, velocity) with the prediction by their variances, and matches
+//    the seen players to the tracked ones (partial identities: team and number only when close);
+//  * on hear: referee play modes and goals, teammates' say messages (say_codec.hpp) with their age;
+//  * on fullstate: keeps it as ground truth for tests only (never used for the estimates).
+// Confidence: every estimate carries the cycles since it was last observed (age) and a 1-sigma
+// position uncertainty [m] that grows while it is predicted.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "unison/base/ids.hpp"
+#include "unison/model/commands.hpp"
+#include "unison/model/params.hpp"
+#include "unison/model/play_mode.hpp"
+#include "unison/model/state.hpp"
+#include "unison/protocol/server_messages.hpp"
+#include "unison/sim/world.hpp"
+#include "unison/worldmodel/localization.hpp"
+#include "unison/worldmodel/say_codec.hpp"
+
+namespace unison {
+
+struct WorldModelConfig {
+  LocalizationParams localization{};
+  int protocol_version = 18;          ///< the client's protocol (selects the see noise model)
+  bool gaussian_see = false;          ///< the client sent (gaussian_see): Gaussian landmark noise
+  double self_pos_sigma_growth = 0.05;///< [m/cycle] dead-reckoning uncertainty added per step
+  double self_head_sigma_growth = 2.0;///< [deg/cycle] body uncertainty added per step (turn noise)
+  double ball_vel_sigma_growth = 0.02;///< [m/cycle per cycle] ball velocity uncertainty added per step
+  double ball_pos_sigma_growth = 0.05;///< [m/cycle] ball position uncertainty added per predicted step
+  int ball_forget_cycles = 60;        ///< [cycles] the ball estimate is dropped after this long unseen
+  int player_forget_cycles = 40;      ///< [cycles] a tracked player unseen this long is dropped
+  double player_gate = 2.5;           ///< [m] association gate (+1.1 m per cycle of age)
+  double unseen_drop_dist = 25.0;     ///< [m] a track inside the view cone closer than this but not seen is dropped
+  int heard_forget_cycles = 50;       ///< [cycles] heard teammate information older than this is ignored
+};
+
+/// Our own state: core/model's PlayerState (global pos/vel/body, neck relative to body, stamina).
+struct SelfEstimate {
+  PlayerState state{};
+  double pos_sigma = 100.0;  ///< [m]
+  double head_sigma = 180.0; ///< [deg]
+  bool localized = false;    ///< at least one successful localization
+  Cycle last_fix = -1;       ///< time of the last successful localization
+  int fix_flags = 0;         ///< flags used by the last fix
+  ViewWidth view_width = ViewWidth::Normal;
+  ViewQuality view_quality = ViewQuality::High;
+  std::optional<double> focus_dist{};  ///< v18 focus point [m, deg relative to the head]
+  double focus_dir = 0.0;
+  bool collided = false;     ///< sense_body collision of the last step
+  int tackle_expires = 0;    ///< [cycles] still frozen by a tackle
+  int catch_count = 0;
+  int kick_count = 0;
+  [[nodiscard]] Angle head() const { return state.body + state.neck; }
+};
+
+struct BallEstimate {
+  BallState state{};          ///< [m, m/cycle, global]
+  bool known = false;
+  int pos_age = 1000;         ///< [cycles] since the ball was last seen
+  int vel_age = 1000;         ///< [cycles] since its velocity was last measured
+  double pos_sigma = 100.0;   ///< [m] 1-sigma
+  double vel_sigma = 10.0;    ///< [m/cycle] 1-sigma
+  Cycle seen_time = -1;
+  std::optional<double> seen_dist{};  ///< [m] distance at the last sighting
+  bool from_heard = false;    ///< the last update came from a teammate's say
+};
+
+struct PlayerEstimate {
+  Side side = Side::Neutral;        ///< Neutral: team not (yet) identified
+  std::optional<Unum> unum{};
+  bool goalie = false;
+  Vec2 pos{};                        ///< [m, global]
+  Vec2 vel{};                        ///< [m/cycle]
+  std::optional<Angle> body{};       ///< global body direction when seen close enough
+  int age = 0;                       ///< [cycles] since last seen (or heard)
+  Cycle last_seen = -1;
+  double pos_sigma = 1.0;            ///< [m]
+  bool kicking = false;              ///< `k` marker
+  bool tackling = false;             ///< `t` marker
+  bool heard = false;                ///< last update from a say
+};
+
+/// What a teammate said, with when we heard it.
+struct HeardTeammate {
+  Unum unum = 0;
+  Cycle time = -1;
+  std::optional<double> dir{};   ///< [deg] direction of the speaker relative to our head
+  std::string text{};
+  std::optional<TeamSay> say{};  ///< decoded, when it is one of ours
+};
+
+/// Counters a caller can print or log.
+struct WorldModelStats {
+  int sense_bodies = 0, sees = 0, hears = 0, fullstates = 0;
+  int localizations = 0, localization_failures = 0;
+  int players_created = 0, players_dropped = 0;
+  int heard_says = 0;
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(WorldModelConfig config = {});
+
+  // ---- identity and parameters (from the init reply and the parameter messages)
+  void set_team_name(std::string name) { team_name_ = std::move(name); }
+  void set_identity(Side side, Unum unum, bool goalie);
+  void set_server_params(const ServerParams& sp) { server_ = sp; }
+  void set_player_type(const PlayerType& t);
+  /// Teammate's/our type change `(change_player_type U T)`.
+  void set_player_type_of(Unum unum, int type_id);
+
+  // ---- sensors. Each returns false (and changes nothing) for messages it cannot use.
+  /// Any server message: dispatches to the handlers below and to the parameter/init messages.
+  bool update(const protocol::ServerMessage& msg);
+  void on_init(const protocol::InitReply& init);
+  void on_sense_body(const protocol::SenseBody& sb);
+  void on_see(const protocol::See& see);
+  void on_hear(const protocol::Hear& hear);
+  void on_fullstate(const protocol::Fullstate& fs);
+  /// What we sent this cycle (applied by the next sense_body's prediction step).
+  void on_commands_sent(const std::optional<BodyCommand>& body, const std::optional<TurnNeck>& neck);
+
+  // ---- beliefs
+  [[nodiscard]] Cycle time() const { return time_; }
+  [[nodiscard]] Side side() const { return side_; }
+  [[nodiscard]] Unum unum() const { return unum_; }
+  [[nodiscard]] bool goalie() const { return goalie_; }
+  [[nodiscard]] const std::string& team_name() const { return team_name_; }
+  [[nodiscard]] PlayMode play_mode() const { return mode_; }
+  [[nodiscard]] int our_score() const { return side_ == Side::Right ? score_r_ : score_l_; }
+  [[nodiscard]] int opp_score() const { return side_ == Side::Right ? score_l_ : score_r_; }
+  [[nodiscard]] const SelfEstimate& self() const { return self_; }
+  [[nodiscard]] const BallEstimate& ball() const { return ball_; }
+  [[nodiscard]] const std::vector<PlayerEstimate>& players() const { return players_; }
+  /// Heard information of teammate unum (index 1..11), if any.
+  [[nodiscard]] const std::optional<HeardTeammate>& heard(Unum unum) const;
+  [[nodiscard]] int heard_age(Unum unum) const;  ///< [cycles], large when never heard
+  [[nodiscard]] const ServerParams& server_params() const { return server_; }
+  [[nodiscard]] const std::vector<PlayerType>& player_types() const { return types_; }
+  [[nodiscard]] const PlayerType& my_type() const;
+  [[nodiscard]] int type_of(Unum teammate) const { return our_types_.at(static_cast<std::size_t>(teammate)); }
+  [[nodiscard]] sim::SimParams sim_params() const { return {server_, types_}; }
+  [[nodiscard]] const std::optional<protocol::Fullstate>& ground_truth() const { return truth_; }
+  [[nodiscard]] const WorldModelStats& stats() const { return stats_; }
+  [[nodiscard]] const WorldModelConfig& config() const { return config_; }
+  [[nodiscard]] const std::optional<LocalizationResult>& last_localization() const { return last_loc_; }
+  /// +1 left, -1 right: own-frame = global * sign.
+  [[nodiscard]] double side_sign() const { return side_ == Side::Right ? -1.0 : 1.0; }
+
+ private:
+  void predict_step();
+  void update_self_from_sense_body(const protocol::SenseBody& sb);
+  void localize_from_see(const protocol::See& see);
+  void update_ball_from_see(const protocol::See& see);
+  void update_players_from_see(const protocol::See& see);
+  void drop_unseen_in_view(const std::vector<bool>& matched);
+  [[nodiscard]] Vec2 seen_to_global(double dist, double dir) const;
+
+  WorldModelConfig config_;
+  ServerParams server_{};
+  std::vector<PlayerType> types_;
+  std::array<int, kMaxPlayers + 1> our_types_{};
+  std::string team_name_;
+  Side side_ = Side::Left;
+  Unum unum_ = 0;
+  bool goalie_ = false;
+  Cycle time_ = -1;
+  PlayMode mode_ = PlayMode::BeforeKickOff;
+  int score_l_ = 0, score_r_ = 0;
+
+  SelfEstimate self_{};
+  BallEstimate ball_{};
+  std::vector<PlayerEstimate> players_;
+  std::array<std::optional<HeardTeammate>, kMaxPlayers + 1> heard_{};
+  std::optional<protocol::Fullstate> truth_{};
+  std::optional<LocalizationResult> last_loc_{};
+  std::optional<BodyCommand> last_body_{};
+  std::optional<TurnNeck> last_neck_{};
+  std::optional<protocol::SenseBody> last_sense_{};
+  WorldModelStats stats_{};
+};
+
+}  // namespace unison

@@ -1,0 +1,331 @@
+#include "unison/worldmodel/localization.hpp"
+
+#include <ceres/ceres.h>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+#include <vector>
+
+namespace unison {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+template <typename T>
+T wrap(const T& a) {
+  using std::atan2, std::cos, std::sin;
+  return atan2(sin(a), cos(a));
+}
+
+/// The head angle lives on the circle: Plus/Minus wrap to (-pi, pi], so the solver never
+/// sees the 2*pi jump.
+struct AngleManifoldFunctor {
+  template <typename T>
+  bool Plus(const T* x, const T* delta, T* x_plus_delta) const {
+    x_plus_delta[0] = wrap(x[0] + delta[0]);
+    return true;
+  }
+  template <typename T>
+  bool Minus(const T* y, const T* x, T* y_minus_x) const {
+    y_minus_x[0] = wrap(y[0] - x[0]);
+    return true;
+  }
+};
+
+/// One flag: distance and direction residuals, normalized by their noise.
+struct FlagResidual {
+  double fx, fy, dist, dir_rad, inv_sigma_d, inv_sigma_a;
+  template <typename T>
+  bool operator()(const T* pos, const T* head, T* r) const {
+    using std::atan2, std::sqrt;
+    const T dx = T(fx) - pos[0];
+    const T dy = T(fy) - pos[1];
+    const T d = sqrt(dx * dx + dy * dy + T(1e-12));
+    r[0] = (d - T(dist)) * T(inv_sigma_d);
+    r[1] = wrap(atan2(dy, dx) - head[0] - T(dir_rad)) * T(inv_sigma_a);
+    return true;
+  }
+};
+
+/// A line's direction fixes the head: head = normal - sight.
+struct LineDirResidual {
+  double head_rad, inv_sigma;
+  template <typename T>
+  bool operator()(const T* head, T* r) const {
+    r[0] = wrap(head[0] - T(head_rad)) * T(inv_sigma);
+    return true;
+  }
+};
+
+/// A line's distance: |perpendicular distance / cos(sight)|, sight = normal - head (sendLine).
+struct LineDistResidual {
+  bool vertical;
+  double coord, normal_rad, dist, inv_sigma;
+  template <typename T>
+  bool operator()(const T* pos, const T* head, T* r) const {
+    using std::cos, std::abs;
+    const T perp = vertical ? T(coord) - pos[0] : T(coord) - pos[1];
+    const T pred = abs(perp / cos(T(normal_rad) - head[0]));
+    r[0] = (pred - T(dist)) * T(inv_sigma);
+    return true;
+  }
+};
+
+struct PriorResidual {
+  double x, y, head_rad, inv_sigma_p, inv_sigma_h;
+  template <typename T>
+  bool operator()(const T* pos, const T* head, T* r) const {
+    r[0] = (pos[0] - T(x)) * T(inv_sigma_p);
+    r[1] = (pos[1] - T(y)) * T(inv_sigma_p);
+    r[2] = wrap(head[0] - T(head_rad)) * T(inv_sigma_h);
+    return true;
+  }
+};
+
+/// 1-sigma of an observed landmark distance d [m] with focus distance f [m].
+double flag_dist_sigma(double d, double f, const LocalizationParams& p) {
+  const double rounding = 0.1 / std::sqrt(12.0);  // Quantize(., 0.1)
+  double s = 0.0;
+  switch (p.noise) {
+    case DistNoise::FocusQuantize: {
+      // observed = d - ((f - f_q) + (d - d_q)) / 2; each log-quantization error is uniform
+      // within +-q/2 relative, halved by the formula.
+      const double a = p.quantize_step_l / 4.0 / std::sqrt(3.0);
+      s = std::sqrt(a * a * (d * d + f * f) + rounding * rounding);
+      break;
+    }
+    case DistNoise::LogQuantize: {
+      const double a = p.quantize_step_l / 2.0 / std::sqrt(3.0);
+      s = std::sqrt(a * a * d * d + rounding * rounding);
+      break;
+    }
+    case DistNoise::Gaussian: s = d * p.land_dist_noise_rate + f * p.land_focus_dist_noise_rate; break;
+  }
+  return std::max(s, p.min_dist_sigma);
+}
+
+/// Lines are always log-quantized (calcLineDist), also in Gaussian mode.
+double line_dist_sigma(double d, const LocalizationParams& p) {
+  const double a = p.quantize_step_l / 2.0 / std::sqrt(3.0);
+  const double rounding = 0.1 / std::sqrt(12.0);
+  return std::max(std::sqrt(a * a * d * d + rounding * rounding), p.min_dist_sigma);
+}
+
+/// Normal of a line pointing away from a player at `pos` (sendLine's line_normal).
+double line_normal(const LineObservation& l, const Vec2& pos) {
+  if (l.vertical) return l.coord >= pos.x ? 0.0 : kPi;
+  return l.coord >= pos.y ? kPi / 2 : -kPi / 2;
+}
+
+/// Candidate sight angles for an observed line direction (inverse of calcLineDir).
+std::vector<double> line_sights(double dir_deg) {
+  if (dir_deg < 0) return {(dir_deg + 90.0) * kDeg};
+  if (dir_deg > 0) return {(dir_deg - 90.0) * kDeg};
+  return {kPi / 2, -kPi / 2};
+}
+
+Vec2 relative(const FlagObservation& f) { return Vec2::polar(f.dist, Angle::deg(f.dir)); }
+
+/// Weighted position given a head angle: each flag says pos = F - R(head) * rel.
+Vec2 position_for_head(std::span<const FlagObservation> flags, double head) {
+  Vec2 sum{};
+  double wsum = 0.0;
+  for (const FlagObservation& f : flags) {
+    const double w = 1.0 / (1.0 + f.dist * f.dist);
+    sum += (f.pos - relative(f).rotated(Angle::rad(head))) * w;
+    wsum += w;
+  }
+  return sum / wsum;
+}
+
+/// Sum of squared, clipped normalized flag residuals: picks the best initial candidate.
+double candidate_cost(std::span<const FlagObservation> flags, const Vec2& pos, double head) {
+  double c = 0.0;
+  for (const FlagObservation& f : flags) {
+    const Vec2 d = f.pos - pos;
+    const double er = (d.length() - f.dist) / (0.05 + 0.01 * f.dist);
+    const double ea = Angle::normalize_rad(std::atan2(d.y, d.x) - head - f.dir * kDeg) / (0.5 * kDeg);
+    c += std::min(er * er + ea * ea, 100.0);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::optional<FlagObservation> flag_observation(const Landmark& lm, double dist, double dir, Side side) {
+  if (lm.kind == LandmarkKind::Line) return std::nullopt;
+  const double s = side == Side::Right ? -1.0 : 1.0;
+  return FlagObservation{lm.pos * s, dist, dir};
+}
+
+std::optional<LineObservation> line_observation(const Landmark& lm, std::optional<double> dist, double dir,
+                                                Side side) {
+  if (lm.kind != LandmarkKind::Line) return std::nullopt;
+  const double s = side == Side::Right ? -1.0 : 1.0;
+  const bool vertical = lm.pos.y == 0.0;  // "l l"/"l r" sit at (+-52.5, 0), "l t"/"l b" at (0, +-34)
+  return LineObservation{vertical, (vertical ? lm.pos.x : lm.pos.y) * s, dist, dir};
+}
+
+Expected<LocalizationResult> localize(const LocalizationInput& in, const LocalizationParams& params) {
+  const auto flags = in.flags;
+  if (!in.seed && flags.size() < 2 && (flags.empty() || in.lines.empty()))
+    return unexpected(fmt::format("cannot localize without a seed from {} flag(s) and {} line(s)", flags.size(),
+                                  in.lines.size()));
+  if (flags.empty() && in.lines.empty() && !in.seed) return unexpected("no landmarks");
+
+  // --- Initial guess: closed form from candidate head angles; each candidate's position is the
+  // weighted mean of what every flag says, the cheapest consistent candidate wins.
+  struct Candidate {
+    double head;
+    const LineObservation* line = nullptr;  ///< the line it came from, if any
+    double normal = 0.0;                    ///< the line normal it assumed
+  };
+  std::vector<Candidate> heads;
+  const Vec2 ref = in.seed ? in.seed->pos : Vec2{};
+  for (const LineObservation& l : in.lines) {
+    for (double sight : line_sights(l.dir)) {
+      // The player's side of the line is unknown without a seed: try both normals.
+      for (double n : {line_normal(l, ref), Angle::normalize_rad(line_normal(l, ref) + kPi)})
+        heads.push_back({Angle::normalize_rad(n - sight), &l, n});
+    }
+  }
+  if (flags.size() >= 2) {
+    // The pair farthest apart in the head frame gives the best-conditioned angle.
+    std::size_t bi = 0, bj = 1;
+    double best = -1.0;
+    for (std::size_t i = 0; i < flags.size(); ++i)
+      for (std::size_t j = i + 1; j < flags.size(); ++j) {
+        const double d = relative(flags[i]).dist(relative(flags[j]));
+        if (d > best && flags[i].pos.dist(flags[j].pos) > 1.0) best = d, bi = i, bj = j;
+      }
+    if (best > 0.0) {
+      const Vec2 g = flags[bj].pos - flags[bi].pos;
+      const Vec2 r = relative(flags[bj]) - relative(flags[bi]);
+      heads.push_back({Angle::normalize_rad(std::atan2(g.y, g.x) - std::atan2(r.y, r.x))});
+    }
+  }
+  if (in.seed) heads.push_back({in.seed->head.rad()});
+
+  double pos[2] = {ref.x, ref.y};
+  double head = heads.empty() ? 0.0 : heads.front().head;
+  if (!flags.empty()) {
+    double best = std::numeric_limits<double>::infinity();
+    const Rect allowed = Pitch::field_with_margin();
+    for (const Candidate& cand : heads) {
+      const double h = cand.head;
+      const Vec2 p = position_for_head(flags, h);
+      double c = candidate_cost(flags, p, h);
+      // A line candidate must put the player on the side of the line its normal assumed, and
+      // every pose must be where rcssserver keeps players.
+      if (cand.line && std::fabs(Angle::normalize_rad(line_normal(*cand.line, p) - cand.normal)) > 1.0) c += 1e4;
+      if (!allowed.contains(p)) c += 1e4;
+      if (in.seed) {
+        const double ep = p.dist(in.seed->pos) / std::max(in.seed->pos_sigma, 1e-3);
+        const double eh = Angle::normalize_rad(h - in.seed->head.rad()) / (std::max(in.seed->head_sigma, 1e-3) * kDeg);
+        c += ep * ep + eh * eh;
+      }
+      if (c < best) best = c, pos[0] = p.x, pos[1] = p.y, head = h;
+    }
+  }
+
+  // --- Least squares.
+  ceres::Problem::Options popt;
+  popt.enable_fast_removal = false;
+  ceres::Problem problem(popt);
+  problem.AddParameterBlock(pos, 2);
+  problem.AddParameterBlock(&head, 1, new ceres::AutoDiffManifold<AngleManifoldFunctor, 1, 1>);
+
+  const Vec2 start{pos[0], pos[1]};
+  const auto focus_distance = [&](const Vec2& target) {
+    if (!in.focus_dist) return target.dist(start);  // focus point = the player
+    const Vec2 fp = start + Vec2::polar(*in.focus_dist, Angle::rad(head) + Angle::deg(in.focus_dir));
+    return target.dist(fp);
+  };
+  const double inv_sa = 1.0 / (params.dir_sigma * kDeg);
+  auto* loss_flag = new ceres::HuberLoss(params.robust_k);
+  std::vector<ceres::ResidualBlockId> flag_blocks;
+  for (const FlagObservation& f : flags) {
+    const double sd = flag_dist_sigma(f.dist, focus_distance(f.pos), params);
+    auto* cost = new ceres::AutoDiffCostFunction<FlagResidual, 2, 2, 1>(
+        new FlagResidual{f.pos.x, f.pos.y, f.dist, f.dir * kDeg, 1.0 / sd, inv_sa});
+    flag_blocks.push_back(problem.AddResidualBlock(cost, loss_flag, pos, &head));
+  }
+  LocalizationResult res;
+  res.flags_used = static_cast<int>(flags.size());
+  for (const LineObservation& l : in.lines) {
+    const double n = line_normal(l, start);
+    // Of the candidate sights, the one consistent with the start head.
+    double sight = 0.0, best = std::numeric_limits<double>::infinity();
+    for (double s : line_sights(l.dir)) {
+      const double e = std::fabs(Angle::normalize_rad(n - s - head));
+      if (e < best) best = e, sight = s;
+    }
+    if (best > 20.0 * kDeg) continue;  // inconsistent with the flags: wrong side guess or bad data
+    ++res.lines_used;
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LineDirResidual, 1, 1>(
+                                 new LineDirResidual{Angle::normalize_rad(n - sight), inv_sa}),
+                             new ceres::HuberLoss(params.robust_k), &head);
+    if (l.dist && std::fabs(sight) < params.max_line_sight * kDeg) {
+      auto* c = new ceres::AutoDiffCostFunction<LineDistResidual, 1, 2, 1>(
+          new LineDistResidual{l.vertical, l.coord, n, *l.dist, 1.0 / line_dist_sigma(*l.dist, params)});
+      problem.AddResidualBlock(c, new ceres::HuberLoss(params.robust_k), pos, &head);
+    }
+  }
+  if (in.seed) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 3, 2, 1>(new PriorResidual{
+                                 in.seed->pos.x, in.seed->pos.y, in.seed->head.rad(),
+                                 1.0 / std::max(in.seed->pos_sigma, 1e-3), 1.0 / (std::max(in.seed->head_sigma, 1e-3) * kDeg)}),
+                             nullptr, pos, &head);
+  }
+  if (flags.empty() && !in.seed) return unexpected("lines alone do not fix the position");
+
+  ceres::Solver::Options opt;
+  opt.linear_solver_type = ceres::DENSE_QR;
+  opt.max_num_iterations = params.max_iterations;
+  opt.logging_type = ceres::SILENT;
+  opt.minimizer_progress_to_stdout = false;
+  opt.num_threads = 1;
+  opt.function_tolerance = 1e-10;
+  opt.parameter_tolerance = 1e-10;
+  ceres::Solver::Summary summary;
+  ceres::Solve(opt, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return unexpected("solver failed: " + summary.message);
+
+  res.pos = {pos[0], pos[1]};
+  res.head = Angle::rad(head);
+  res.body = res.head - in.neck;
+  res.iterations = static_cast<int>(summary.iterations.size());
+
+  // Covariance ~ (J^T J)^-1 of the normalized residuals, without the robust loss.
+  ceres::Problem::EvaluateOptions eo;
+  eo.apply_loss_function = false;
+  double cost = 0.0;
+  std::vector<double> residuals;
+  ceres::CRSMatrix jac;
+  problem.Evaluate(eo, &cost, &residuals, nullptr, &jac);
+  res.chi2 = 2.0 * cost;
+  Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+  for (int row = 0; row < jac.num_rows; ++row) {
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (int k = jac.rows[row]; k < jac.rows[row + 1]; ++k) g[jac.cols[k]] = jac.values[k];
+    jtj += g * g.transpose();
+  }
+  const Eigen::Matrix3d cov = jtj.inverse();
+  if (cov.allFinite()) {
+    res.cov_xx = cov(0, 0), res.cov_xy = cov(0, 1), res.cov_yy = cov(1, 1);
+    res.head_sigma = std::sqrt(std::max(cov(2, 2), 0.0)) / kDeg;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov.topLeftCorner<2, 2>());
+    res.pos_sigma = std::sqrt(std::max(es.eigenvalues().maxCoeff(), 0.0));
+  }
+  // Outliers: flag blocks whose squared normalized residual exceeds k^2.
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    const double r0 = residuals[2 * i], r1 = residuals[2 * i + 1];
+    if (r0 * r0 + r1 * r1 > params.robust_k * params.robust_k) ++res.outliers;
+  }
+  return res;
+}
+
+}  // namespace unison

@@ -1,0 +1,84 @@
+#include "unison/worldmodel/say_codec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace unison {
+namespace {
+
+constexpr std::string_view kAlphabet = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ-.+*/?<>_";
+constexpr std::uint64_t kBase = kAlphabet.size();  // 71
+
+// Position grid: x in [-57.6, 57.6], y in [-39.2, 39.2] at 0.2 m (the pitch plus its margin).
+constexpr double kPosStep = 0.2;
+constexpr std::uint64_t kNx = 577, kNy = 393;
+constexpr double kXMin = -57.6, kYMin = -39.2;
+// Velocity grid: [-3, 3] at 0.1 m/cycle (ball_speed_max 3).
+constexpr double kVelStep = 0.1;
+constexpr std::uint64_t kNv = 61;
+constexpr double kVMin = -3.0;
+
+std::uint64_t quant(double v, double lo, double step, std::uint64_t n) {
+  const double k = std::round((v - lo) / step);
+  return static_cast<std::uint64_t>(std::clamp(k, 0.0, static_cast<double>(n - 1)));
+}
+double dequant(std::uint64_t k, double lo, double step) { return lo + static_cast<double>(k) * step; }
+
+std::string to_base(std::uint64_t v, int digits) {
+  std::string s(static_cast<std::size_t>(digits), '0');
+  for (int i = digits - 1; i >= 0; --i) {
+    s[static_cast<std::size_t>(i)] = kAlphabet[v % kBase];
+    v /= kBase;
+  }
+  return s;
+}
+std::optional<std::uint64_t> from_base(std::string_view s) {
+  std::uint64_t v = 0;
+  for (char c : s) {
+    const auto p = kAlphabet.find(c);
+    if (p == std::string_view::npos) return std::nullopt;
+    v = v * kBase + p;
+  }
+  return v;
+}
+
+std::uint64_t pack_pos(const Vec2& p) { return quant(p.x, kXMin, kPosStep, kNx) * kNy + quant(p.y, kYMin, kPosStep, kNy); }
+Vec2 unpack_pos(std::uint64_t k) { return {dequant(k / kNy, kXMin, kPosStep), dequant(k % kNy, kYMin, kPosStep)}; }
+
+}  // namespace
+
+std::string encode_say(const TeamSay& say) {
+  const std::uint64_t self = pack_pos(say.sender_pos);
+  if (!say.ball) return "v" + to_base(self, 3);
+  const Vec2 v = say.ball_vel.value_or(Vec2{});
+  const std::uint64_t vel = quant(v.x, kVMin, kVelStep, kNv) * kNv + quant(v.y, kVMin, kVelStep, kNv);
+  // ball (577*393) * vel (61*61) * self (577*393) = 1.9e14 < 71^8 = 6.5e14.
+  const std::uint64_t n = (pack_pos(*say.ball) * (kNv * kNv) + vel) * (kNx * kNy) + self;
+  return "u" + to_base(n, 8);
+}
+
+std::optional<TeamSay> decode_say(std::string_view text) {
+  if (text.size() == 4 && text[0] == 'v') {
+    const auto n = from_base(text.substr(1));
+    if (!n || *n >= kNx * kNy) return std::nullopt;
+    return TeamSay{unpack_pos(*n), std::nullopt, std::nullopt};
+  }
+  if (text.size() == 9 && text[0] == 'u') {
+    const auto n = from_base(text.substr(1));
+    if (!n) return std::nullopt;
+    const std::uint64_t self = *n % (kNx * kNy);
+    const std::uint64_t rest = *n / (kNx * kNy);
+    const std::uint64_t vel = rest % (kNv * kNv);
+    const std::uint64_t ball = rest / (kNv * kNv);
+    if (ball >= kNx * kNy) return std::nullopt;
+    TeamSay s;
+    s.sender_pos = unpack_pos(self);
+    s.ball = unpack_pos(ball);
+    s.ball_vel = Vec2{dequant(vel / kNv, kVMin, kVelStep), dequant(vel % kNv, kVMin, kVelStep)};
+    return s;
+  }
+  return std::nullopt;
+}
+
+}  // namespace unison

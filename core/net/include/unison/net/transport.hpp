@@ -1,0 +1,51 @@
+#pragma once
+// Transport: send and receive whole datagrams. The server, the agents and the monitor client talk
+// through this interface, so that tests can swap UDP for the in-memory switchboard.
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "unison/base/expected.hpp"
+#include "unison/net/endpoint.hpp"
+
+namespace unison::net {
+
+/// One received datagram. `data` holds the raw bytes (binary-safe, may contain NULs: callers that
+/// want rcssserver's C-string view cut at the first NUL themselves).
+struct Datagram {
+  std::string data;
+  Endpoint from;
+  /// True when the datagram was longer than the receiver's buffer and was cut to its size.
+  bool truncated = false;
+};
+
+/// Counters a transport keeps instead of throwing from the per-cycle loop.
+struct TransportStats {
+  std::uint64_t sent = 0;           ///< datagrams handed to the network
+  std::uint64_t received = 0;       ///< datagrams returned by receive/try_receive
+  std::uint64_t send_errors = 0;    ///< sends that failed (or, in memory, went to nobody)
+  std::uint64_t receive_errors = 0; ///< receive errors skipped (e.g. ICMP port unreachable)
+  std::uint64_t truncated = 0;      ///< received datagrams cut to the buffer size
+};
+
+class Transport {
+ public:
+  virtual ~Transport() = default;
+
+  /// Sends one datagram. An error names the destination and the system's reason; UDP gives no
+  /// delivery guarantee, so success only means "handed to the network".
+  virtual Expected<void> send(const Endpoint& to, std::string_view data) = 0;
+  /// The next datagram if one is waiting, without blocking.
+  virtual std::optional<Datagram> try_receive() = 0;
+  /// The next datagram, waiting at most `timeout`; nullopt on timeout. timeout 0 = try_receive.
+  virtual std::optional<Datagram> receive(std::chrono::milliseconds timeout) = 0;
+  /// The address and port this transport is bound to (the real port when opened with port 0).
+  [[nodiscard]] virtual Endpoint local_endpoint() const = 0;
+  [[nodiscard]] virtual TransportStats stats() const = 0;
+};
+
+}  // namespace unison::net

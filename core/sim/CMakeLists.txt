@@ -1,0 +1,3 @@
+unison_add_library(sim
+  SOURCES src/movement.cpp src/commands.cpp src/collisions.cpp src/world.cpp src/closed_form.cpp
+  DEPS unison::model unison::base unison::geom)

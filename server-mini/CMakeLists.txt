@@ -1,0 +1,14 @@
+# server-mini/: the rcssserver-compatible server, built on core/ only.
+unison_add_library(server
+  SOURCES
+    src/options.cpp
+    src/match.cpp
+    src/session.cpp
+    src/referee/time_rule.cpp
+    src/referee/auto_kick_off_rule.cpp
+    src/referee/goal_rule.cpp
+    src/referee/out_of_field_rule.cpp
+    src/referee/set_play_rule.cpp
+    src/referee/drop_ball_rule.cpp
+    src/referee/stoppage_rule.cpp
+  DEPS unison::base unison::geom unison::model unison::sim unison::protocol fmt::fmt)

@@ -1,0 +1,170 @@
+#pragma once
+// Match: the server's authoritative game state (time, play mode, teams, ball, players) and the
+// actions a referee or the trainer takes on it. The referee rules (referee.hpp) read and change a
+// Match; the scheduler steps it with core/sim; sensors and logs read it and drain its events.
+//
+// Frame: rcssserver's global frame (x to the right goal, y down), metres; see model/state.hpp.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "unison/base/ids.hpp"
+#include "unison/base/rng.hpp"
+#include "unison/model/params.hpp"
+#include "unison/model/play_mode.hpp"
+#include "unison/model/state.hpp"
+#include "unison/sim/world.hpp"
+
+namespace unison::server {
+
+struct TeamState {
+  std::string name;  ///< empty until the first player of the side connected
+  int score = 0;
+  int pen_score = 0;
+  int pen_miss = 0;
+};
+
+/// Something the referee (or trainer) said: players hear `(hear T referee MESSAGE)`, the text log
+/// gets `T,S<TAB>(referee MESSAGE)`. `mode` is set when the message is a play-mode change (the
+/// game log then gets `(playmode T mode)`).
+struct RefereeEvent {
+  Cycle time = 0;
+  int stoppage = 0;
+  std::string message;
+  std::optional<PlayMode> mode{};
+  bool heard = true;  ///< false for a mode only logged (the after-goal mode: players hear goal_l_N)
+};
+
+class RefereeRule;
+
+class Match {
+ public:
+  /// `rng` draws the physics noise and the referee's random placements (rcssserver uses its
+  /// global generator and drand; one seeded Rng here makes a match reproducible). `types` is the
+  /// heterogeneous player-type table (type 0 = default) indexed by PlayerState::type_id.
+  Match(const ServerParams& sp, Rng& rng, std::vector<PlayerType> types = {});
+  ~Match();
+  Match(const Match&) = delete;
+  Match& operator=(const Match&) = delete;
+
+  // ---- state ----
+  [[nodiscard]] const ServerParams& params() const { return sp_; }
+  [[nodiscard]] Cycle time() const { return world_.time; }
+  [[nodiscard]] int stoppage() const { return world_.stoppage_time; }  ///< rcssserver's stime
+  [[nodiscard]] PlayMode mode() const { return world_.mode; }
+  /// The world core/sim steps (ball, players, time, mode).
+  [[nodiscard]] const sim::WorldState& world() const { return world_; }
+  [[nodiscard]] sim::SimParams sim_params() const { return sim::SimParams{sp_, types_}; }
+  [[nodiscard]] const std::vector<PlayerType>& player_types() const { return types_; }
+  /// Cycles since the current play mode started (counts stoppage cycles too).
+  [[nodiscard]] int mode_age() const { return mode_age_; }
+  /// 1 = first half, 2 = second, 3.. = extra halves.
+  [[nodiscard]] int half() const { return half_; }
+  BallState& ball() { return world_.ball; }
+  [[nodiscard]] const BallState& ball() const { return world_.ball; }
+  std::vector<PlayerState>& players() { return world_.players; }
+  [[nodiscard]] const std::vector<PlayerState>& players() const { return world_.players; }
+  PlayerState* player(PlayerId id);
+  TeamState& team(Side s) { return teams_[s == Side::Left ? 0 : 1]; }
+  [[nodiscard]] const TeamState& team(Side s) const { return teams_[s == Side::Left ? 0 : 1]; }
+  /// Number of enabled players of a side.
+  [[nodiscard]] int player_count(Side s) const;
+  /// Which side kicks off next (Left at the start and in odd halves, as rcssserver).
+  [[nodiscard]] Side kick_off_side() const { return kick_off_side_; }
+  void set_kick_off_side(Side s) { kick_off_side_ = s; }
+  /// The last player that touched (kicked, tackled, caught, collided with) the ball.
+  [[nodiscard]] std::optional<PlayerId> last_toucher() const { return last_toucher_; }
+  /// The ball position at the start of the current step (to find where it crossed a line).
+  [[nodiscard]] Vec2 prev_ball_pos() const { return prev_ball_pos_; }
+  /// True once the match is over (time_over has been called).
+  [[nodiscard]] bool finished() const { return world_.mode == PlayMode::TimeOver; }
+
+  // ---- adding players (sessions) ----
+  /// Adds an enabled player of type 0 placed off the pitch like rcssserver (y = -37, x by unum).
+  PlayerState& add_player(PlayerId id, bool goalie);
+
+  // ---- actions of the referee / trainer ----
+  /// Changes the play mode and announces it (referee hear + log event). Resets mode_age.
+  void change_mode(PlayMode m);
+  /// A referee message that is not a play mode ("goal_l_1", "half_time", "time_up").
+  void announce(std::string message);
+  /// Puts the ball at p with zero velocity.
+  void place_ball(Vec2 p);
+  /// Scores for `side` and announces goal_<side>_<score>; the mode becomes goal_l/goal_r.
+  void award_goal(Side side);
+  /// Moves every player of `side` out of the circle of `radius` around the ball (rcssserver's
+  /// clearPlayersFromBall: pushed radially to radius + player_size).
+  void clear_players_from_ball(Side side, double radius);
+  /// Before a kick-off: every player into its own half, the non-kicking side also out of the
+  /// centre circle (rcssserver placePlayersInTheirField; a player in the wrong half is put at a
+  /// random point of its own half, drawn from the match Rng).
+  void place_players_in_own_half(Side kicking_side);
+  /// Resets the ball to the centre and the mode to kick_off_<side> (Stadium::kickOff).
+  void kick_off(Side side);
+  /// Starts the next half: before_kick_off, players into their own half, kick-off side swapped.
+  void begin_next_half();
+
+  // ---- the step ----
+  /// Applies a player's main command now through core/sim (rcssserver executes commands as it
+  /// parses them) and tells the referee about kicks, tackles, catches and dashes.
+  sim::CommandOutcome apply_command(PlayerId id, const BodyCommand& cmd);
+  bool apply_command(PlayerId id, const TurnNeck& cmd);
+  /// Separates overlapping objects now (rcssserver calls collisions() after a before-kick-off
+  /// move and after trainer placements).
+  void resolve_collisions();
+  /// Takes a player off the field (bye, or a client given up): it no longer moves nor is seen.
+  void disable_player(PlayerId id);
+  /// One Stadium::step after the commands: core/sim's advance (movement, collisions, clock,
+  /// stamina), collisions with the ball reported as touches, then the referee rules.
+  void step();
+
+  // ---- what a step reports (also called directly by tests and by step()) ----
+  void set_prev_ball_pos(Vec2 p) { prev_ball_pos_ = p; }
+  /// A player kicked (or tackled) the ball: informs the rules (set play taken, fouls, offside).
+  void kick_taken(const PlayerState& kicker);
+  /// A player touched the ball without kicking (collision, failed catch punch).
+  void ball_touched(const PlayerState& p);
+  /// The goalie caught the ball.
+  void ball_caught(const PlayerState& goalie);
+  /// A player dashed (free kick fault detection needs it).
+  void player_dashed(const PlayerState& p);
+
+  /// Runs every referee rule once (after the physics of the step), in rcssserver's order.
+  void run_referees();
+
+  void add_rule(std::unique_ptr<RefereeRule> rule);
+  /// The standard rules for a match with a referee (rcssserver order of registration).
+  void add_default_rules();
+
+  /// Events since the last call (announcements and play-mode changes, in order).
+  std::vector<RefereeEvent> take_events();
+  [[nodiscard]] const std::vector<RefereeEvent>& pending_events() const { return events_; }
+
+  Rng& rng() { return rng_; }
+
+ private:
+  void set_mode(PlayMode m);
+
+  ServerParams sp_;
+  Rng& rng_;
+  std::vector<PlayerType> types_;
+  sim::WorldState world_{};
+  int mode_age_ = 0;
+  int half_ = 1;
+  Side kick_off_side_ = Side::Left;
+  std::array<TeamState, 2> teams_{};
+  Vec2 prev_ball_pos_{};
+  std::optional<PlayerId> last_toucher_{};
+  std::vector<std::unique_ptr<RefereeRule>> rules_;
+  std::vector<RefereeEvent> events_;
+};
+
+/// True in the stoppages during which the clock does not advance (Stadium::step).
+bool is_stoppage(PlayMode m);
+/// The side a sided play mode favours (kick_in_l -> Left); Neutral for play_on etc.
+Side mode_side(PlayMode m);
+
+}  // namespace unison::server

@@ -1,0 +1,171 @@
+#pragma once
+// Server: the running unison-server. Owns the Match, the client sessions and their sockets, the
+// sensors, the scheduler (synch and real-time), the fault injection and the logs.
+//
+// Sockets come in as core/net Transports (UDP in the app, MemoryTransport in unit tests): the
+// player port (6000), optionally the trainer (6001) and online-coach (6002) ports, and a factory
+// for the per-client socket rcssserver opens for every player (replies come from it, and the
+// client talks to it after init).
+//
+// Per cycle a player receives, in this order (SPEC §0.1): the replies to its datagrams (sent at
+// once), the referee's hear from the step, sense_body, fullstate (if on), player hear, see (every
+// 1/2/3 steps for narrow/normal/wide in synch_see mode), and (think) in synch mode.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "unison/base/clock.hpp"
+#include "unison/base/expected.hpp"
+#include "unison/base/rng.hpp"
+#include "unison/logio/rcg.hpp"
+#include "unison/logio/rcl.hpp"
+#include "unison/net/transport.hpp"
+#include "unison/protocol/client_messages.hpp"
+#include "unison/server/match.hpp"
+#include "unison/server/options.hpp"
+#include "unison/server/sensors.hpp"
+#include "unison/server/session.hpp"
+
+namespace unison::server {
+
+/// Counters of what the server dropped or refused (the per-cycle loop never throws).
+struct ServerStats {
+  std::uint64_t datagrams = 0;          ///< datagrams received on any socket
+  std::uint64_t dropped_oversized = 0;  ///< longer than mini::max_datagram: dropped unread
+  std::uint64_t dropped_binary = 0;     ///< control or non-ASCII bytes before the first NUL
+  std::uint64_t bad_commands = 0;       ///< answered (error illegal_command_form) etc.
+  std::uint64_t steps = 0;              ///< Match steps run
+  std::uint64_t synch_timeouts = 0;     ///< synch cycles that ended by mini::synch_timeout_ms
+  std::uint64_t clients_gone = 0;       ///< clients given up after mini::synch_max_misses
+  std::uint64_t says = 0, says_dropped = 0;  ///< says received / lost to mini::comm_* faults
+};
+
+/// A communication breakdown window [cycles of game time, end exclusive].
+struct Breakdown {
+  Cycle start = 0;
+  Cycle end = 0;
+};
+
+class Server {
+ public:
+  using SocketFactory = std::function<Expected<std::unique_ptr<net::Transport>>()>;
+
+  /// `player_port` receives (init)/(reconnect); `new_socket` opens one socket per client.
+  Server(const Options& options, std::unique_ptr<net::Transport> player_port, SocketFactory new_socket,
+         const Clock& clock);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Online coach port (6002): `(init TEAM (version V))` -> `(init l ok)`; then (done)/(eye)...
+  void set_coach_port(std::unique_ptr<net::Transport> port);
+  /// Trainer port (6001): refused with connected_offline_coach_without_coach_mode unless
+  /// server::coach or server::coach_w_referee.
+  void set_trainer_port(std::unique_ptr<net::Transport> port);
+
+  /// Opens the rcg (server::game_logging) and rcl (server::text_logging) in game_log_dir /
+  /// text_log_dir as "incomplete.rcg"/".rcl"; close_logs() renames them rcssserver-style.
+  /// `start` is the wall time the match started (file names use it).
+  Expected<void> open_logs(std::chrono::system_clock::time_point start);
+  /// Writes the result, closes and renames the logs. Idempotent. Returns the final rcg path
+  /// (empty when not logging).
+  Expected<std::string> close_logs();
+
+  /// Handles every datagram waiting on any socket now. Returns how many were handled.
+  int poll();
+  /// Sends the per-cycle messages of this step (referee hear, sense_body, fullstate, hear, see,
+  /// and (think) when `think`).
+  void send_sensors(bool think);
+  /// One Match step, the fault schedule, then the game log of the step.
+  void step();
+  /// Synch mode: sensors + (think), wait for every connected player's (done) (at most
+  /// mini::synch_timeout_ms; a client that misses mini::synch_max_misses cycles in a row is
+  /// given up), then step. Before kick-off a cycle lasts at least
+  /// mini::before_kick_off_step_ms (rcssserver sleeps 50 ms).
+  void run_synch_cycle();
+  /// Real-time mode: sensors, then receive until simulator_step ms have passed, then step.
+  void run_realtime_cycle();
+  /// Runs cycles until the match is over or `should_stop()` is true; then closes the logs.
+  Expected<std::string> run(const std::function<bool()>& should_stop);
+
+  [[nodiscard]] const Match& match() const { return *match_; }
+  Match& match() { return *match_; }
+  [[nodiscard]] const ServerStats& stats() const { return stats_; }
+  [[nodiscard]] const TeamRegistry& registry() const { return registry_; }
+  [[nodiscard]] const std::vector<PlayerType>& player_types() const { return types_; }
+  [[nodiscard]] const std::vector<Breakdown>& breakdowns() const { return breakdowns_; }
+  /// Players whose client is still connected (not gone, not bye).
+  [[nodiscard]] int connected_players() const;
+  [[nodiscard]] const Options& options() const { return options_; }
+  /// The init-port's local endpoint (tests connect to it).
+  [[nodiscard]] net::Endpoint player_endpoint() const { return init_port_->local_endpoint(); }
+  /// The sensor state of a connected player (tests).
+  [[nodiscard]] const SensorState* sensor_state(PlayerId id) const;
+
+ private:
+  struct Client;
+  struct Coach;
+  struct Say {
+    PlayerId from;
+    Vec2 pos;
+    std::string message;
+  };
+
+  void handle_init_port(const net::Datagram& d);
+  void handle_client(Client& c, const net::Datagram& d);
+  void handle_coach_port(const net::Datagram& d);
+  void handle_trainer_port(const net::Datagram& d);
+  void execute(Client& c, const protocol::PlayerCommand& cmd);
+  void send(net::Transport& t, const net::Endpoint& to, std::string_view text);
+  void send(Client& c, std::string_view text);
+  void send_init_params(Client& c);
+  void log_recv(const Client& c, std::string_view text);
+  void deliver_says(Client& c, std::string& buf);
+  void write_show();
+  void update_faults();
+  [[nodiscard]] bool in_breakdown() const;
+  [[nodiscard]] bool all_done() const;
+  Client* client_at(const net::Endpoint& e);
+
+  Options options_;
+  const Clock& clock_;
+  std::unique_ptr<net::Transport> init_port_;
+  std::unique_ptr<net::Transport> coach_port_;
+  std::unique_ptr<net::Transport> trainer_port_;
+  SocketFactory new_socket_;
+  std::uint64_t seed_ = 0;
+  SeededRng match_rng_;
+  SeededRng sensor_rng_;
+  SeededRng fault_rng_;
+  std::vector<PlayerType> types_;
+  std::unique_ptr<Match> match_;
+  TeamRegistry registry_;
+  std::vector<std::unique_ptr<Client>> clients_;
+  std::vector<std::unique_ptr<Coach>> coaches_;
+  std::vector<Say> says_;            ///< says of the current cycle (heard at the next sensors)
+  std::vector<Say> says_to_deliver_; ///< says of the previous cycle, heard at this sensors
+  std::vector<RefereeEvent> heard_events_;  ///< referee messages of the last step
+  std::vector<PlayMode> pending_modes_;     ///< mode changes not yet in the rcg
+  ServerStats stats_;
+  std::uint64_t step_count_ = 0;  ///< steps since start (also before kick-off): see timing
+  std::vector<Breakdown> breakdowns_;
+  Cycle next_breakdown_ = 0;
+  std::optional<logio::RcgWriter> rcg_;
+  std::optional<logio::RclWriter> rcl_;
+  std::string rcg_tmp_path_, rcl_tmp_path_, rcg_dir_, rcl_dir_, log_suffix_rcg_, log_suffix_rcl_;
+  std::chrono::system_clock::time_point start_time_{};
+  std::optional<protocol::TeamScores> last_team_written_;
+  bool logs_closed_ = false;
+};
+
+/// rcssserver's log file stem: "YYYYMMDDhhmmss-Left_S-vs-Right_S" (log_date_format + teams and
+/// scores; a missing right team is "null"), or the fixed name when game_log_fixed.
+std::string log_stem(const ServerParams& sp, std::chrono::system_clock::time_point start, const Match& m,
+                     bool text_log);
+
+}  // namespace unison::server

@@ -1,0 +1,3 @@
+unison_add_test(logio_test
+  SOURCES monitor_test.cpp rcg_test.cpp rcl_test.cpp text_file_test.cpp
+  DEPS unison::logio)

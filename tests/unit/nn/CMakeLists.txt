@@ -1,0 +1,1 @@
+unison_add_test(nn_test SOURCES mlp_test.cpp DEPS unison::nn)
