@@ -30,8 +30,16 @@ if(UNISON_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# Where tests find the real-server recordings (../shared/fixtures beside the checkout).
-set(UNISON_FIXTURES_DIR "${CMAKE_SOURCE_DIR}/../shared/fixtures" CACHE PATH "rcssserver fixtures folder")
+# Where tests find the real-server recordings: ../shared/fixtures beside the checkout, else the
+# workplace's /work/shared/fixtures (a clone elsewhere), else what -DUNISON_FIXTURES_DIR says.
+set(fixtures_default "${CMAKE_SOURCE_DIR}/../shared/fixtures")
+if(NOT EXISTS "${fixtures_default}" AND EXISTS "/work/shared/fixtures")
+  set(fixtures_default "/work/shared/fixtures")
+endif()
+set(UNISON_FIXTURES_DIR "${fixtures_default}" CACHE PATH "rcssserver fixtures folder")
+if(NOT EXISTS "${UNISON_FIXTURES_DIR}/README.md")
+  message(WARNING "rcssserver fixtures not found at ${UNISON_FIXTURES_DIR}: golden tests will fail")
+endif()
 
 add_subdirectory(core)
 foreach(dir agent server-mini learning tools)

@@ -4,6 +4,9 @@ unison_add_library(server
     src/options.cpp
     src/match.cpp
     src/session.cpp
+    src/player_types.cpp
+    src/server.cpp
+    src/sensors/sensors.cpp
     src/referee/time_rule.cpp
     src/referee/auto_kick_off_rule.cpp
     src/referee/goal_rule.cpp
@@ -11,4 +14,5 @@ unison_add_library(server
     src/referee/set_play_rule.cpp
     src/referee/drop_ball_rule.cpp
     src/referee/stoppage_rule.cpp
-  DEPS unison::base unison::geom unison::model unison::sim unison::protocol fmt::fmt)
+  DEPS unison::base unison::geom unison::model unison::sim unison::protocol unison::net unison::logio fmt::fmt)
+unison_add_executable(unison-server SOURCES app/main.cpp DEPS unison::server)

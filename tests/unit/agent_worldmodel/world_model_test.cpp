@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "replay.hpp"
@@ -175,6 +176,12 @@ ErrStats replay_golden(const std::string& run, const std::string& who, Side side
     const auto& b = wm.ball();
     if (b.known && b.pos_age <= 3) st.ball.push_back(b.state.pos.dist(t.ball));
     if (b.known && b.vel_age == 0) st.ball_vel.push_back(b.state.vel.dist(t.ball_vel));
+    if (std::getenv("WM_DEBUG"))
+      std::printf("DBG %s t=%d self err %.2f est (%.2f,%.2f) true (%.2f,%.2f) | ball age %d err %.2f est (%.2f,%.2f) "
+                  "true (%.2f,%.2f) vel est (%.2f,%.2f) true (%.2f,%.2f) sig %.2f\n",
+                  who.c_str(), wm.time(), st.self.back(), wm.self().state.pos.x, wm.self().state.pos.y, t.pos.x,
+                  t.pos.y, b.pos_age, b.state.pos.dist(t.ball), b.state.pos.x, b.state.pos.y, t.ball.x, t.ball.y,
+                  b.state.vel.x, b.state.vel.y, t.ball_vel.x, t.ball_vel.y, b.pos_sigma);
   }
   return st;
 }
@@ -203,8 +210,12 @@ TEST(WorldModelGolden, SelfAndBallErrorsAgainstFullstate) {
     EXPECT_LT(ErrStats::mean(st.self), 0.25);
     EXPECT_LT(ErrStats::p95(st.self), 0.6);
     EXPECT_LT(ErrStats::mean(st.body), 2.0);
-    if (!st.ball.empty()) EXPECT_LT(ErrStats::mean(st.ball), 0.5);
-    if (!st.ball_vel.empty()) EXPECT_LT(ErrStats::mean(st.ball_vel), 0.15);
+    if (!st.ball.empty()) {
+      EXPECT_LT(ErrStats::mean(st.ball), 0.5);
+    }
+    if (!st.ball_vel.empty()) {
+      EXPECT_LT(ErrStats::mean(st.ball_vel), 0.15);
+    }
   }
 }
 
