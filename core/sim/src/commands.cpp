@@ -166,29 +166,7 @@ bool apply_turn_neck(PlayerState& p, const TurnNeck& cmd, const ServerParams& sp
 }
 
 bool ball_kicks_allowed(PlayMode m) {
-  switch (m) {
-    case PlayMode::BeforeKickOff:
-    case PlayMode::AfterGoalLeft:
-    case PlayMode::AfterGoalRight:
-    case PlayMode::OffsideLeft:
-    case PlayMode::OffsideRight:
-    case PlayMode::IllegalDefenseLeft:
-    case PlayMode::IllegalDefenseRight:
-    case PlayMode::FoulChargeLeft:
-    case PlayMode::FoulChargeRight:
-    case PlayMode::FoulPushLeft:
-    case PlayMode::FoulPushRight:
-    case PlayMode::BackPassLeft:
-    case PlayMode::BackPassRight:
-    case PlayMode::FreeKickFaultLeft:
-    case PlayMode::FreeKickFaultRight:
-    case PlayMode::CatchFaultLeft:
-    case PlayMode::CatchFaultRight:
-    case PlayMode::TimeOver:
-      return false;
-    default:
-      return true;
-  }
+  return m != PlayMode::BeforeKickOff && m != PlayMode::TimeOver && !is_stoppage(m);
 }
 
 bool ball_kickable(const PlayerState& p, const BallState& ball, const PlayerType& type, const ServerParams& sp) {

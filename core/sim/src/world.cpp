@@ -65,30 +65,6 @@ bool apply_command(WorldState& w, std::size_t idx, const TurnNeck& cmd, const Si
 }
 
 namespace {
-bool is_stopped_mode(PlayMode m) {
-  switch (m) {
-    case PlayMode::AfterGoalLeft:
-    case PlayMode::AfterGoalRight:
-    case PlayMode::OffsideLeft:
-    case PlayMode::OffsideRight:
-    case PlayMode::IllegalDefenseLeft:
-    case PlayMode::IllegalDefenseRight:
-    case PlayMode::FoulChargeLeft:
-    case PlayMode::FoulChargeRight:
-    case PlayMode::FoulPushLeft:
-    case PlayMode::FoulPushRight:
-    case PlayMode::BackPassLeft:
-    case PlayMode::BackPassRight:
-    case PlayMode::FreeKickFaultLeft:
-    case PlayMode::FreeKickFaultRight:
-    case PlayMode::CatchFaultLeft:
-    case PlayMode::CatchFaultRight:
-      return true;
-    default:
-      return false;
-  }
-}
-
 void move_all(WorldState& w, const SimParams& prm, Rng& rng) {
   for (PlayerState& p : w.players)
     if (p.enabled) move_player(p, prm.type_of(p), prm.server, rng);
@@ -123,7 +99,7 @@ void advance(WorldState& w, const SimParams& prm, Rng& rng) {
       p.accel = Vec2{};
     }
     ++w.stoppage_time;
-  } else if (is_stopped_mode(w.mode)) {
+  } else if (is_stoppage(w.mode)) {
     w.ball_catcher.reset();
     move_all(w, prm, rng);
     ++w.stoppage_time;  // the time advances only if the referee changes the mode

@@ -131,6 +131,32 @@ constexpr std::optional<PlayMode> play_mode_from_index(int i) {
   if (i < 0 || i >= static_cast<int>(PlayMode::MAX)) return std::nullopt;
   return static_cast<PlayMode>(i);
 }
+/// rcssserver's stoppage modes (referee holds play, the clock stops, nobody may kick): after a
+/// goal, offside, illegal defense, fouls, back pass, free kick fault and catch fault.
+constexpr bool is_stoppage(PlayMode m) {
+  switch (m) {
+    case PlayMode::AfterGoalLeft:
+    case PlayMode::AfterGoalRight:
+    case PlayMode::OffsideLeft:
+    case PlayMode::OffsideRight:
+    case PlayMode::IllegalDefenseLeft:
+    case PlayMode::IllegalDefenseRight:
+    case PlayMode::FoulChargeLeft:
+    case PlayMode::FoulChargeRight:
+    case PlayMode::FoulPushLeft:
+    case PlayMode::FoulPushRight:
+    case PlayMode::BackPassLeft:
+    case PlayMode::BackPassRight:
+    case PlayMode::FreeKickFaultLeft:
+    case PlayMode::FreeKickFaultRight:
+    case PlayMode::CatchFaultLeft:
+    case PlayMode::CatchFaultRight:
+      return true;
+    default:
+      return false;
+  }
+}
+
 /// The _l/_r pair's member for the given side (e.g. kick_off_l for Left), from the left one.
 constexpr PlayMode sided(PlayMode left_mode, Side s) {
   return s == Side::Right ? static_cast<PlayMode>(static_cast<int>(left_mode) + 1) : left_mode;
