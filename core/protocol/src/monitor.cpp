@@ -1,7 +1,9 @@
 #include "unison/protocol/monitor.hpp"
 
 #include <charconv>
+#include <cstring>
 
+#include "parse_util.hpp"
 #include "unison/protocol/number.hpp"
 #include "unison/protocol/sexpr.hpp"
 
@@ -28,16 +30,22 @@ class Parser {
     return false;
   }
   bool open(std::string_view ctx) {
+    std::uint32_t at = 0;
+    if (lex_.next_bracket('(', at)) return true;  // shortcut of next() for the common case
     const Token t = next();
     return t.kind == TokenKind::Open || fail("'(' " + std::string(ctx), t);
   }
   bool close(std::string_view ctx) {
+    std::uint32_t at = 0;
+    if (lex_.next_bracket(')', at)) return true;
     const Token t = next();
     return t.kind == TokenKind::Close || fail("')' " + std::string(ctx), t);
   }
   bool keyword(std::string_view kw) {
     const Token t = next();
-    return (t.kind == TokenKind::Atom && t.text == kw) || fail("'" + std::string(kw) + "'", t);
+    return (t.kind == TokenKind::Atom && t.text.size() == kw.size() &&
+            std::memcmp(t.text.data(), kw.data(), kw.size()) == 0) ||
+           fail("'" + std::string(kw) + "'", t);
   }
   bool atom(std::string_view& out, std::string_view ctx) {
     const Token t = next();
@@ -46,6 +54,7 @@ class Parser {
     return true;
   }
   bool number(double& out, std::string_view ctx) {
+    if (lex_.next_short_number(out)) return true;  // one-pass shortcut, same value as below
     const Token t = next();
     if (t.kind == TokenKind::Atom)
       if (auto v = parse_double(t.text)) {
@@ -55,6 +64,7 @@ class Parser {
     return fail("a number for " + std::string(ctx), t);
   }
   bool integer(int& out, std::string_view ctx) {
+    if (lex_.next_short_int(out)) return true;  // one-pass shortcut, same value as from_chars
     const Token t = next();
     if (t.kind == TokenKind::Atom) {
       const char* b = t.text.data();
@@ -226,39 +236,24 @@ void append_player(std::string& out, const ShowPlayer& pl, const ShowFormat* for
   append_int(out, pl.type);
   out += ' ';
   append_state(out, pl.state);
-  for (double v : {pl.x, pl.y, pl.vx, pl.vy, pl.body, pl.neck}) {
-    out += ' ';
-    append_number(out, v);
-  }
-  if (pl.point) {
-    out += ' ';
-    append_number(out, pl.point->x);
-    out += ' ';
-    append_number(out, pl.point->y);
-  }
+  // Runs of numbers are formatted into a local buffer and appended at once (detail::
+  // append_numbers): per-piece std::string appends were most of a show's serialization cost.
+  detail::append_numbers(out, pl.x, pl.y, pl.vx, pl.vy, pl.body, pl.neck);
+  if (pl.point) detail::append_numbers(out, pl.point->x, pl.point->y);
   out += pl.high_quality ? " (v h " : " (v l ";
   append_number(out, pl.view_width);
   out += ')';
   const bool with_fp = format ? format->version >= 5 : pl.focus_point.has_value();
   if (with_fp) {
     const ShowFocusPoint fp = pl.focus_point.value_or(ShowFocusPoint{});
-    out += " (fp ";
-    append_number(out, fp.dist);
-    out += ' ';
-    append_number(out, fp.dir);
+    out += " (fp";
+    detail::append_numbers(out, fp.dist, fp.dir);
     out += ')';
   }
-  out += " (s ";
-  append_number(out, pl.stamina);
-  out += ' ';
-  append_number(out, pl.effort);
-  out += ' ';
-  append_number(out, pl.recovery);
+  out += " (s";
+  detail::append_numbers(out, pl.stamina, pl.effort, pl.recovery);
   const bool with_capacity = format ? format->version >= 4 : pl.capacity.has_value();
-  if (with_capacity) {
-    out += ' ';
-    append_number(out, pl.capacity.value_or(0.0));
-  }
+  if (with_capacity) detail::append_numbers(out, pl.capacity.value_or(0.0));
   out += ')';
   if (pl.focus) {
     out += " (f ";
@@ -269,11 +264,8 @@ void append_player(std::string& out, const ShowPlayer& pl, const ShowFormat* for
   }
   const ShowCounts& c = pl.counts;
   out += " (c";
-  for (int v : {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say, c.tackle, c.pointto,
-                c.attentionto}) {
-    out += ' ';
-    append_int(out, v);
-  }
+  detail::append_numbers(out, c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say, c.tackle,
+                         c.pointto, c.attentionto);
   const bool with_cf = format ? format->version >= 5 : c.change_focus.has_value();
   if (with_cf) {
     out += ' ';
@@ -296,14 +288,8 @@ void append_show_impl(std::string& out, const ShowRecord& s, const ShowFormat* f
     out += " (tm";
     append_team_body(out, s.teams.value_or(TeamScores{}));
   }
-  out += " ((b) ";
-  append_number(out, s.ball.x);
-  out += ' ';
-  append_number(out, s.ball.y);
-  out += ' ';
-  append_number(out, s.ball.vx);
-  out += ' ';
-  append_number(out, s.ball.vy);
+  out += " ((b)";
+  detail::append_numbers(out, s.ball.x, s.ball.y, s.ball.vx, s.ball.vy);
   out += ')';
   for (const ShowPlayer& pl : s.players) append_player(out, pl, format);
   out += ')';

@@ -7,14 +7,6 @@
 
 namespace unison::protocol {
 
-namespace {
-
-// Bytes that separate tokens. rcssserver's parsers skip blanks, tabs and newlines.
-constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-constexpr bool is_delim(char c) { return is_space(c) || c == '(' || c == ')' || c == '"'; }
-
-}  // namespace
-
 std::string_view truncate_at_nul(std::string_view s) {
   const void* p = s.empty() ? nullptr : std::memchr(s.data(), '\0', s.size());
   if (p == nullptr) return s;
@@ -26,44 +18,15 @@ Lexer::Lexer(std::string_view input) : in_(truncate_at_nul(input)) {
   if (in_.size() > 0xFFFFFFF0u) in_ = in_.substr(0, 0xFFFFFFF0u);
 }
 
-Token Lexer::next() {
-  const std::size_t n = in_.size();
-  std::size_t p = pos_;
-  while (p < n && is_space(in_[p])) ++p;
-  if (p >= n) {
-    pos_ = static_cast<std::uint32_t>(n);
-    return Token{TokenKind::End, {}, static_cast<std::uint32_t>(n)};
+Token Lexer::string_token(std::uint32_t quote) {
+  // No escapes: rcssserver reads a quoted string up to the next '"'.
+  const std::size_t close = in_.find('"', quote + 1);
+  if (close == std::string_view::npos) {
+    pos_ = static_cast<std::uint32_t>(in_.size());
+    return Token{TokenKind::Error, in_.substr(quote), quote};
   }
-  const char c = in_[p];
-  const auto off = static_cast<std::uint32_t>(p);
-  if (c == '(') {
-    pos_ = off + 1;
-    return Token{TokenKind::Open, in_.substr(p, 1), off};
-  }
-  if (c == ')') {
-    pos_ = off + 1;
-    return Token{TokenKind::Close, in_.substr(p, 1), off};
-  }
-  if (c == '"') {
-    const std::size_t close = in_.find('"', p + 1);
-    if (close == std::string_view::npos) {
-      pos_ = static_cast<std::uint32_t>(n);
-      return Token{TokenKind::Error, in_.substr(p), off};
-    }
-    pos_ = static_cast<std::uint32_t>(close + 1);
-    return Token{TokenKind::String, in_.substr(p + 1, close - p - 1), off};
-  }
-  std::size_t e = p + 1;
-  while (e < n && !is_delim(in_[e])) ++e;
-  pos_ = static_cast<std::uint32_t>(e);
-  return Token{TokenKind::Atom, in_.substr(p, e - p), off};
-}
-
-Token Lexer::peek() {
-  const std::uint32_t save = pos_;
-  Token t = next();
-  pos_ = save;
-  return t;
+  pos_ = static_cast<std::uint32_t>(close + 1);
+  return Token{TokenKind::String, in_.substr(quote + 1, close - quote - 1), quote};
 }
 
 std::string describe(const Token& t) {
@@ -205,56 +168,10 @@ Expected<SExprTree> parse_sexpr(std::string_view text) {
   return tree;
 }
 
-// ---- numbers ----
+// ---- numbers (the slow paths of the inline parse_double / parse_int) ----
 
-namespace {
-
-// Exact powers of ten representable in a double (10^0 .. 10^22).
-constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-
-}  // namespace
-
-std::optional<double> parse_double(std::string_view s) {
+std::optional<double> detail::parse_double_slow(std::string_view s) {
   if (s.empty()) return std::nullopt;
-  // Fast path (Clinger): [-+]digits[.digits] with at most 15 significant digits. The mantissa is an
-  // exact integer below 2^53 and 10^k is exact, so one division is correctly rounded.
-  {
-    std::size_t i = 0;
-    bool neg = false;
-    if (s[0] == '-' || s[0] == '+') {
-      neg = s[0] == '-';
-      i = 1;
-    }
-    std::uint64_t m = 0;
-    int digits = 0;
-    int frac = 0;
-    bool dot = false;
-    bool any = false;
-    bool ok = i < s.size();
-    for (; i < s.size(); ++i) {
-      const char c = s[i];
-      if (c >= '0' && c <= '9') {
-        any = true;
-        if (m != 0 || c != '0') ++digits;
-        m = m * 10 + static_cast<std::uint64_t>(c - '0');
-        if (dot) ++frac;
-        if (digits > 15) {
-          ok = false;
-          break;
-        }
-      } else if (c == '.' && !dot) {
-        dot = true;
-      } else {
-        ok = false;
-        break;
-      }
-    }
-    if (ok && any && frac <= 22) {
-      double v = static_cast<double>(m) / kPow10[frac];
-      return neg ? -v : v;
-    }
-  }
   // from_chars does not accept a leading '+'; rcssserver never writes one but strtod would accept it.
   std::string_view body = s;
   if (body[0] == '+') {
@@ -267,7 +184,7 @@ std::optional<double> parse_double(std::string_view s) {
   return v;
 }
 
-std::optional<long long> parse_int(std::string_view s) {
+std::optional<long long> detail::parse_int_slow(std::string_view s) {
   if (s.empty()) return std::nullopt;
   if (s[0] == '+') {
     s.remove_prefix(1);
