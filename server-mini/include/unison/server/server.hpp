@@ -26,6 +26,7 @@
 #include "unison/logio/rcl.hpp"
 #include "unison/net/transport.hpp"
 #include "unison/protocol/client_messages.hpp"
+#include "unison/protocol/monitor.hpp"
 #include "unison/server/match.hpp"
 #include "unison/server/options.hpp"
 #include "unison/server/sensors.hpp"
@@ -110,6 +111,7 @@ class Server {
  private:
   struct Client;
   struct Coach;
+  struct Monitor;
   struct Say {
     PlayerId from;
     Vec2 pos;
@@ -119,14 +121,21 @@ class Server {
   void handle_init_port(const net::Datagram& d);
   void handle_client(Client& c, const net::Datagram& d);
   void handle_coach_port(const net::Datagram& d);
+  void handle_coach(Coach& co, const net::Datagram& d);
   void handle_trainer_port(const net::Datagram& d);
   void execute(Client& c, const protocol::PlayerCommand& cmd);
+  void dispatch(Client& c, const protocol::PlayerCommand& cmd);
+  void execute_queued();
   void send(net::Transport& t, const net::Endpoint& to, std::string_view text);
   void send(Client& c, std::string_view text);
   void send_init_params(Client& c);
   void log_recv(const Client& c, std::string_view text);
   void deliver_says(Client& c, std::string& buf);
   void write_show();
+  [[nodiscard]] protocol::ShowRecord build_show() const;
+  [[nodiscard]] protocol::TeamScores team_scores() const;
+  void send_monitor_shows();
+  void handle_monitor(Monitor& mon, const net::Datagram& d);
   void update_faults();
   [[nodiscard]] bool in_breakdown() const;
   [[nodiscard]] bool all_done() const;
@@ -147,6 +156,7 @@ class Server {
   TeamRegistry registry_;
   std::vector<std::unique_ptr<Client>> clients_;
   std::vector<std::unique_ptr<Coach>> coaches_;
+  std::vector<std::unique_ptr<Monitor>> monitors_;
   std::vector<Say> says_;            ///< says of the current cycle (heard at the next sensors)
   std::vector<Say> says_to_deliver_; ///< says of the previous cycle, heard at this sensors
   std::vector<RefereeEvent> heard_events_;  ///< referee messages of the last step
@@ -161,6 +171,8 @@ class Server {
   std::chrono::system_clock::time_point start_time_{};
   std::optional<protocol::TeamScores> last_team_written_;
   bool logs_closed_ = false;
+  bool kicked_off_ = false;
+  std::optional<PlayMode> last_mode_written_;
 };
 
 /// rcssserver's log file stem: "YYYYMMDDhhmmss-Left_S-vs-Right_S" (log_date_format + teams and
