@@ -1,0 +1,144 @@
+// unison-logstats: match figures from any team's rcssserver logs.
+//   unison-logstats FILE.rcg[.gz] [FILE.rcl[.gz]] [MORE.rcg [MORE.rcl]] ... [--json] [--csv F] [--svg F]
+// Each rcg may be followed by its rcl. Every game of a batch is analysed even when another fails;
+// failures are printed as "file:line: message" and make the exit status 1.
+
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "unison/logstats/events.hpp"
+#include "unison/logstats/game.hpp"
+#include "unison/logstats/stats.hpp"
+#include "unison/logstats/svg.hpp"
+
+namespace po = boost::program_options;
+using namespace unison;
+using namespace unison::logstats;
+
+namespace {
+
+struct Job {
+  std::string rcg, rcl;
+};
+
+bool is_rcl(const std::string& f) {
+  return f.ends_with(".rcl") || f.ends_with(".rcl.gz");
+}
+
+/// "out.csv" for game i of n: out.csv when n == 1, else out-<i>.csv.
+std::string numbered(const std::string& path, std::size_t i, std::size_t n) {
+  if (n <= 1) return path;
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find('.', slash == std::string::npos ? 0 : slash + 1);
+  if (dot == std::string::npos) return fmt::format("{}-{}", path, i + 1);
+  return fmt::format("{}-{}{}", path.substr(0, dot), i + 1, path.substr(dot));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description opts("unison-logstats FILE.rcg[.gz] [FILE.rcl[.gz]] ... [options]\n\n"
+                               "Teams, score, possession, passes, shots, tackles, dribbles, interceptions, set\n"
+                               "pieces, offsides, penalty-area entries and disconnected players of rcssserver\n"
+                               "game logs (rcg v4-v6, plain or gzip), kicks from the rcl when one follows the rcg.\n\n"
+                               "Options");
+  std::string csv, svg, side_text;
+  opts.add_options()("help,h", "this help")
+      ("json", "print the figures as JSON (an array when several games are given)")
+      ("csv", po::value(&csv), "write the event list (rcgamestats event.csv columns) to this file")
+      ("svg", po::value(&svg), "draw the match (heat maps, ball path, passes, shots) into this SVG file")
+      ("side", po::value(&side_text), "only this team: l or r")
+      ("no-rcl", "detect kicks from the rcg state bits only, even when an rcl is given")
+      ("lenient", "skip bad lines with a warning instead of failing on the first one");
+  po::options_description hidden;
+  std::vector<std::string> files;
+  hidden.add_options()("files", po::value(&files));
+  po::positional_options_description pos;
+  pos.add("files", -1);
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& e) {
+    std::cerr << "unison-logstats: " << e.what() << "\n" << opts << "\n";
+    return 2;
+  }
+  if (vm.count("help") || files.empty()) {
+    std::cout << opts << "\n";
+    return files.empty() && !vm.count("help") ? 2 : 0;
+  }
+  OutputOptions out_opts;
+  if (!side_text.empty()) {
+    if (side_text == "l" || side_text == "left") out_opts.side = Side::Left;
+    else if (side_text == "r" || side_text == "right") out_opts.side = Side::Right;
+    else {
+      std::cerr << "unison-logstats: --side must be l or r, got '" << side_text << "'\n";
+      return 2;
+    }
+  }
+
+  std::vector<Job> jobs;
+  for (const auto& f : files) {
+    if (is_rcl(f) && !jobs.empty() && jobs.back().rcl.empty()) jobs.back().rcl = f;
+    else if (is_rcl(f)) {
+      std::cerr << "unison-logstats: " << f << ": an rcl must follow its rcg\n";
+      return 2;
+    } else jobs.push_back({f, {}});
+  }
+
+  const bool json = vm.count("json") > 0;
+  LoadOptions load;
+  load.lenient = vm.count("lenient") > 0;
+  TouchOptions touch;
+  touch.use_rcl = vm.count("no-rcl") == 0;
+  nlohmann::json json_out = nlohmann::json::array();
+  int failures = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = jobs[i];
+    auto game = load_game(job.rcg, job.rcl, load);
+    if (!game) {
+      ++failures;
+      std::cerr << "unison-logstats: error: " << game.error().to_string() << "\n";
+      if (json) json_out.push_back({{"rcg", job.rcg}, {"rcl", job.rcl}, {"error", game.error().to_string()}});
+      continue;
+    }
+    for (const auto& w : game->warnings) std::cerr << "unison-logstats: warning: " << w.text << "\n";
+    const auto touches = detect_touches(*game, touch);
+    const auto events = extract_events(*game, touches);
+    const auto stats = compute_stats(*game, touches, events);
+    if (json) json_out.push_back(to_json(stats, out_opts));
+    else write_report(std::cout, stats, out_opts);
+    if (!csv.empty()) {
+      const std::string path = numbered(csv, i, jobs.size());
+      std::ofstream f(path);
+      write_events_csv(f, events, out_opts);
+      if (!f) {
+        ++failures;
+        std::cerr << "unison-logstats: error: cannot write " << path << "\n";
+      }
+    }
+    if (!svg.empty()) {
+      const std::string path = numbered(svg, i, jobs.size());
+      std::ofstream f(path);
+      SvgOptions so;
+      so.side = out_opts.side;
+      write_svg(f, *game, events, so);
+      if (!f) {
+        ++failures;
+        std::cerr << "unison-logstats: error: cannot write " << path << "\n";
+      }
+    }
+  }
+  if (json) std::cout << (json_out.size() == 1 ? json_out[0] : json_out).dump(2) << "\n";
+  if (failures > 0)
+    std::cerr << fmt::format("unison-logstats: {} of {} game(s) failed\n", failures, jobs.size());
+  return failures > 0 ? 1 : 0;
+}
