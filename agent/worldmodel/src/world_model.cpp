@@ -31,13 +31,58 @@ std::string landmark_name(const protocol::ObjectName& n) {
   return std::string(1, k) + " " + n.id;
 }
 
-/// Fuses a measurement into an estimate with isotropic variances (a scalar Kalman update per axis).
-/// Returns the new sigma.
-double fuse(Vec2& est, double est_sigma, const Vec2& meas, double meas_sigma) {
-  const double p = est_sigma * est_sigma, r = meas_sigma * meas_sigma;
-  const double k = p / (p + r);
-  est = est + (meas - est) * k;
-  return std::sqrt(p * r / (p + r));
+// The ball filter: a constant-velocity Kalman filter with rcssserver's decay, the same isotropic
+// 2x2 covariance (position, velocity) for both axes. The mean is moved by core/sim; these keep
+// the covariance and fold the measurements in.
+void ball_sync(BallEstimate& b) {
+  b.pos_sigma = std::sqrt(std::max(0.0, b.cov_pp));
+  b.vel_sigma = std::sqrt(std::max(0.0, b.cov_vv));
+}
+void ball_predict_cov(BallEstimate& b, double decay, double q_p, double q_v) {
+  const double pp = b.cov_pp + 2.0 * b.cov_pv + b.cov_vv + q_p;
+  const double pv = decay * (b.cov_pv + b.cov_vv);
+  const double vv = decay * decay * b.cov_vv + q_v;
+  b.cov_pp = std::min(pp, 1e4);
+  b.cov_pv = pv;
+  b.cov_vv = std::min(vv, 100.0);
+  ball_sync(b);
+}
+/// Position measurement z with variance r; false (nothing changed) when beyond the gate.
+bool ball_update_pos(BallEstimate& b, const Vec2& z, double r, double gate_sigmas) {
+  const double s = b.cov_pp + r;
+  const Vec2 innov = z - b.state.pos;
+  if (innov.length() > gate_sigmas * std::sqrt(s) + 0.3) return false;
+  const double kp = b.cov_pp / s, kv = b.cov_pv / s;
+  b.state.pos += innov * kp;
+  b.state.vel += innov * kv;
+  const double pp = b.cov_pp - b.cov_pp * b.cov_pp / s;
+  const double pv = b.cov_pv - b.cov_pp * b.cov_pv / s;
+  const double vv = b.cov_vv - b.cov_pv * b.cov_pv / s;
+  b.cov_pp = pp, b.cov_pv = pv, b.cov_vv = vv;
+  ball_sync(b);
+  return true;
+}
+/// Velocity measurement zv with variance rv; false when beyond the gate.
+bool ball_update_vel(BallEstimate& b, const Vec2& zv, double rv, double gate_sigmas) {
+  const double s = b.cov_vv + rv;
+  const Vec2 innov = zv - b.state.vel;
+  if (innov.length() > gate_sigmas * std::sqrt(s) + 0.1) return false;
+  const double kp = b.cov_pv / s, kv = b.cov_vv / s;
+  b.state.pos += innov * kp;
+  b.state.vel += innov * kv;
+  const double pp = b.cov_pp - b.cov_pv * b.cov_pv / s;
+  const double pv = b.cov_pv - b.cov_pv * b.cov_vv / s;
+  const double vv = b.cov_vv - b.cov_vv * b.cov_vv / s;
+  b.cov_pp = pp, b.cov_pv = pv, b.cov_vv = vv;
+  ball_sync(b);
+  return true;
+}
+void ball_reset(BallEstimate& b, const Vec2& z, double r, const Vec2& v, double rv) {
+  b.state.pos = z;
+  b.state.vel = v;
+  b.state.accel = {};
+  b.cov_pp = r, b.cov_pv = 0.0, b.cov_vv = rv;
+  ball_sync(b);
 }
 
 }  // namespace
@@ -155,7 +200,7 @@ void WorldModel::predict_step() {
   }
   if (last_neck_) sim::apply_command(w, 0, *last_neck_, prm);
   sim::advance(w, prm, rng);
-  const bool turned = last_body_ && std::holds_alternative<Turn>(*last_body_);
+  const Angle body_before = self_.state.body;
   const PlayerState& out = w.players.front();
   // Keep the sensor-owned fields; take the physics-owned ones from the step.
   self_.state.pos = out.pos;
@@ -164,13 +209,26 @@ void WorldModel::predict_step() {
   self_.state.neck = out.neck;
   self_.state.accel = {};
   self_.pos_sigma = std::min(100.0, self_.pos_sigma + config_.self_pos_sigma_growth);
-  if (turned) self_.head_sigma = std::min(180.0, self_.head_sigma + config_.self_head_sigma_growth);
+  // Turn noise: rcssserver scales the turn by (1 + U(-player_rand, player_rand)).
+  const double turned = std::fabs((out.body - body_before).deg());
+  if (turned > 0.0)
+    self_.head_sigma =
+        std::min(180.0, self_.head_sigma + config_.self_head_sigma_growth + server_.player_rand * turned);
   if (ball_.known) {
     ball_.state = w.ball;
     ++ball_.pos_age;
     ++ball_.vel_age;
-    ball_.pos_sigma = std::min(100.0, ball_.pos_sigma + ball_.vel_sigma + config_.ball_pos_sigma_growth);
-    ball_.vel_sigma = std::min(5.0, ball_.vel_sigma + config_.ball_vel_sigma_growth);
+    // Process noise: rcssserver's ball_rand moves it by up to ball_rand*|v| in any direction
+    // (variance (r|v|)^2/2 per axis for a uniform radius), plus unmodelled kicks of others.
+    const double rv = server_.ball_rand * ball_.state.vel.length();
+    const double gp = config_.ball_pos_sigma_growth, gv = config_.ball_vel_sigma_growth;
+    // A ball within reach of a tracked player (not us: our own kicks are simulated) may have
+    // been kicked: its velocity is much less certain then.
+    double q_kick = 0.0;
+    for (const auto& p : players_)
+      if (p.age <= 3 && p.pos.dist(ball_.state.pos) < config_.kick_reach) q_kick = config_.kick_vel_sigma;
+    ball_predict_cov(ball_, server_.ball_decay, gp * gp + rv * rv / 2.0,
+                     gv * gv + rv * rv / 2.0 + q_kick * q_kick);
     if (ball_.pos_age > config_.ball_forget_cycles) ball_.known = false;
   }
   const bool frozen = mode_ == PlayMode::BeforeKickOff;
@@ -216,6 +274,9 @@ void WorldModel::update_self_from_sense_body(const protocol::SenseBody& sb) {
   self_.focus_dir = sb.focus_point_dir.value_or(0.0);
   self_.collided = sb.collision_ball || sb.collision_player || sb.collision_post;
   self_.tackle_expires = sb.tackle_expires;
+  // Frozen by a tackle or a foul: core/sim then refuses the body commands, as the server does.
+  s.tackle_cycles = sb.tackle_expires;
+  s.foul_cycles = sb.foul_charged.value_or(0);
   self_.catch_count = sb.catch_count;
   self_.kick_count = sb.kick;
   // Measured velocity (speed dir is relative to the head). The step moved the player by its
@@ -276,6 +337,17 @@ void WorldModel::localize_from_see(const protocol::See& see) {
   prm.land_dist_noise_rate = my_type().land_dist_noise_rate;
   prm.land_focus_dist_noise_rate = my_type().land_focus_dist_noise_rate;
   auto r = localize(in, prm);
+  // A seed far from the truth (teleported by a move, a collision, a wrong fix) shows as
+  // residuals far beyond the noise: then solve again from the landmarks alone, keep the better.
+  const auto inconsistent = [](const LocalizationResult& x) {
+    const int n = std::max(1, x.flags_used + x.lines_used);
+    return x.outliers * 3 > x.flags_used || x.chi2 / n > 9.0;
+  };
+  if (in.seed && (!r || inconsistent(*r))) {
+    in.seed.reset();
+    auto u = localize(in, prm);
+    if (u && (!r || u->chi2 < r->chi2)) r = std::move(u);
+  }
   if (!r) {
     ++stats_.localization_failures;
     return;
@@ -307,7 +379,8 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
       const Vec2 rel = ball_.state.pos - self_.state.pos;
       const double ang = std::fabs((rel.dir() - self_.head()).deg());
       if (rel.length() < 30.0 && ang < view_half_angle(self_.view_width) - 5.0 && ball_.pos_age > 0) {
-        ball_.pos_sigma = std::max(ball_.pos_sigma, 5.0);
+        ball_.cov_pp = std::max(ball_.cov_pp, 25.0);
+        ball_sync(ball_);
         if (ball_.pos_age > 3) ball_.known = false;
       }
     }
@@ -318,7 +391,7 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
   const double head_err = self_.head_sigma * kDeg * d;
   // Distance quantization (about +-5 % of the distance in log steps of 0.1, halved by the v18
   // focus model) and rounding of the direction to whole degrees, plus our own pose error.
-  const double dist_noise = (config_.protocol_version >= 18 ? 0.02 : 0.03) * d + 0.03;
+  const double dist_noise = 0.03 * d + 0.03;
   const double meas_sigma =
       std::sqrt(dist_noise * dist_noise + (0.005 * d) * (0.005 * d) + self_.pos_sigma * self_.pos_sigma +
                 head_err * head_err);
@@ -330,7 +403,7 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     const Vec2 rel = Vec2::polar(*seen->dist_chg, a) + Vec2::polar(d * *seen->dir_chg * kDeg, a + Angle::deg(90.0));
     vel_meas = rel + self_.state.vel;
     vel_sigma = 0.006 * d + 0.02;
-  } else if (ball_.known && ball_.seen_time >= 0 && see.time - ball_.seen_time >= 1 && see.time - ball_.seen_time <= 3 &&
+  } else if (d < 20.0 && ball_.known && ball_.seen_time >= 0 && see.time - ball_.seen_time >= 1 && see.time - ball_.seen_time <= 3 &&
              !ball_.from_heard && ball_.pos_age == see.time - ball_.seen_time) {
     // No velocity in the view (far ball): from two sightings k cycles apart and the decay model.
     const int k = see.time - ball_.seen_time;
@@ -341,28 +414,36 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     vel_meas = ball_.state.vel + innov * (std::pow(dec, k) / sum);
     vel_sigma = 1.4 * meas_sigma / sum;
   }
-  const double gate = 3.0 * std::sqrt(ball_.pos_sigma * ball_.pos_sigma + meas_sigma * meas_sigma) + 0.3;
-  if (!ball_.known || meas.dist(ball_.state.pos) > gate) {
-    ball_.state.pos = meas;
-    ball_.pos_sigma = meas_sigma;
-    ball_.state.vel = vel_meas.value_or(Vec2{});
-    ball_.vel_sigma = vel_meas ? vel_sigma : 1.0;
-  } else {
-    ball_.pos_sigma = fuse(ball_.state.pos, ball_.pos_sigma, meas, meas_sigma);
-    if (vel_meas) {
-      const double vgate = 3.0 * std::sqrt(ball_.vel_sigma * ball_.vel_sigma + vel_sigma * vel_sigma) + 0.1;
-      if (vel_meas->dist(ball_.state.vel) > vgate) {
-        ball_.state.vel = *vel_meas;
-        ball_.vel_sigma = vel_sigma;
-      } else {
-        ball_.vel_sigma = fuse(ball_.state.vel, ball_.vel_sigma, *vel_meas, vel_sigma);
+  // A measured velocity far from the prediction means a kick: restart from this sighting.
+  const bool kicked = ball_.known && vel_meas &&
+                      vel_meas->dist(ball_.state.vel) > 3.0 * std::sqrt(ball_.cov_vv + vel_sigma * vel_sigma) + 0.1;
+  const bool fused = ball_.known && !kicked && ball_update_pos(ball_, meas, meas_sigma * meas_sigma, 3.0);
+  if (!fused) {
+    // Someone kicked it (or we lost it): restart from this sighting. Without a measured
+    // velocity, a ball that moved since an earlier sighting gets the velocity of that move.
+    if (!vel_meas && ball_.known && ball_.pos_age <= 3) {
+      const int k = std::max(1, ball_.pos_age);
+      const double dec = server_.ball_decay;
+      const Vec2 start = ball_.state.pos - ball_.state.vel * ((1.0 - std::pow(dec, k)) / (1.0 - dec) / std::pow(dec, k));
+      const Vec2 v = (meas - start) * (std::pow(dec, k) * (1.0 - dec) / (1.0 - std::pow(dec, k)));
+      if (v.length() <= server_.ball_speed_max * dec) {  // else it was placed, not kicked
+        vel_meas = v;
+        vel_sigma = 1.0;
       }
     }
+    ball_reset(ball_, meas, meas_sigma * meas_sigma, vel_meas.value_or(Vec2{}),
+               vel_meas ? vel_sigma * vel_sigma : 1.0);
+  } else if (vel_meas && !ball_update_vel(ball_, *vel_meas, vel_sigma * vel_sigma, 3.0)) {
+    // The velocity changed beyond the noise (a kick): take the measured one.
+    ball_.state.vel = *vel_meas;
+    ball_.cov_pv = 0.0;
+    ball_.cov_vv = vel_sigma * vel_sigma;
+    ball_sync(ball_);
   }
   ball_.state.accel = {};
   ball_.known = true;
   ball_.pos_age = 0;
-  if (vel_meas) ball_.vel_age = 0;
+  if (seen->dist_chg && seen->dir_chg) ball_.vel_age = 0;
   ball_.seen_time = see.time;
   ball_.seen_dist = d;
   ball_.from_heard = false;
@@ -497,17 +578,32 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
       ++stats_.heard_says;
       // The speaker said it last cycle: move its ball one step to now. Use it only when our own
       // sighting is older.
-      if (h.say->ball && (!ball_.known || ball_.pos_age >= 2)) {
+      if (h.say->ball) {
+        // The speaker saw the ball last cycle from sender_pos: its error grows with that
+        // distance (plus the message's 0.2 m / 0.1 m/cycle grid). Fused like a sighting.
         BallState b{*h.say->ball, h.say->ball_vel.value_or(Vec2{}), {}};
         ZeroNoiseRng rng;
         sim::move_ball(b, server_, rng);
-        if (!ball_.known || ball_.pos_sigma > 1.0) {
-          ball_.state = b;
-          ball_.known = true;
-          ball_.pos_sigma = 1.0;
-          ball_.vel_sigma = 0.3;
-          ball_.pos_age = 1;
-          ball_.from_heard = true;
+        const double d = h.say->sender_pos.dist(*h.say->ball);
+        const double sig = 0.03 * d + 0.1;
+        const double vsig = 0.006 * d + 0.06;
+        const bool better = !ball_.known || ball_.pos_sigma > sig;
+        if (!ball_.known || !ball_update_pos(ball_, b.pos, sig * sig, 3.0)) {
+          if (better) {
+            ball_reset(ball_, b.pos, sig * sig, b.vel, vsig * vsig);
+            ball_.known = true;
+            ball_.pos_age = std::min(ball_.pos_age, 1);
+            ball_.from_heard = true;
+          }
+        } else {
+          if (!ball_update_vel(ball_, b.vel, vsig * vsig, 3.0) && better) {
+            // The speaker saw it kicked (its velocity is far from ours): take its velocity.
+            ball_.state.vel = b.vel;
+            ball_.cov_pv = 0.0;
+            ball_.cov_vv = vsig * vsig;
+            ball_sync(ball_);
+          }
+          if (better) ball_.pos_age = std::min(ball_.pos_age, 1);
         }
       }
       // The speaker's own position updates its track when ours is older.

@@ -42,6 +42,8 @@ struct WorldModelConfig {
   double self_head_sigma_growth = 2.0;///< [deg/cycle] body uncertainty added per step (turn noise)
   double ball_vel_sigma_growth = 0.02;///< [m/cycle per cycle] ball velocity uncertainty added per step
   double ball_pos_sigma_growth = 0.05;///< [m/cycle] ball position uncertainty added per predicted step
+  double kick_reach = 1.3;            ///< [m] a tracked player this close to the ball may kick it
+  double kick_vel_sigma = 0.5;        ///< [m/cycle] velocity uncertainty added per step then
   int ball_forget_cycles = 60;        ///< [cycles] the ball estimate is dropped after this long unseen
   int player_forget_cycles = 40;      ///< [cycles] a tracked player unseen this long is dropped
   double player_gate = 2.5;           ///< [m] association gate (+1.1 m per cycle of age)
@@ -73,8 +75,11 @@ struct BallEstimate {
   bool known = false;
   int pos_age = 1000;         ///< [cycles] since the ball was last seen
   int vel_age = 1000;         ///< [cycles] since its velocity was last measured
-  double pos_sigma = 100.0;   ///< [m] 1-sigma
-  double vel_sigma = 10.0;    ///< [m/cycle] 1-sigma
+  double pos_sigma = 100.0;   ///< [m] 1-sigma (sqrt of cov_pp)
+  double vel_sigma = 10.0;    ///< [m/cycle] 1-sigma (sqrt of cov_vv)
+  /// Kalman covariance of (position, velocity) along each axis (the same for x and y):
+  /// [m^2], [m^2/cycle], [m^2/cycle^2].
+  double cov_pp = 1e4, cov_pv = 0.0, cov_vv = 100.0;
   Cycle seen_time = -1;
   std::optional<double> seen_dist{};  ///< [m] distance at the last sighting
   bool from_heard = false;    ///< the last update came from a teammate's say

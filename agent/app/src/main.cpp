@@ -1,0 +1,124 @@
+// unison-player: one Unison player. Options in helios-base style (-h HOST -p PORT -t TEAM -g);
+// every option can also come from a config file (--config FILE, "name = value" lines).
+
+#include <boost/program_options.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "unison/app/player_client.hpp"
+#include "unison/net/udp_transport.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+// Set by SIGINT/SIGTERM; a signal handler can only reach a global.
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+std::string default_formations() {
+  for (const char* dir : {"formations", "../formations", UNISON_DEFAULT_FORMATIONS})
+    if (std::filesystem::exists(std::filesystem::path(dir) / "normal.conf")) return dir;
+  return UNISON_DEFAULT_FORMATIONS;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace unison;
+  PlayerOptions o;
+  std::string strategy = "default", config, formations = default_formations(), log_level = "info";
+  int unum = 0;
+  po::options_description desc("unison-player options");
+  // clang-format off
+  desc.add_options()
+    ("help", "print this help and exit")
+    ("host,h", po::value(&o.host)->default_value(o.host), "server host")
+    ("port,p", po::value(&o.port)->default_value(o.port), "server player port")
+    ("team,t", po::value(&o.team)->default_value(o.team), "team name")
+    ("goalie,g", po::bool_switch(&o.goalie), "connect as the goalie")
+    ("unum", po::value(&unum), "reconnect as this uniform number (1..11) instead of a new init")
+    ("version", po::value(&o.version)->default_value(o.version), "protocol version (18 or 19)")
+    ("gaussian-see", po::bool_switch(&o.gaussian_see), "ask rcssserver 19 for Gaussian observation noise")
+    ("config", po::value(&config), "read options from this file (name = value lines)")
+    ("log-dir", po::value(&o.log_dir), "write the decision log (JSON Lines) into this folder")
+    ("strategy", po::value(&strategy)->default_value(strategy), "default | solo")
+    ("formations", po::value(&formations)->default_value(formations), "folder of the formation files")
+    ("server-timeout", po::value(&o.server_timeout_ms)->default_value(o.server_timeout_ms),
+     "[ms] exit when the server is silent this long")
+    ("log-level", po::value(&log_level)->default_value(log_level), "debug | info | warn | error");
+  // clang-format on
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    if (vm.count("config")) {
+      const std::string file = vm["config"].as<std::string>();
+      po::store(po::parse_config_file<char>(file.c_str(), desc), vm);
+    }
+    po::notify(vm);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "unison-player: %s (see --help)\n", e.what());
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << desc << "\n";
+    return 0;
+  }
+  if (o.version != 18 && o.version != 19) {
+    std::fprintf(stderr, "unison-player: --version %d is not supported (18 or 19)\n", o.version);
+    return 2;
+  }
+  if (vm.count("unum")) {
+    if (unum < 1 || unum > kMaxPlayers) {
+      std::fprintf(stderr, "unison-player: --unum %d is not 1..11\n", unum);
+      return 2;
+    }
+    o.unum = unum;
+  }
+  auto st = parse_strategy(strategy);
+  if (!st) {
+    std::fprintf(stderr, "unison-player: --strategy: %s\n", st.error().to_string().c_str());
+    return 2;
+  }
+  o.strategy = *st;
+  const LogLevel level = log_level == "debug" ? LogLevel::Debug
+                         : log_level == "warn" ? LogLevel::Warn
+                         : log_level == "error" ? LogLevel::Error
+                                                : LogLevel::Info;
+  StreamLogger log(level, stderr, o.team + (o.goalie ? " goalie" : " player"));
+  auto fset = load_formation_set(formations);
+  if (!fset) {
+    std::fprintf(stderr, "unison-player: %s\n", fset.error().to_string().c_str());
+    return 2;
+  }
+  auto addr = resolve_host(o.host);
+  if (!addr) {
+    std::fprintf(stderr, "unison-player: %s\n", addr.error().to_string().c_str());
+    return 2;
+  }
+  net::UdpOptions uo;
+  uo.bind_address = (*addr == "127.0.0.1") ? "127.0.0.1" : "0.0.0.0";
+  auto udp = net::UdpTransport::open(uo);
+  if (!udp) {
+    std::fprintf(stderr, "unison-player: %s\n", udp.error().to_string().c_str());
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  PlayerClient client(*udp, net::Endpoint{*addr, o.port}, o, *fset, log);
+  if (auto c = client.connect(&g_stop); !c) {
+    std::fprintf(stderr, "unison-player: %s\n", c.error().to_string().c_str());
+    return 1;
+  }
+  const RunSummary s = client.run(&g_stop);
+  std::fprintf(stderr,
+               "unison-player %s %c%d: exit: %s; %s mode, %d cycles decided, %d datagrams received (%d dropped as "
+               "garbage, %d server errors), %d sent\n",
+               o.team.c_str(), side_char(client.world().side()), client.world().unum(), s.exit_reason.c_str(),
+               s.synch ? "synch" : "real-time", s.decisions, s.datagrams, s.garbage, s.server_errors, s.sent);
+  const auto& ws = client.world().stats();
+  std::fprintf(stderr, "  world model: %d sees (%d localized, %d failed), %d sense_bodies, %d hears (%d team says)\n",
+               ws.sees, ws.localizations, ws.localization_failures, ws.sense_bodies, ws.hears, ws.heard_says);
+  return 0;
+}

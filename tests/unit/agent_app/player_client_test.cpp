@@ -1,0 +1,140 @@
+// PlayerClient against a scripted server over the in-memory network: the server side replays the
+// real rcssserver datagrams of fixtures/transcripts/player.txt.gz (with garbage mixed in) and
+// checks that the client answers every (think) with exactly one datagram ending in (done).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "unison/app/player_client.hpp"
+#include "unison/logio/text_file.hpp"
+#include "unison/net/memory_transport.hpp"
+
+namespace unison {
+namespace {
+
+std::vector<std::string> server_datagrams(const std::string& path) {
+  std::vector<std::string> out;
+  auto r = logio::LineReader::open(path);
+  if (!r) return out;
+  while (auto l = r->next()) {
+    if (l->rfind("S> ", 0) != 0) continue;
+    const auto close = l->find("] ");
+    if (close != std::string_view::npos) out.emplace_back(l->substr(close + 2));
+  }
+  return out;
+}
+
+TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
+  const auto dgrams = server_datagrams(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/player.txt.gz");
+  ASSERT_GT(dgrams.size(), 1000u);
+  auto formations = load_formation_set(std::string(UNISON_SOURCE_DIR) + "/formations");
+  ASSERT_TRUE(formations) << formations.error().to_string();
+
+  net::MemoryNetwork network;
+  auto init_port = network.open("127.0.0.1", 6000);
+  auto player_port = network.open("127.0.0.1", 0);
+  auto client_t = network.open("127.0.0.1", 0);
+  ASSERT_TRUE(init_port && player_port && client_t);
+
+  int thinks = 0, answers = 0, done_last = 0, multi = 0, garbage_sent = 0;
+  std::string first_answer;
+  std::thread server([&] {
+    auto hello = (*init_port)->receive(std::chrono::milliseconds(3000));
+    if (!hello) return;
+    const net::Endpoint client = hello->from;
+    for (std::size_t i = 0; i < dgrams.size(); ++i) {
+      const std::string& d = dgrams[i];
+      (void)(*player_port)->send(client, d + std::string(1, '\0'));
+      if (i % 97 == 50) {  // garbage and truncated datagrams between the real ones
+        (void)(*player_port)->send(client, d.substr(0, d.size() / 2));
+        (void)(*player_port)->send(client, std::string("\x01\xff(see 12 ((b) 1 2") + "garbage");
+        garbage_sent += 2;
+      }
+      if (d == "(think)") {
+        ++thinks;
+        auto reply = (*player_port)->receive(std::chrono::milliseconds(2000));
+        if (!reply) continue;
+        ++answers;
+        if (first_answer.empty()) first_answer = reply->data;
+        const std::string& r = reply->data;
+        if (r.size() >= 6 && r.compare(r.size() - 6, 6, "(done)") == 0) ++done_last;
+        // Nothing else may come for this cycle.
+        if ((*player_port)->receive(std::chrono::milliseconds(0))) ++multi;
+      }
+    }
+  });
+
+  const std::string log_dir = (std::filesystem::temp_directory_path() / "unison_agent_app_test").string();
+  std::filesystem::remove_all(log_dir);
+  PlayerOptions o;
+  o.team = "HELIOS_A";
+  o.log_dir = log_dir;
+  o.server_timeout_ms = 300;
+  NullLogger log;
+  PlayerClient client(**client_t, net::Endpoint{"127.0.0.1", 6000}, o, *formations, log);
+  ASSERT_TRUE(client.connect());
+  const RunSummary s = client.run();
+  server.join();
+
+  std::printf("replayed %zu server datagrams + %d garbage: %d thinks, %d answered (%d ending in (done), %d extra "
+              "datagrams), client: %d decisions, %d datagrams received, %d dropped, synch %d; exit: %s\n",
+              dgrams.size(), garbage_sent, thinks, answers, done_last, multi, s.decisions, s.datagrams, s.garbage,
+              s.synch, s.exit_reason.c_str());
+  EXPECT_TRUE(s.synch);
+  EXPECT_EQ(client.world().unum(), 11);
+  EXPECT_EQ(answers, thinks);
+  EXPECT_EQ(done_last, thinks);
+  EXPECT_EQ(multi, 0);
+  EXPECT_EQ(s.garbage, garbage_sent);
+  EXPECT_NE(s.exit_reason.find("went away"), std::string::npos);
+  EXPECT_GT(s.decisions, 400);
+
+  // The decision log: one JSON object per decision, with the estimates and the action.
+  std::ifstream in(log_dir + "/HELIOS_A-11.jsonl");
+  int records = 0, with_ball = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    ASSERT_TRUE(j.contains("self") && j.contains("ball") && j.contains("players") && j.contains("action"));
+    if (!j["ball"].is_null()) ++with_ball;
+    ++records;
+  }
+  std::printf("decision log: %d records, %d with a ball estimate\n", records, with_ball);
+  EXPECT_EQ(records, s.decisions);
+  EXPECT_GT(with_ball, records / 2);
+}
+
+TEST(PlayerClient, InitErrorAndSilentServer) {
+  auto formations = load_formation_set(std::string(UNISON_SOURCE_DIR) + "/formations");
+  ASSERT_TRUE(formations);
+  net::MemoryNetwork network;
+  auto init_port = network.open("127.0.0.1", 6000);
+  auto client_t = network.open("127.0.0.1", 0);
+  std::thread server([&] {
+    auto hello = (*init_port)->receive(std::chrono::milliseconds(3000));
+    if (hello) (void)(*init_port)->send(hello->from, std::string("(error no_more_team_or_player)") + '\0');
+  });
+  PlayerOptions o;
+  o.init_timeout_ms = 200;
+  o.init_retries = 2;
+  NullLogger log;
+  PlayerClient client(**client_t, net::Endpoint{"127.0.0.1", 6000}, o, *formations, log);
+  const auto r = client.connect();
+  server.join();
+  ASSERT_FALSE(r);
+  std::printf("refused init: %s\n", r.error().to_string().c_str());
+  EXPECT_NE(r.error().to_string().find("no_more_team_or_player"), std::string::npos);
+
+  // Nobody answers at all: a clear error after the retries.
+  auto lonely = network.open("127.0.0.1", 0);
+  PlayerClient c2(**lonely, net::Endpoint{"127.0.0.1", 6999}, o, *formations, log);
+  const auto r2 = c2.connect();
+  ASSERT_FALSE(r2);
+  std::printf("no server: %s\n", r2.error().to_string().c_str());
+}
+
+}  // namespace
+}  // namespace unison
