@@ -8,3 +8,7 @@ unison_add_benchmark(sim_bench SOURCES sim_bench.cpp DEPS unison::sim)
 unison_add_benchmark(protocol_bench SOURCES protocol_bench.cpp DEPS unison::protocol ZLIB::ZLIB)
 # core/logio: read the whole HELIOS rcg (6619 shows, gzip), parse and serialize one show.
 unison_add_benchmark(logio_bench SOURCES logio_bench.cpp DEPS unison::logio)
+# server-mini: one server cycle with 22 players incl. all sensor messages (goal <= 0.2 ms).
+unison_add_benchmark(server_bench SOURCES server_bench.cpp DEPS unison::server unison::net)
+# agent: one player's full cycle (parse + world model + decision) on the real transcript (goal p99 <= 2 ms).
+unison_add_benchmark(agent_bench SOURCES agent_bench.cpp DEPS unison::player_client unison::logio)

@@ -33,7 +33,7 @@ std::vector<std::vector<std::string>> cycles() {
 
 void BM_PlayerCycle(benchmark::State& state) {
   static const auto cyc = cycles();
-  static const auto formations = load_formation_set(std::string(UNISON_SOURCE_DIR_BENCH) + "/formations");
+  static const auto formations = load_formation_set(std::string(UNISON_SOURCE_DIR) + "/formations");
   if (cyc.size() < 10 || !formations) {
     state.SkipWithError("fixtures or formations missing");
     return;
