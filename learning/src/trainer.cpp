@@ -1,7 +1,9 @@
 #include "unison/learning/trainer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace unison {
 namespace {
@@ -10,6 +12,57 @@ namespace {
 Eigen::MatrixXd normalised_t(const Eigen::MatrixXd& rows, const Eigen::VectorXd& mean, const Eigen::VectorXd& scale) {
   return ((rows.transpose().colwise() - mean).array().colwise() * scale.array()).matrix();
 }
+
+// The full-batch loss and gradient, with the patterns split column-wise over threads: each part
+// gets its own gradient and scratch; E and dE/dw are the pattern-weighted means of the parts
+// (E = 1/(2N) sum is a mean over patterns, so the parts combine exactly up to rounding).
+class ParallelGradient {
+ public:
+  ParallelGradient(const Mlp& mlp, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, int threads,
+                   Eigen::Index chunk) {
+    const Eigen::Index n = x.cols();
+    const auto parts = static_cast<Eigen::Index>(std::clamp<Eigen::Index>(threads, 1, std::max<Eigen::Index>(1, n)));
+    for (Eigen::Index p = 0; p < parts; ++p) {
+      const Eigen::Index b = n * p / parts, e = n * (p + 1) / parts;
+      Part part;
+      part.x = x.middleCols(b, e - b);
+      part.y = y.middleCols(b, e - b);
+      part.weight = static_cast<double>(e - b) / static_cast<double>(n);
+      part.scratch = mlp.make_batch_scratch(std::min(chunk, e - b));
+      part.grad.resize(mlp.num_parameters());
+      parts_.push_back(std::move(part));
+    }
+  }
+  double operator()(const Mlp& mlp, Eigen::VectorXd& grad) {
+    if (parts_.size() == 1) {
+      Part& p = parts_.front();
+      return mlp.loss_and_gradient(p.x, p.y, grad, p.scratch);
+    }
+    std::vector<std::thread> pool;
+    for (std::size_t i = 1; i < parts_.size(); ++i) {
+      pool.emplace_back([&mlp, &p = parts_[i]] { p.loss = mlp.loss_and_gradient(p.x, p.y, p.grad, p.scratch); });
+    }
+    Part& first = parts_.front();
+    first.loss = mlp.loss_and_gradient(first.x, first.y, first.grad, first.scratch);
+    for (auto& t : pool) t.join();
+    double loss = 0.0;
+    grad.setZero(mlp.num_parameters());
+    for (const Part& p : parts_) {
+      loss += p.weight * p.loss;
+      grad += p.weight * p.grad;
+    }
+    return loss;
+  }
+
+ private:
+  struct Part {
+    Eigen::MatrixXd x, y;
+    double weight = 1.0, loss = 0.0;
+    Mlp::BatchScratch scratch;
+    Eigen::VectorXd grad;
+  };
+  std::vector<Part> parts_;
+};
 
 }  // namespace
 
@@ -43,7 +96,7 @@ Expected<TrainResult> train_mlp(const Dataset& train, const Dataset& validation,
   if (validation.num_inputs() != train.num_inputs() || validation.num_outputs() != train.num_outputs()) {
     return unexpected("validation set width differs from the training set");
   }
-  if (config.chunk <= 0 || config.max_epochs < 0 || config.patience <= 0) return unexpected("bad trainer config");
+  if (config.chunk <= 0 || config.max_epochs < 0 || config.patience <= 0 || config.threads <= 0) return unexpected("bad trainer config");
 
   std::vector<int> sizes{static_cast<int>(train.num_inputs())};
   sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
@@ -69,7 +122,7 @@ Expected<TrainResult> train_mlp(const Dataset& train, const Dataset& validation,
   const double inv_val = 1.0 / static_cast<double>(yv.size());
 
   Mlp& mlp = model.net;
-  Mlp::BatchScratch scratch = mlp.make_batch_scratch(std::min(config.chunk, train.size()));
+  ParallelGradient gradient(mlp, xt, yt, config.threads, config.chunk);
   IRpropPlus rprop(mlp.num_parameters(), config.rprop);
   Eigen::VectorXd grad(mlp.num_parameters());
   Eigen::VectorXd best = mlp.parameters();
@@ -77,7 +130,7 @@ Expected<TrainResult> train_mlp(const Dataset& train, const Dataset& validation,
   TrainResult result;
   double best_mae = std::numeric_limits<double>::infinity();
   for (int epoch = 0; epoch <= config.max_epochs; ++epoch) {
-    const double loss = mlp.loss_and_gradient(xt, yt, grad, scratch);
+    const double loss = gradient(mlp, grad);
     // Validation MAE of the current weights, in raw units (forward pass over the whole set).
     Eigen::MatrixXd pv = mlp.forward_batch(xv);
     pv = (pv.array().colwise() * model.output_scale.array()).matrix();

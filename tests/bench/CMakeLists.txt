@@ -10,5 +10,7 @@ unison_add_benchmark(protocol_bench SOURCES protocol_bench.cpp DEPS unison::prot
 unison_add_benchmark(logio_bench SOURCES logio_bench.cpp DEPS unison::logio)
 # server-mini: one server cycle with 22 players incl. all sensor messages (goal <= 0.2 ms).
 unison_add_benchmark(server_bench SOURCES server_bench.cpp DEPS unison::server unison::net)
+# agent/predictor: projector inference (goal <= 5 us), eq. 8, features, pattern generation.
+unison_add_benchmark(predictor_bench SOURCES predictor_bench.cpp DEPS unison::predictor unison::learning)
 # agent: one player's full cycle (parse + world model + decision) on the real transcript (goal p99 <= 2 ms).
 unison_add_benchmark(agent_bench SOURCES agent_bench.cpp DEPS unison::player_client unison::logio)

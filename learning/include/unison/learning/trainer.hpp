@@ -28,6 +28,7 @@ struct TrainerConfig {
   int patience = 100;      ///< [epochs] stop when the validation MAE has not improved for this long
   std::uint64_t seed = 1;  ///< initial weights
   Eigen::Index chunk = 4096;  ///< [patterns] per batch block in the gradient pass (memory bound)
+  int threads = 1;  ///< gradient pass split over this many threads (same result up to rounding)
   std::string kind = "mlp";          ///< copied into the model / weight file
   std::string feature_set = "none";  ///< copied into the model / weight file
 };
