@@ -56,7 +56,7 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
       if (d == "(think)") {
         ++thinks;
         auto reply = (*player_port)->receive(std::chrono::milliseconds(2000));
-        if (!reply) continue;
+        if (!reply) break;  // the client is gone: stop replaying (the assertions below report it)
         ++answers;
         if (first_answer.empty()) first_answer = reply->data;
         const std::string& r = reply->data;
@@ -72,7 +72,8 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   PlayerOptions o;
   o.team = "HELIOS_A";
   o.log_dir = log_dir;
-  o.server_timeout_ms = 300;
+  // Long enough for a slow (sanitizer) build to never see the replaying server as silent.
+  o.server_timeout_ms = 1500;
   NullLogger log;
   PlayerClient client(**client_t, net::Endpoint{"127.0.0.1", 6000}, o, *formations, log);
   ASSERT_TRUE(client.connect());
