@@ -1,6 +1,7 @@
 #include "unison/protocol/sexpr.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 #include "parse_util.hpp"
@@ -178,9 +179,12 @@ std::optional<double> detail::parse_double_slow(std::string_view s) {
     body.remove_prefix(1);
     if (body.empty() || body[0] == '-') return std::nullopt;
   }
+  // rcssserver's number grammar refuses a trailing '.' ("(turn 5.)") and words such as nan/inf
+  // (golden/errors E1 .060/.063); from_chars would take them.
+  if (body.back() == '.') return std::nullopt;
   double v = 0.0;
   auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
-  if (ec != std::errc() || ptr != body.data() + body.size()) return std::nullopt;
+  if (ec != std::errc() || ptr != body.data() + body.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 

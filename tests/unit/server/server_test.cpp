@@ -259,7 +259,7 @@ TEST(Server, ConnectedPlayerCommandsGetTheRealServersReplies) {
   auto init = rig.drain(a1);
   ASSERT_FALSE(init.empty());
   const net::Endpoint own = init.front().from;
-  int matched = 0, known = 0;
+  int matched = 0;
   for (const Probe& p : probes) {
     (void)rig.clients[a1]->send(p.to_init_port ? net::Endpoint{"127.0.0.1", 6000} : own, p.bytes);
     rig.server->poll();
@@ -269,20 +269,12 @@ TEST(Server, ConnectedPlayerCommandsGetTheRealServersReplies) {
       if (!periodic(s)) replies.push_back(s);
       EXPECT_EQ(d.from, own) << p.label << ": replies come from the player's own port";
     }
-    // core/protocol's number reader accepts "nan" and "5." where rcssserver's parser refuses
-    // them (E1 .060, .063); reported to core/protocol, tolerated here until it changes.
-    const bool known_protocol_difference = p.label.starts_with("060 ") || p.label.starts_with("063 ");
-    if (replies != p.replies && known_protocol_difference) {
-      ++known;
-    } else {
-      EXPECT_EQ(replies, p.replies) << "probe " << p.label << " sent '" << p.bytes << "'";
-      matched += replies == p.replies ? 1 : 0;
-    }
+    EXPECT_EQ(replies, p.replies) << "probe " << p.label << " sent '" << p.bytes << "'";
+    matched += replies == p.replies ? 1 : 0;
     for (int i = 0; i < 3; ++i) rig.server->step();  // the recording's 0.3 s windows: 3 cycles
   }
-  std::printf("[ errors.txt ] %d of %zu connected-player probes (E1 .043-.116) answered exactly like rcssserver 19, "
-              "%d known core/protocol number-format differences\n",
-              matched, probes.size(), known);
+  std::printf("[ errors.txt ] %d of %zu connected-player probes (E1 .043-.116) answered exactly like rcssserver 19\n",
+              matched, probes.size());
 }
 
 TEST(Server, OversizedAndBinaryDatagramsAreDroppedAndCounted) {

@@ -160,6 +160,7 @@ class Lexer {
       const std::uint32_t f = ++p;
       for (; p < n && detail::is_digit(b[p]); ++p) m = m * 10 + static_cast<unsigned>(b[p] - '0');
       frac = static_cast<int>(p - f);
+      if (frac == 0) return 0;  // "5." is not a number for rcssserver: leave it to the slow path
       digits += p - f;
     }
     if (digits == 0 || digits > static_cast<std::uint32_t>(max_digits)) return 0;
@@ -291,6 +292,7 @@ inline std::optional<double> parse_double(std::string_view s) {
     const char* const f = ++p;
     for (; p != e && detail::is_digit(*p); ++p) m = m * 10 + static_cast<unsigned>(*p - '0');
     frac = p - f;
+    if (frac == 0) return detail::parse_double_slow(s);  // "5.": refused there, as rcssserver does
     digits += frac;
   }
   if (p == e && digits > 0 && digits <= 15) {
