@@ -10,19 +10,6 @@
 
 namespace unison::server {
 
-bool is_stoppage(PlayMode m) {
-  switch (m) {
-    case PlayMode::AfterGoalLeft: case PlayMode::AfterGoalRight:
-    case PlayMode::OffsideLeft: case PlayMode::OffsideRight:
-    case PlayMode::BackPassLeft: case PlayMode::BackPassRight:
-    case PlayMode::FreeKickFaultLeft: case PlayMode::FreeKickFaultRight:
-    case PlayMode::CatchFaultLeft: case PlayMode::CatchFaultRight:
-      return true;
-    default:
-      return false;
-  }
-}
-
 Side mode_side(PlayMode m) {
   // Every sided mode's rcssserver name ends in _l or _r (kick_off_l, goal_r, back_pass_l ...).
   const std::string_view n = to_string(m);

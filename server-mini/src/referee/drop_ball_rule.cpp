@@ -5,17 +5,9 @@
 namespace unison::server {
 namespace {
 
+/// The set plays rcssserver drops the ball on when not taken in time: all but the kick-off.
 bool times_out(PlayMode m) {
-  switch (m) {
-    case PlayMode::KickInLeft: case PlayMode::KickInRight:
-    case PlayMode::FreeKickLeft: case PlayMode::FreeKickRight:
-    case PlayMode::CornerKickLeft: case PlayMode::CornerKickRight:
-    case PlayMode::GoalKickLeft: case PlayMode::GoalKickRight:
-    case PlayMode::IndFreeKickLeft: case PlayMode::IndFreeKickRight:
-      return true;
-    default:
-      return false;
-  }
+  return is_set_play(m) && m != PlayMode::KickOffLeft && m != PlayMode::KickOffRight;
 }
 
 void drop_ball(Match& m) {

@@ -9,20 +9,6 @@
 namespace unison::server {
 namespace {
 
-bool is_set_play(PlayMode m) {
-  switch (m) {
-    case PlayMode::KickOffLeft: case PlayMode::KickOffRight:
-    case PlayMode::KickInLeft: case PlayMode::KickInRight:
-    case PlayMode::FreeKickLeft: case PlayMode::FreeKickRight:
-    case PlayMode::CornerKickLeft: case PlayMode::CornerKickRight:
-    case PlayMode::GoalKickLeft: case PlayMode::GoalKickRight:
-    case PlayMode::IndFreeKickLeft: case PlayMode::IndFreeKickRight:
-      return true;
-    default:
-      return false;
-  }
-}
-
 bool is_goal_kick(PlayMode m) { return m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight; }
 
 /// Moves players of `side` out of `area` across its nearest edge (plus player_size), as the

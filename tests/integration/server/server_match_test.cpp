@@ -118,7 +118,7 @@ struct RcgFacts : logio::RcgVisitor {
   void on_msg(const protocol::MsgRecord&, std::size_t) override { ++msgs; }
 };
 
-bool is_set_play(PlayMode m) {
+bool is_set_play_by_name(PlayMode m) {
   const std::string_view n = to_string(m);
   return n.starts_with("kick_in_") || n.starts_with("corner_kick_") || n.starts_with("goal_kick_") ||
          n.starts_with("free_kick_") || n.starts_with("kick_off_") || n.starts_with("indirect_free_kick_");
@@ -139,11 +139,11 @@ bool legal(PlayMode from, PlayMode to, Cycle at, int half_cycles) {
   if (to == PlayMode::TimeOver) return at % half_cycles == 0;
   if (to == PlayMode::BeforeKickOff) return at % half_cycles == 0;
   if (from == PlayMode::PlayOn) return to != PlayMode::PlayOn;
-  if (t == "goal_l" || t == "goal_r") return from == PlayMode::PlayOn || is_set_play(from);
-  if (is_set_play(from)) {
+  if (t == "goal_l" || t == "goal_r") return from == PlayMode::PlayOn || is_set_play_by_name(from);
+  if (is_set_play_by_name(from)) {
     // taken (play_on), timed out (drop ball -> play_on), a fault, or straight out again
     return to == PlayMode::PlayOn || to == PlayMode::DropBall || t.starts_with("free_kick_fault_") ||
-           is_set_play(to);
+           is_set_play_by_name(to);
   }
   if (f.starts_with("free_kick_fault_")) return t.starts_with("free_kick_");
   if (from == PlayMode::DropBall) return to == PlayMode::PlayOn;

@@ -162,8 +162,6 @@ class Match {
   std::vector<RefereeEvent> events_;
 };
 
-/// True in the stoppages during which the clock does not advance (Stadium::step).
-bool is_stoppage(PlayMode m);
 /// The side a sided play mode favours (kick_in_l -> Left); Neutral for play_on etc.
 Side mode_side(PlayMode m);
 

@@ -157,6 +157,28 @@ constexpr bool is_stoppage(PlayMode m) {
   }
 }
 
+/// Set plays a side takes by kicking the ball: kick-off, kick-in, free kick, corner kick, goal kick
+/// and indirect free kick (rcssserver's FreeKickRef handles these).
+constexpr bool is_set_play(PlayMode m) {
+  switch (m) {
+    case PlayMode::KickOffLeft:
+    case PlayMode::KickOffRight:
+    case PlayMode::KickInLeft:
+    case PlayMode::KickInRight:
+    case PlayMode::FreeKickLeft:
+    case PlayMode::FreeKickRight:
+    case PlayMode::CornerKickLeft:
+    case PlayMode::CornerKickRight:
+    case PlayMode::GoalKickLeft:
+    case PlayMode::GoalKickRight:
+    case PlayMode::IndFreeKickLeft:
+    case PlayMode::IndFreeKickRight:
+      return true;
+    default:
+      return false;
+  }
+}
+
 /// The _l/_r pair's member for the given side (e.g. kick_off_l for Left), from the left one.
 constexpr PlayMode sided(PlayMode left_mode, Side s) {
   return s == Side::Right ? static_cast<PlayMode>(static_cast<int>(left_mode) + 1) : left_mode;
