@@ -420,49 +420,33 @@ int Server::poll() {
   int handled = 0;
   for (;;) {
     bool any = false;
-    while (auto d = init_port_->try_receive()) {
-      ++handled;
-      any = true;
-      handle_init_port(*d);
-    }
+    // Reads every datagram waiting on one socket and hands each to its handler.
+    auto drain = [&](auto& socket, auto&& handle) {
+      while (auto d = socket->try_receive()) {
+        ++handled;
+        any = true;
+        handle(*d);
+      }
+    };
+    drain(init_port_, [&](const net::Datagram& d) { handle_init_port(d); });
     // Index loop: handling may add clients (never removes them).
     for (std::size_t i = 0; i < clients_.size(); ++i) {
       Client& c = *clients_[i];
-      while (auto d = c.socket->try_receive()) {
-        ++handled;
-        any = true;
-        handle_client(c, *d);
-      }
+      drain(c.socket, [&](const net::Datagram& d) { handle_client(c, d); });
     }
     if (coach_port_) {
-      while (auto d = coach_port_->try_receive()) {
-        ++handled;
-        any = true;
-        handle_coach_port(*d);
-      }
+      drain(coach_port_, [&](const net::Datagram& d) { handle_coach_port(d); });
     }
     for (std::size_t i = 0; i < monitors_.size(); ++i) {
       Monitor& mon = *monitors_[i];
-      while (auto d = mon.socket->try_receive()) {
-        ++handled;
-        any = true;
-        handle_monitor(mon, *d);
-      }
+      drain(mon.socket, [&](const net::Datagram& d) { handle_monitor(mon, d); });
     }
     for (std::size_t i = 0; i < coaches_.size(); ++i) {
       Coach& co = *coaches_[i];
-      while (auto d = co.socket->try_receive()) {
-        ++handled;
-        any = true;
-        handle_coach(co, *d);
-      }
+      drain(co.socket, [&](const net::Datagram& d) { handle_coach(co, d); });
     }
     if (trainer_port_) {
-      while (auto d = trainer_port_->try_receive()) {
-        ++handled;
-        any = true;
-        handle_trainer_port(*d);
-      }
+      drain(trainer_port_, [&](const net::Datagram& d) { handle_trainer_port(d); });
     }
     if (!any) break;
   }
