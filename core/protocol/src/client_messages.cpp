@@ -69,7 +69,7 @@ Expected<Ear> parse_ear(const SExpr& cmd) {
   if (rest.valid()) {
     if (rest.is("partial") || rest.is("complete")) {
       e.mode = std::string(rest.text());
-    } else if (rest.is_atom() || rest.is_string()) {
+    } else if (rest.is_atom()) {
       e.team = std::string(rest.text());
       rest = rest.next();
       if (rest.valid()) {
@@ -197,7 +197,7 @@ Expected<PlayerCommand> parse_player_command(const SExpr& cmd, int version) {
       UNISON_CHECK(no_more(a2));
       return PlayerCommand{at};
     }
-    if (!a1.valid() || a1.is_list()) return expected_at(a1, "our, opp, l, r, a team name or off", end_of(cmd));
+    if (!a1.valid() || !a1.is_atom()) return expected_at(a1, "our, opp, l, r, a team name or off", end_of(cmd));
     at.team = std::string(a1.text());
     int u = 0;
     if (!num(a2, u)) return expected_at(a2, "a uniform number", end_of(cmd));
@@ -219,7 +219,7 @@ Expected<PlayerCommand> parse_player_command(const SExpr& cmd, int version) {
   if (h == "init") {
     // (init TEAM [(version V)] [(goalie)])
     PlayerInit in;
-    if (!a1.valid() || a1.is_list()) return expected_at(a1, "a team name", end_of(cmd));
+    if (!a1.valid() || !a1.is_atom()) return expected_at(a1, "a team name", end_of(cmd));
     in.team = std::string(a1.text());
     for (SExpr c = a2; c.valid(); c = c.next()) {
       if (c.head() == "version") {
@@ -238,7 +238,7 @@ Expected<PlayerCommand> parse_player_command(const SExpr& cmd, int version) {
   }
   if (h == "reconnect") {
     Reconnect r;
-    if (!a1.valid() || a1.is_list()) return expected_at(a1, "a team name", end_of(cmd));
+    if (!a1.valid() || !a1.is_atom()) return expected_at(a1, "a team name", end_of(cmd));
     r.team = std::string(a1.text());
     if (a2.valid()) {
       int u = 0;
@@ -295,7 +295,7 @@ Expected<CoachCommand> parse_coach_command(const SExpr& cmd, CoachKind kind, int
     // online coach (init TEAM (version 18)); trainer (init (version 18))
     CoachInit in;
     SExpr c = a1;
-    if (c.valid() && !c.is_list()) {
+    if (c.valid() && c.is_atom()) {
       in.team = std::string(c.text());
       c = c.next();
     }
@@ -311,7 +311,7 @@ Expected<CoachCommand> parse_coach_command(const SExpr& cmd, CoachKind kind, int
     CoachChangePlayerType t;
     SExpr c = a1;
     if (kind == CoachKind::Trainer || (c.valid() && c.is_atom() && !parse_int(c.text()))) {
-      if (!c.valid() || c.is_list()) return expected_at(c, "a team name", end_of(cmd));
+      if (!c.valid() || !c.is_atom()) return expected_at(c, "a team name", end_of(cmd));
       t.team = std::string(c.text());
       c = c.next();
     }
@@ -344,7 +344,7 @@ Expected<CoachCommand> parse_coach_command(const SExpr& cmd, CoachKind kind, int
     TrainerMove m;
     if (a1.head() == "ball" && a1.size() == 1) {
       m.ball = true;
-    } else if (a1.head() == "player" && a1.size() == 3) {
+    } else if (a1.head() == "player" && a1.size() == 3 && a1[1].is_atom()) {
       m.ball = false;
       m.team = std::string(a1[1].text());
       if (!num(a1[2], m.unum)) return expected_at(a1[2], "a uniform number");
@@ -374,7 +374,7 @@ Expected<CoachCommand> parse_coach_command(const SExpr& cmd, CoachKind kind, int
   }
   if (h == "reconnect") {
     Reconnect r;
-    if (!a1.valid() || a1.is_list()) return expected_at(a1, "a team name", end_of(cmd));
+    if (!a1.valid() || !a1.is_atom()) return expected_at(a1, "a team name", end_of(cmd));
     r.team = std::string(a1.text());
     UNISON_CHECK(no_more(a2));
     return CoachCommand{std::move(r)};

@@ -623,13 +623,18 @@ Expected<Fullstate> parse_fullstate_root(std::string_view input, const SExpr& ro
   Fullstate f;
   SExpr c = root.first().next();
   if (!num(c, f.time)) return expected_at(c, "the time", end_of(root));
+  // rcssserver always writes these six sections; a fullstate without one is malformed.
+  bool has_pmode = false, has_vmode = false, has_count = false, has_arm = false, has_score = false,
+       has_ball = false;
   for (c = c.next(); c.valid(); c = c.next()) {
     if (!c.is_list() || c.empty()) return expected_at(c, "a fullstate section");
     const std::string_view h = c.head();
     if (h == "pmode") {
+      has_pmode = true;
       if (!c[1].valid() || !c[1].is_atom()) return expected_at(c[1], "a play mode", end_of(c));
       f.play_mode = std::string(c[1].text());
     } else if (h == "vmode") {
+      has_vmode = true;
       auto q = parse_view_quality(c[1].valid() ? c[1].text() : "");
       auto w = parse_view_width(c[2].valid() ? c[2].text() : "");
       if (!q) return expected_at(c[1], "high or low", end_of(c));
@@ -637,6 +642,7 @@ Expected<Fullstate> parse_fullstate_root(std::string_view input, const SExpr& ro
       f.view_quality = *q;
       f.view_width = *w;
     } else if (h == "count") {
+      has_count = true;
       f.counts.clear();
       for (SExpr n = c[1]; n.valid(); n = n.next()) {
         int v = 0;
@@ -644,11 +650,14 @@ Expected<Fullstate> parse_fullstate_root(std::string_view input, const SExpr& ro
         f.counts.push_back(v);
       }
     } else if (h == "arm") {
+      has_arm = true;
       UNISON_TRY_ASSIGN(f.arm, parse_arm(input, c));
     } else if (h == "score") {
+      has_score = true;
       UNISON_TRY_ASSIGN(f.score_left, int_arg(c, 1));
       UNISON_TRY_ASSIGN(f.score_right, int_arg(c, 2));
     } else if (c.first().is_list() && c.first().head() == "b") {
+      has_ball = true;
       UNISON_TRY_ASSIGN(f.ball_x, dbl_arg(c, 1));
       UNISON_TRY_ASSIGN(f.ball_y, dbl_arg(c, 2));
       UNISON_TRY_ASSIGN(f.ball_vx, dbl_arg(c, 3));
@@ -711,6 +720,11 @@ Expected<Fullstate> parse_fullstate_root(std::string_view input, const SExpr& ro
       return expected_at(c, "a fullstate section");
     }
   }
+  const std::pair<bool, const char*> required[] = {{has_pmode, "(pmode ...)"}, {has_vmode, "(vmode ...)"},
+                                                   {has_count, "(count ...)"}, {has_arm, "(arm ...)"},
+                                                   {has_score, "(score ...)"}, {has_ball, "((b) ...)"}};
+  for (const auto& [present, what] : required)
+    if (!present) return expected_at(c, std::string(what) + " in the fullstate", end_of(root));
   return f;
 }
 

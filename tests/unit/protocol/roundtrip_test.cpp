@@ -412,6 +412,19 @@ TEST(Errors, NameTheOffendingTokenAndPosition) {
   EXPECT_FALSE(parse_server_message(binary));
 }
 
+// Inputs the fuzzer found: each once parsed but serialized to something that did not parse again.
+TEST(Errors, FuzzerFindingsAreRefused) {
+  // A fullstate must have the six sections rcssserver always writes.
+  EXPECT_EQ(parse_server_message("(fullstate 0 )").error().message,
+            "expected (pmode ...) in the fullstate at offset 13, got end of list");
+  EXPECT_FALSE(parse_server_message("(fullstate 0 (pmode play_on) (vmode high normal) (count) (score 0 0) ((b) 0 0 0 0))"));
+  // A team name is an atom; a quoted string is not a team name.
+  EXPECT_FALSE(parse_player_commands("(reconnect \"0 (Qode(0306gh \" 3)"));
+  EXPECT_FALSE(parse_player_commands("(init \"A B\" (version 18))"));
+  EXPECT_FALSE(parse_coach_commands("(init \"A B\" (version 18))", CoachKind::Online));
+  EXPECT_TRUE(parse_player_commands("(reconnect HELIOS_B 3)"));
+}
+
 TEST(Truncation, EveryPrefixOfRealMessagesIsRefusedOrParsed) {
   // Every prefix of a real see / sense_body / fullstate either fails cleanly or parses.
   int n = 0;
