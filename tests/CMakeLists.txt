@@ -1,5 +1,9 @@
 # Every folder under tests/unit/ with a CMakeLists.txt is the test group of one library
-# (tests/unit/<lib>/); tests/integration, tests/bench and tests/fuzz hold the other kinds.
+# (tests/unit/<lib>/); tests/integration, tests/bench and tests/fuzz hold the other kinds;
+# tests/support is the test-only library that reads the real-server recordings.
+if(UNISON_TESTS OR UNISON_BENCH)
+  add_subdirectory(support)
+endif()
 if(UNISON_TESTS)
   file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
   foreach(dir ${unit_dirs})

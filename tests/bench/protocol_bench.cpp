@@ -10,13 +10,13 @@
 // Cases: 0 longest see, 1 typical see, 2 sense_body, 3 serialize see, 4 parse show, 5 serialize show.
 
 #include <benchmark/benchmark.h>
-#include <zlib.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
+#include "../unit/protocol/fixture_lines.hpp"
 #include "unison/protocol/client_messages.hpp"
 #include "unison/protocol/monitor.hpp"
 #include "unison/protocol/server_messages.hpp"
@@ -28,24 +28,14 @@ using namespace unison::protocol;
 // The longest "(see" and the first "(sense_body" datagram of the player transcript.
 std::string find_datagram(const char* head, bool longest) {
   const std::string path = std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/player.txt.gz";
-  gzFile g = gzopen(path.c_str(), "rb");
   std::string best;
-  if (g == nullptr) return best;
-  static char buf[65536];
-  while (gzgets(g, buf, sizeof buf) != nullptr) {
-    std::string line = buf;
-    if (line.rfind("S> ", 0) != 0) continue;
+  unison::protocol::testing::for_each_line(path, [&](const std::string& line) {
+    if (!longest && !best.empty()) return;
+    if (line.rfind("S> ", 0) != 0) return;
     const std::size_t at = line.find("] (");
-    if (at == std::string::npos || line.compare(at + 2, std::char_traits<char>::length(head), head) != 0) continue;
-    std::string dg = line.substr(at + 2);
-    while (!dg.empty() && dg.back() == '\n') dg.pop_back();
-    if (!longest) {
-      best = dg;
-      break;
-    }
-    if (dg.size() > best.size()) best = dg;
-  }
-  gzclose(g);
+    if (at == std::string::npos || line.compare(at + 2, std::char_traits<char>::length(head), head) != 0) return;
+    if (!longest || line.size() - (at + 2) > best.size()) best = line.substr(at + 2);
+  });
   return best;
 }
 
@@ -53,18 +43,11 @@ std::string find_datagram(const char* head, bool longest) {
 std::string first_show() {
   const std::string path =
       std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
-  gzFile g = gzopen(path.c_str(), "rb");
-  std::string line;
-  if (g == nullptr) return line;
-  static char buf[65536];
-  while (gzgets(g, buf, sizeof buf) != nullptr) {
-    if (std::strncmp(buf, "(show ", 6) != 0) continue;
-    line = buf;
-    while (!line.empty() && line.back() == '\n') line.pop_back();
-    break;
-  }
-  gzclose(g);
-  return line;
+  std::string show;
+  unison::protocol::testing::for_each_line(path, [&](const std::string& line) {
+    if (show.empty() && line.rfind("(show ", 0) == 0) show = line;
+  });
+  return show;
 }
 
 void BM_ParseSee(benchmark::State& state) {

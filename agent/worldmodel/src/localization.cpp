@@ -169,6 +169,30 @@ std::optional<LineObservation> line_observation(const Landmark& lm, std::optiona
   return LineObservation{vertical, (vertical ? lm.pos.x : lm.pos.y) * s, dist, dir};
 }
 
+LandmarkObservations landmark_observations(const protocol::See& see, Side side) {
+  LandmarkObservations out;
+  for (const protocol::SeenObject& o : see.objects) {
+    const protocol::ObjectName& n = o.name;
+    if (n.out_of_view) continue;
+    char kind = 0;
+    switch (n.kind) {
+      case protocol::ObjectKind::Flag: kind = 'f'; break;
+      case protocol::ObjectKind::Goal: kind = 'g'; break;
+      case protocol::ObjectKind::Line: kind = 'l'; break;
+      default: continue;
+    }
+    const auto id = find_landmark(std::string(1, kind) + " " + n.id);  // "f c t", "g r", "l b"
+    if (!id) continue;
+    const Landmark& lm = landmark(*id);
+    if (lm.kind == LandmarkKind::Line) {
+      if (auto l = line_observation(lm, o.dist, o.dir, side)) out.lines.push_back(*l);
+    } else if (o.dist) {
+      if (auto f = flag_observation(lm, *o.dist, o.dir, side)) out.flags.push_back(*f);
+    }
+  }
+  return out;
+}
+
 Expected<LocalizationResult> localize(const LocalizationInput& in, const LocalizationParams& params) {
   const auto flags = in.flags;
   if (!in.seed && flags.size() < 2 && (flags.empty() || in.lines.empty()))

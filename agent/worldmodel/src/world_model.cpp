@@ -25,12 +25,6 @@ double view_half_angle(ViewWidth w) {
   return 60.0;
 }
 
-/// "f c t", "g r", "l b": the pitch table's name of a seen flag/goal/line.
-std::string landmark_name(const protocol::ObjectName& n) {
-  const char k = n.kind == protocol::ObjectKind::Flag ? 'f' : n.kind == protocol::ObjectKind::Goal ? 'g' : 'l';
-  return std::string(1, k) + " " + n.id;
-}
-
 // The ball filter: a constant-velocity Kalman filter with rcssserver's decay, the same isotropic
 // 2x2 covariance (position, velocity) for both axes. The mean is moved by core/sim; these keep
 // the covariance and fold the measurements in.
@@ -302,21 +296,7 @@ void WorldModel::on_see(const protocol::See& see) {
 }
 
 void WorldModel::localize_from_see(const protocol::See& see) {
-  std::vector<FlagObservation> flags;
-  std::vector<LineObservation> lines;
-  for (const auto& o : see.objects) {
-    if (o.name.out_of_view) continue;
-    const auto k = o.name.kind;
-    if (k != protocol::ObjectKind::Flag && k != protocol::ObjectKind::Goal && k != protocol::ObjectKind::Line) continue;
-    const auto id = find_landmark(landmark_name(o.name));
-    if (!id) continue;
-    const Landmark& lm = landmark(*id);
-    if (lm.kind == LandmarkKind::Line) {
-      if (auto l = line_observation(lm, o.dist, o.dir, side_)) lines.push_back(*l);
-    } else if (o.dist) {
-      if (auto f = flag_observation(lm, *o.dist, o.dir, side_)) flags.push_back(*f);
-    }
-  }
+  auto [flags, lines] = landmark_observations(see, side_);
   // Own frame of the localization: a right-side player's flags are named mirrored.
   const double s = side_sign();
   const Angle flip = side_ == Side::Right ? Angle::deg(180.0) : Angle{};

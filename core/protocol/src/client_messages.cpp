@@ -413,6 +413,16 @@ Expected<std::vector<Cmd>> parse_datagram(std::string_view text, ParseOne&& one)
 
 }  // namespace
 
+std::optional<BodyCommand> body_command(const PlayerCommand& c) {
+  return std::visit(
+      [](const auto& x) -> std::optional<BodyCommand> {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_constructible_v<BodyCommand, T>) return BodyCommand{x};
+        else return std::nullopt;
+      },
+      c);
+}
+
 std::string_view kind_name(const PlayerCommand& c) {
   static constexpr std::string_view kNames[] = {
       "init",        "reconnect",   "bye",      "dash",         "turn",       "turn_neck", "kick",  "tackle",

@@ -1,7 +1,6 @@
 // The landmark table against the real rcssserver 19.0.0: fullstate observers (true pose) and the
 // dist/dir of every landmark they were sent in (see ...), golden/sensors (quantisation noise).
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <cstdio>
@@ -12,6 +11,8 @@
 #include <vector>
 
 #include "unison/model/pitch.hpp"
+#include "unison/protocol/server_messages.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 
 namespace unison {
 namespace {
@@ -80,46 +81,7 @@ TEST(Pitch, Geometry) {
   EXPECT_DOUBLE_EQ(lt.b.x, 52.5);
 }
 
-// ---- a test-local reader for the recordings: numbers only ------------------------------------
-
-std::vector<std::string> read_gz_lines(const std::string& path) {
-  std::vector<std::string> out;
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) return out;
-  std::string cur;
-  char buf[1 << 16];
-  int n;
-  while ((n = gzread(f, buf, sizeof buf)) > 0) {
-    for (int i = 0; i < n; ++i) {
-      if (buf[i] == '\n') {
-        out.push_back(std::move(cur));
-        cur.clear();
-      } else {
-        cur.push_back(buf[i]);
-      }
-    }
-  }
-  if (!cur.empty()) out.push_back(std::move(cur));
-  gzclose(f);
-  return out;
-}
-
-// Reads whitespace-separated numbers from s at pos until a ')' or '(' (pos is left on it).
-std::vector<double> numbers(const std::string& s, size_t& pos) {
-  std::vector<double> v;
-  while (pos < s.size() && s[pos] != ')' && s[pos] != '(') {
-    if (s[pos] == ' ') {
-      ++pos;
-      continue;
-    }
-    char* end = nullptr;
-    const double x = std::strtod(s.c_str() + pos, &end);
-    if (end == s.c_str() + pos) break;
-    v.push_back(x);
-    pos = static_cast<size_t>(end - s.c_str());
-  }
-  return v;
-}
+// ---- the recordings, read by tests/support and typed by core/protocol ------------------------
 
 struct TruePose {
   int time = -1;
@@ -134,33 +96,21 @@ struct Stats {
   std::string worst;
 };
 
-// One observer message line "S> lN (fullstate ...)" or "S> lN (see ...)"; `post_y` is the
-// goal-post flag |y| to check against (the table's by default; a negative control uses 7.32).
-void process(const std::string& line, std::map<std::string, TruePose>& poses, Stats& st, double post_y) {
-  if (line.rfind("S> l", 0) != 0) return;
-  const size_t sp = line.find(' ', 3);
-  const std::string client = line.substr(3, sp - 3);
-  const std::string body = line.substr(sp + 1);
-  if (body.rfind("(fullstate ", 0) == 0) {
-    const int t = std::atoi(body.c_str() + 11);
-    const std::string key = "((p l " + client.substr(1) + " 0) ";
-    size_t p = body.find(key);
-    if (p == std::string::npos) return;
-    p += key.size();
-    const auto v = numbers(body, p);
-    if (v.size() < 6) return;
-    TruePose tp{t, v[0], v[1], v[4], v[5], 0.0};
-    const size_t fp = body.find("(focus_point ", p);
-    if (fp != std::string::npos) {
-      size_t q = fp + 13;
-      const auto f = numbers(body, q);
-      if (!f.empty()) tp.focus_dist = std::abs(f[0]);
+// One observer message (fullstate or see) of `client` ("l1".."l6"); `post_y` is the goal-post
+// flag |y| to check against (the table's by default; a negative control uses 7.32).
+void process(const std::string& client, const protocol::ServerMessage& msg, std::map<std::string, TruePose>& poses,
+             Stats& st, double post_y) {
+  if (const auto* fs = std::get_if<protocol::Fullstate>(&msg)) {
+    const auto id = test_support::client_player(client);
+    for (const protocol::FullstatePlayer& p : fs->players) {
+      if (!id || p.side != id->side || p.unum != id->unum) continue;
+      poses[client] = TruePose{fs->time, p.x, p.y, p.body, p.neck, std::abs(p.focus_dist.value_or(0.0))};
     }
-    poses[client] = tp;
     return;
   }
-  if (body.rfind("(see ", 0) != 0) return;
-  const int t = std::atoi(body.c_str() + 5);
+  const auto* see = std::get_if<protocol::See>(&msg);
+  if (!see) return;
+  const int t = see->time;
   const auto it = poses.find(client);
   if (it == poses.end() || it->second.time != t) return;
   const TruePose& me = it->second;
@@ -169,15 +119,18 @@ void process(const std::string& line, std::map<std::string, TruePose>& poses, St
   // same error of the focus distance; each log-quantisation error is at most (e^0.005 - 1) d.
   constexpr double kRel = 0.00502;
   constexpr double kDirTol = 0.5 + 0.01;  // rint() of the degrees + fullstate's 6 digits
-  size_t p = 0;
-  while ((p = body.find("((", p)) != std::string::npos) {
-    const size_t e = body.find(')', p);
-    const std::string name = body.substr(p + 2, e - p - 2);
-    size_t q = e + 1;
-    const auto v = numbers(body, q);
-    p = q;
+  for (const protocol::SeenObject& o : see->objects) {
+    const protocol::ObjectName& n = o.name;
+    if (n.out_of_view || !o.dist) continue;
+    const char kind = n.kind == protocol::ObjectKind::Flag   ? 'f'
+                      : n.kind == protocol::ObjectKind::Goal ? 'g'
+                      : n.kind == protocol::ObjectKind::Line ? 'l'
+                                                             : 0;
+    if (!kind) continue;
+    const std::string name = std::string(1, kind) + " " + n.id;
     const auto id = find_landmark(name);
-    if (!id || v.size() < 2) continue;
+    if (!id) continue;
+    const double seen_dist = *o.dist, seen_dir = o.dir;
     const Landmark& lm = landmark(*id);
     if (lm.kind == LandmarkKind::Line) {
       // rcssserver sendLine(): distance along the line of sight to the line, direction of the
@@ -189,7 +142,7 @@ void process(const std::string& line, std::map<std::string, TruePose>& poses, St
       const double dist = std::abs(p2l / std::cos(a * kPi / 180.0));
       const double dir = a > 0 ? a - 90.0 : a + 90.0;
       const double tol_d = kRel * dist + 0.05 + 0.01 + dist * std::abs(std::tan(a * kPi / 180.0)) * 2e-5;
-      const double rd = std::abs(v[0] - dist) / tol_d, ra = std::abs(norm_deg(v[1] - dir)) / kDirTol;
+      const double rd = std::abs(seen_dist - dist) / tol_d, ra = std::abs(norm_deg(seen_dir - dir)) / kDirTol;
       ++st.line_sightings;
       if (rd > 1.0 || ra > 1.0) ++st.failures;
       continue;
@@ -201,11 +154,11 @@ void process(const std::string& line, std::map<std::string, TruePose>& poses, St
     const double dir = norm_deg(std::atan2(dy, dx) * 180.0 / kPi - head);
     const double fd_max = dist + me.focus_dist;  // triangle inequality for the focus distance
     const double tol_d = kRel * (dist + fd_max) / 2.0 + 0.05 + 0.001;
-    const double rd = std::abs(v[0] - dist) / tol_d, ra = std::abs(norm_deg(v[1] - dir)) / kDirTol;
+    const double rd = std::abs(seen_dist - dist) / tol_d, ra = std::abs(norm_deg(seen_dir - dir)) / kDirTol;
     ++st.flag_sightings[std::string(lm.name)];
     if (rd > 1.0 || ra > 1.0) ++st.failures;
     if (std::max(rd, ra) > std::max(st.worst_dist_ratio, st.worst_dir_ratio)) {
-      st.worst = name + " t=" + std::to_string(t) + " seen " + std::to_string(v[0]) + "/" + std::to_string(v[1]) +
+      st.worst = name + " t=" + std::to_string(t) + " seen " + std::to_string(seen_dist) + "/" + std::to_string(seen_dir) +
                  " expected " + std::to_string(dist) + "/" + std::to_string(dir);
     }
     st.worst_dist_ratio = std::max(st.worst_dist_ratio, rd);
@@ -220,9 +173,17 @@ Stats check_recordings(double post_y) {
   for (const char* run : {"sensors_v18", "sensors_v19_quantize"}) {
     for (const std::string suffix : {".txt.gz", "_others.txt.gz"}) {
       std::map<std::string, TruePose> poses;
-      const auto ls = read_gz_lines(dir + run + suffix);
-      EXPECT_FALSE(ls.empty()) << dir + run + suffix;
-      for (const std::string& l : ls) process(l, poses, st, post_y);
+      const auto lines = test_support::read_fixture_trace(dir + run + suffix);
+      EXPECT_TRUE(lines) << (lines ? "" : lines.error().to_string());
+      if (!lines) continue;
+      for (const test_support::TraceLine& l : *lines) {
+        // The observers l1..l6; fullstates and sees only (the others are not needed here).
+        if (l.kind != test_support::TraceLine::Kind::FromServer || !l.client.starts_with("l")) continue;
+        if (!l.text.starts_with("(see ") && !l.text.starts_with("(fullstate ")) continue;
+        auto msg = protocol::parse_server_message(l.text);
+        EXPECT_TRUE(msg) << l.line << ": " << (msg ? "" : msg.error().to_string());
+        if (msg) process(l.client, *msg, poses, st, post_y);
+      }
     }
   }
   return st;

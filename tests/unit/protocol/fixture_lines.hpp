@@ -1,31 +1,21 @@
 #pragma once
-// Reads the recorded transcripts/traces of ../shared/fixtures line by line (gzip or plain).
-
-#include <zlib.h>
+// Reads the recorded transcripts/traces of ../shared/fixtures line by line (gzip or plain), with
+// core/logio's reader.
 
 #include <functional>
 #include <string>
 
+#include "unison/logio/text_file.hpp"
+
 namespace unison::protocol::testing {
 
 /// Calls f(line) for every line of a (possibly gzipped) text file, without the trailing newline.
-/// Returns false if the file cannot be opened.
+/// Returns false if the file cannot be opened or is corrupt.
 inline bool for_each_line(const std::string& path, const std::function<void(const std::string&)>& f) {
-  gzFile g = gzopen(path.c_str(), "rb");
-  if (g == nullptr) return false;
-  std::string line;
-  char buf[65536];
-  while (gzgets(g, buf, sizeof buf) != nullptr) {
-    line += buf;
-    if (!line.empty() && line.back() == '\n') {
-      line.pop_back();
-      f(line);
-      line.clear();
-    }
-  }
-  if (!line.empty()) f(line);
-  gzclose(g);
-  return true;
+  auto reader = logio::LineReader::open(path);
+  if (!reader) return false;
+  while (auto line = reader->next()) f(std::string(*line));
+  return !reader->error();
 }
 
 }  // namespace unison::protocol::testing

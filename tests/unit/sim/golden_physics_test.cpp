@@ -25,13 +25,16 @@
 #include <set>
 #include <string>
 
-#include "golden_trace.hpp"
 #include "unison/sim/world.hpp"
+#include "unison/test_support/fixture_trace.hpp"
+#include "unison/test_support/golden_scenario.hpp"
 
 namespace {
 
 using namespace unison;
-using namespace unison::golden;
+using namespace unison::test_support;
+using protocol::Fullstate;
+using protocol::FullstatePlayer;
 
 const std::string kDir = std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/golden/physics";
 
@@ -65,16 +68,19 @@ struct ScenarioResult {
   std::string error;
 };
 
-Side side_of(char c) { return c == 'r' ? Side::Right : Side::Left; }
-
 std::optional<std::size_t> client_index(const sim::WorldState& w, const std::string& client) {
-  if (client.size() < 2 || (client[0] != 'l' && client[0] != 'r')) return std::nullopt;
-  return w.index_of(PlayerId{side_of(client[0]), std::atoi(client.c_str() + 1)});
+  const auto id = client_player(client);
+  if (!id) return std::nullopt;
+  return w.index_of(*id);
+}
+
+std::string player_name(const FullstatePlayer& f) {
+  return std::string(1, f.side == Side::Left ? 'l' : 'r') + std::to_string(f.unum);
 }
 
 ScenarioResult replay(const std::string& path) {
   ScenarioResult res;
-  auto tr = read_trace(path);
+  auto tr = read_golden_scenario(path);
   if (!tr) {
     res.name = path;
     res.error = tr.error().to_string();
@@ -88,14 +94,14 @@ ScenarioResult replay(const std::string& path) {
 
   // The state of the cycle before the scenario.
   sim::WorldState w;
-  const FullState& init = tr->initial.front();
+  const Fullstate& init = tr->initial.front();
   w.time = init.time;
-  w.mode = play_mode_from_string(init.pmode).value_or(PlayMode::BeforeKickOff);
-  w.ball.pos = {init.bx, init.by};
-  w.ball.vel = {init.bvx, init.bvy};
-  for (const FsPlayer& f : init.players) {
+  w.mode = play_mode_from_string(init.play_mode).value_or(PlayMode::BeforeKickOff);
+  w.ball.pos = {init.ball_x, init.ball_y};
+  w.ball.vel = {init.ball_vx, init.ball_vy};
+  for (const FullstatePlayer& f : init.players) {
     PlayerState p;
-    p.id = {side_of(f.side), f.unum};
+    p.id = {f.side, f.unum};
     p.goalie = f.goalie;
     p.type_id = f.type;
     p.pos = {f.x, f.y};
@@ -105,7 +111,7 @@ ScenarioResult replay(const std::string& path) {
     p.stamina = f.stamina;
     p.effort = f.effort;
     p.recovery = f.recovery;
-    p.capacity = f.capacity;
+    p.capacity = f.capacity.value_or(0.0);
     w.players.push_back(p);
   }
 
@@ -115,34 +121,43 @@ ScenarioResult replay(const std::string& path) {
     res.mismatches.push_back({line, std::move(what), e, g});
   };
 
-  for (const Event& e : tr->events) {
+  for (const ScenarioEvent& e : tr->events) {
     switch (e.kind) {
-      case Event::Kind::MoveBall: {
-        Vec2 vel{};
-        if (e.vel) vel = {(*e.vel)[0], (*e.vel)[1]};
-        sim::place_ball(w, {e.x, e.y}, vel);
-        break;
-      }
-      case Event::Kind::MovePlayer: {
-        auto idx = w.index_of(PlayerId{side_of(e.team_side), e.unum});
-        if (!idx) break;
-        std::optional<Angle> body;
-        if (e.angle_deg) body = Angle::rad(std::clamp(*e.angle_deg, sp.minmoment, sp.maxmoment) * sim::kDeg2Rad);
-        std::optional<Vec2> vel;
-        if (e.vel) vel = Vec2{(*e.vel)[0], (*e.vel)[1]};
-        sim::place_player(w, *idx, {e.x, e.y}, body, vel, prm, rng);
-        break;
-      }
-      case Event::Kind::ChangeMode:
-        if (auto m = play_mode_from_string(e.mode)) w.mode = *m;
-        break;
-      case Event::Kind::PlayerDatagram: {
+      case ScenarioEvent::Kind::Trainer:
+        if (const auto* mv = std::get_if<protocol::TrainerMove>(&e.trainer)) {
+          // (move (ball) X Y [DIR [VX VY]]) / (move (player TEAM UNUM) X Y [BODY [VX VY]])
+          std::optional<Vec2> vel;
+          if (mv->vx && mv->vy) vel = Vec2{*mv->vx, *mv->vy};
+          if (mv->ball) {
+            sim::place_ball(w, {mv->x, mv->y}, vel.value_or(Vec2{}));
+            break;
+          }
+          const Side side = mv->team == "GoldR" ? Side::Right : Side::Left;
+          auto idx = w.index_of(PlayerId{side, mv->unum});
+          if (!idx) break;
+          std::optional<Angle> body;
+          if (mv->dir) body = Angle::rad(std::clamp(*mv->dir, sp.minmoment, sp.maxmoment) * sim::kDeg2Rad);
+          sim::place_player(w, *idx, {mv->x, mv->y}, body, vel, prm, rng);
+        } else if (const auto* cm = std::get_if<protocol::ChangeMode>(&e.trainer)) {
+          if (auto m = play_mode_from_string(cm->mode)) w.mode = *m;
+        } else if (std::holds_alternative<protocol::Done>(e.trainer)) {
+          sim::advance(w, prm, rng);
+          stepped = true;
+          ++res.cycles;
+          compared_clients.clear();
+        }
+        break;  // eye / ear / ... do not change the world
+      case ScenarioEvent::Kind::PlayerDatagram: {
         auto idx = client_index(w, e.client);
         if (!idx) break;
-        for (const PlayerCmd& c : e.cmds) {
-          if (c.neck) sim::apply_command(w, *idx, *c.neck, prm);
-          if (!c.body) continue;
-          const sim::CommandOutcome out = sim::apply_command(w, *idx, *c.body, prm, rng);
+        for (const protocol::PlayerCommand& c : e.commands) {
+          if (const auto* neck = std::get_if<TurnNeck>(&c)) {
+            sim::apply_command(w, *idx, *neck, prm);
+            continue;
+          }
+          const std::optional<BodyCommand> body = protocol::body_command(c);
+          if (!body) continue;  // say, change_view, done, ...: no physics
+          const sim::CommandOutcome out = sim::apply_command(w, *idx, *body, prm, rng);
           if (tr->referee) {
             // Referee stand-in (the referee is the server's, not core/sim's): a goalie's catch
             // gives its side a free kick with the ball held (Referee::ballCaught ->
@@ -155,17 +170,11 @@ ScenarioResult replay(const std::string& path) {
         }
         break;
       }
-      case Event::Kind::TrainerDone:
-        sim::advance(w, prm, rng);
-        stepped = true;
-        ++res.cycles;
-        compared_clients.clear();
-        break;
-      case Event::Kind::FullStateMsg: {
+      case ScenarioEvent::Kind::Fullstate: {
         if (!stepped || compared_clients.count(e.client)) break;
         compared_clients.insert(e.client);
         ++res.comparisons;
-        const FullState& fs = e.fs;
+        const Fullstate& fs = e.fullstate;
         const int ln = e.line;
         auto cmp = [&](const std::string& what, double expected, double got) {
           ++res.values;
@@ -177,21 +186,21 @@ ScenarioResult replay(const std::string& path) {
         };
         // Play mode: the referee (only in the *_referee scenarios) changes it during the step;
         // the replay adopts the server's mode there.
-        const auto mode = play_mode_from_string(fs.pmode);
+        const auto mode = play_mode_from_string(fs.play_mode);
         if (mode && *mode != w.mode) {
           if (tr->referee) {
             w.mode = *mode;
             ++res.referee_modes;
-          } else if (fs.pmode.rfind("goalie_catch_ball", 0) != 0) {
-            fail(ln, "pmode " + fs.pmode + " vs " + std::string(to_string(w.mode)), 0, 1);
+          } else if (!fs.play_mode.starts_with("goalie_catch_ball")) {
+            fail(ln, "pmode " + fs.play_mode + " vs " + std::string(to_string(w.mode)), 0, 1);
           }
         }
         if (tr->referee && w.mode == PlayMode::BeforeKickOff) {
           // Referee stand-in: before kick-off the referee moves a player found in the opponent
           // half to a RANDOM spot of its own half (Referee::placePlayersInTheirField, drawn
           // from the server's time-seeded RNG, so not reproducible): adopt the server's spot.
-          for (const FsPlayer& f : fs.players) {
-            auto idx = w.index_of(PlayerId{side_of(f.side), f.unum});
+          for (const FullstatePlayer& f : fs.players) {
+            auto idx = w.index_of(PlayerId{f.side, f.unum});
             if (!idx) continue;
             PlayerState& p = w.players[*idx];
             const bool wrong_half = p.id.side == Side::Left ? p.pos.x > 0 : p.pos.x < 0;
@@ -201,13 +210,13 @@ ScenarioResult replay(const std::string& path) {
             }
           }
         }
-        cmp("ball.x", fs.bx, w.ball.pos.x);
-        cmp("ball.y", fs.by, w.ball.pos.y);
-        cmp("ball.vx", fs.bvx, w.ball.vel.x);
-        cmp("ball.vy", fs.bvy, w.ball.vel.y);
-        for (const FsPlayer& f : fs.players) {
-          auto idx = w.index_of(PlayerId{side_of(f.side), f.unum});
-          const std::string who = std::string(1, f.side) + std::to_string(f.unum) + ".";
+        cmp("ball.x", fs.ball_x, w.ball.pos.x);
+        cmp("ball.y", fs.ball_y, w.ball.pos.y);
+        cmp("ball.vx", fs.ball_vx, w.ball.vel.x);
+        cmp("ball.vy", fs.ball_vy, w.ball.vel.y);
+        for (const FullstatePlayer& f : fs.players) {
+          auto idx = w.index_of(PlayerId{f.side, f.unum});
+          const std::string who = player_name(f) + ".";
           if (!idx) {
             fail(ln, who + "missing", 0, 0);
             continue;
@@ -222,12 +231,10 @@ ScenarioResult replay(const std::string& path) {
           cmp(who + "stamina", f.stamina, p.stamina);
           cmp(who + "effort", f.effort, p.effort);
           cmp(who + "recovery", f.recovery, p.recovery);
-          cmp(who + "capacity", f.capacity, p.capacity);
-          const bool fk = std::find(f.flags.begin(), f.flags.end(), "k") != f.flags.end();
-          const bool ft = std::find(f.flags.begin(), f.flags.end(), "t") != f.flags.end();
-          cmp(who + "flag_k", fk ? 1 : 0, p.last.kicked ? 1 : 0);
-          cmp(who + "flag_t", ft ? 1 : 0, p.tackle_cycles > 0 ? 1 : 0);
-          if (e.client == std::string(1, f.side) + std::to_string(f.unum)) {
+          cmp(who + "capacity", f.capacity.value_or(0.0), p.capacity);
+          cmp(who + "flag_k", f.kick ? 1 : 0, p.last.kicked ? 1 : 0);
+          cmp(who + "flag_t", f.tackle ? 1 : 0, p.tackle_cycles > 0 ? 1 : 0);
+          if (e.client == player_name(f) && fs.counts.size() >= 6) {
             cmp(who + "count.kick", fs.counts[0], p.counts.kick);
             cmp(who + "count.dash", fs.counts[1], p.counts.dash);
             cmp(who + "count.turn", fs.counts[2], p.counts.turn);

@@ -10,12 +10,14 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "unison/base/expected.hpp"
 #include "unison/base/ids.hpp"
 #include "unison/geom/angle.hpp"
 #include "unison/geom/vec2.hpp"
 #include "unison/model/pitch.hpp"
+#include "unison/protocol/server_messages.hpp"
 
 namespace unison {
 
@@ -97,6 +99,14 @@ std::optional<FlagObservation> flag_observation(const Landmark& lm, double dist,
 /// nullopt unless `lm` is a line.
 std::optional<LineObservation> line_observation(const Landmark& lm, std::optional<double> dist, double dir,
                                                 Side side = Side::Left);
+
+/// The flags, goals and lines of a (see ...) as observations in the caller's frame (`side` Right
+/// negates positions); objects outside the view cone (capital names) and unknown names are skipped.
+struct LandmarkObservations {
+  std::vector<FlagObservation> flags;
+  std::vector<LineObservation> lines;
+};
+LandmarkObservations landmark_observations(const protocol::See& see, Side side = Side::Left);
 
 /// Localizes once. Fails (with a reason) when the landmarks cannot fix a pose: no seed and
 /// fewer than two flags, or no seed, one flag and no line.

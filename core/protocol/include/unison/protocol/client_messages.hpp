@@ -114,6 +114,8 @@ using PlayerCommand = std::variant<PlayerInit, Reconnect, Bye, Dash, Turn, TurnN
                                    Ear, Clang, SynchSee, Compression, GaussianSee>;
 
 std::string_view kind_name(const PlayerCommand& c);
+/// The body command (dash, turn, kick, tackle, catch, move) a player command is, if it is one.
+std::optional<BodyCommand> body_command(const PlayerCommand& c);
 
 /// Parses one player datagram (one or more commands). Errors name the offending token and offset.
 Expected<std::vector<PlayerCommand>> parse_player_commands(std::string_view text, int version = 18);

@@ -1,0 +1,4 @@
+# Test-only readers of the real-server recordings in ../shared/fixtures, built on core/logio and
+# core/protocol so that the tests read the recordings with the parsers the programs use.
+unison_add_library(test_support SOURCES src/fixture_trace.cpp src/golden_scenario.cpp
+                   DEPS unison::protocol unison::logio)

@@ -1,0 +1,35 @@
+#pragma once
+// TEST-ONLY: the recordings of ../shared/fixtures/rcssserver-19/golden (physics, referee,
+// sensors), read through core/logio (plain or gzip) and core/protocol (every datagram typed).
+//
+// File format (golden/*/README.txt): comment lines "# ...", server-to-client lines
+// "S> CLIENT DATAGRAM" and client-to-server lines "C> CYCLE CLIENT DATAGRAM", where CLIENT is
+// "t" (trainer), "l1".."l11", "r1".."r11".
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "unison/base/expected.hpp"
+#include "unison/base/ids.hpp"
+
+namespace unison::test_support {
+
+struct TraceLine {
+  enum class Kind { Comment, FromServer, FromClient };
+  Kind kind = Kind::Comment;
+  int line = 0;                 ///< 1-based line number in the file
+  std::string client{};         ///< "t", "l1", ... (empty for comments)
+  std::optional<Cycle> cycle{};  ///< FromClient: the cycle the harness sent it in
+  std::string text{};           ///< the datagram, or the comment without "# "
+  [[nodiscard]] bool is_trainer() const { return client == "t"; }
+};
+
+/// Every line of a recording. Errors name "file:line".
+Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path);
+
+/// "l1" -> (Left, 1); nullopt for the trainer or anything else.
+std::optional<PlayerId> client_player(std::string_view client);
+
+}  // namespace unison::test_support

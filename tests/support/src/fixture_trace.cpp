@@ -1,0 +1,57 @@
+#include "unison/test_support/fixture_trace.hpp"
+
+#include <charconv>
+
+#include "unison/logio/text_file.hpp"
+
+namespace unison::test_support {
+
+std::optional<PlayerId> client_player(std::string_view client) {
+  if (client.size() < 2 || (client[0] != 'l' && client[0] != 'r')) return std::nullopt;
+  int unum = 0;
+  const auto r = std::from_chars(client.data() + 1, client.data() + client.size(), unum);
+  if (r.ec != std::errc{} || r.ptr != client.data() + client.size() || unum < 1 || unum > 11) return std::nullopt;
+  return PlayerId{client[0] == 'l' ? Side::Left : Side::Right, static_cast<Unum>(unum)};
+}
+
+Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path) {
+  auto reader = logio::LineReader::open(path);
+  if (!reader) return unexpected(reader.error());
+  std::vector<TraceLine> out;
+  while (auto l = reader->next()) {
+    std::string_view s = *l;
+    if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
+    const int ln = static_cast<int>(reader->line_number());
+    const auto where = [&] { return path + ":" + std::to_string(ln); };
+    if (s.empty()) continue;
+    TraceLine t;
+    t.line = ln;
+    if (s[0] == '#') {
+      s.remove_prefix(s.size() > 1 && s[1] == ' ' ? 2 : 1);
+      t.text = std::string(s);
+      out.push_back(std::move(t));
+      continue;
+    }
+    const bool from_server = s.starts_with("S> ");
+    if (!from_server && !s.starts_with("C> ")) return unexpected("expected 'S> ', 'C> ' or '#'", where());
+    s.remove_prefix(3);
+    t.kind = from_server ? TraceLine::Kind::FromServer : TraceLine::Kind::FromClient;
+    if (!from_server) {
+      Cycle c = 0;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), c);
+      if (r.ec != std::errc{} || r.ptr == s.data() + s.size() || *r.ptr != ' ')
+        return unexpected("expected a cycle number after 'C> '", where());
+      t.cycle = c;
+      s.remove_prefix(static_cast<std::size_t>(r.ptr - s.data()) + 1);
+    }
+    const std::size_t sp = s.find(' ');
+    if (sp == std::string_view::npos || sp == 0) return unexpected("expected a client name and a datagram", where());
+    t.client = std::string(s.substr(0, sp));
+    t.text = std::string(s.substr(sp + 1));
+    out.push_back(std::move(t));
+  }
+  if (reader->error()) return unexpected(*reader->error());
+  return out;
+}
+
+}  // namespace unison::test_support
