@@ -141,5 +141,6 @@ std::optional<Datagram> UdpTransport::receive(std::chrono::milliseconds timeout)
 
 Endpoint UdpTransport::local_endpoint() const { return impl_->local; }
 TransportStats UdpTransport::stats() const { return impl_->stats; }
+int UdpTransport::poll_descriptor() const { return impl_->socket.native_handle(); }
 
 }  // namespace unison::net

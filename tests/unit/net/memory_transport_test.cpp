@@ -99,3 +99,13 @@ TEST(MemoryTransport, NetworkMayDieFirst) {
   ASSERT_TRUE(got);
   EXPECT_EQ(got->data, "self");
 }
+
+TEST(MemoryTransport, WaitAnySeesQueuedDatagrams) {
+  MemoryNetwork net;
+  auto a = std::move(net.open("127.0.0.1", 6000)).value();
+  auto b = std::move(net.open()).value();
+  std::vector<unison::net::Transport*> both{a.get(), b.get()};
+  EXPECT_FALSE(unison::net::wait_any(both, 1ms));
+  ASSERT_TRUE(b->send(a->local_endpoint(), "x"));
+  EXPECT_TRUE(unison::net::wait_any(both, 0us));
+}

@@ -155,3 +155,21 @@ TEST(UdpTransport, MoveKeepsTheSocket) {
   ASSERT_TRUE(got.has_value());
   EXPECT_EQ(moved.local_endpoint(), ep);
 }
+
+// wait_any: one ppoll over many sockets wakes up for the socket that got a datagram, and times
+// out (false) when none did.
+TEST(WaitAny, WakesForAnyOfManySocketsAndTimesOut) {
+  std::vector<UdpTransport> sockets;
+  for (int k = 0; k < 5; ++k) sockets.push_back(open_or_die());
+  auto client = open_or_die();
+  std::vector<unison::net::Transport*> all;
+  for (auto& s : sockets) all.push_back(&s);
+  EXPECT_FALSE(unison::net::wait_any(all, 2ms));
+  ASSERT_TRUE(client.send(sockets[3].local_endpoint(), "(done)"));
+  EXPECT_TRUE(unison::net::wait_any(all, 1s));
+  EXPECT_FALSE(sockets[0].try_receive().has_value());
+  auto got = sockets[3].try_receive();
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->data, "(done)");
+  EXPECT_FALSE(unison::net::wait_any(all, 0us));
+}

@@ -57,6 +57,7 @@ class MemoryTransport final : public Transport {
   [[nodiscard]] TransportStats stats() const override;
   /// Datagrams waiting for this transport.
   [[nodiscard]] std::size_t pending() const;
+  [[nodiscard]] bool has_queued() const override { return pending() > 0; }
 
  private:
   friend class MemoryNetwork;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -46,6 +47,17 @@ class Transport {
   /// The address and port this transport is bound to (the real port when opened with port 0).
   [[nodiscard]] virtual Endpoint local_endpoint() const = 0;
   [[nodiscard]] virtual TransportStats stats() const = 0;
+  /// A descriptor poll(2) reports readable when a datagram waits (UDP), or -1 (in memory).
+  [[nodiscard]] virtual int poll_descriptor() const { return -1; }
+  /// True when a datagram is known to be waiting without asking the system (in memory).
+  [[nodiscard]] virtual bool has_queued() const { return false; }
 };
+
+/// Waits until one of `transports` has a datagram waiting, at most `timeout`; true when one has
+/// (a datagram may still be refused by try_receive, e.g. an ICMP error). One ppoll(2) over every
+/// UDP descriptor, so a loop over many sockets sleeps instead of spinning; in-memory transports
+/// are checked first and, when no UDP socket is among them, the wait is at most 100 us (their
+/// datagrams arrive from the caller's own thread or from a test's threads).
+bool wait_any(std::span<Transport* const> transports, std::chrono::microseconds timeout);
 
 }  // namespace unison::net

@@ -42,6 +42,7 @@ class UdpTransport final : public Transport {
   std::optional<Datagram> receive(std::chrono::milliseconds timeout) override;
   [[nodiscard]] Endpoint local_endpoint() const override;
   [[nodiscard]] TransportStats stats() const override;
+  [[nodiscard]] int poll_descriptor() const override;
 
  private:
   struct Impl;
