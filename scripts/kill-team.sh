@@ -1,7 +1,7 @@
 #!/bin/sh
-# Stops the players that scripts/start-team.sh recorded, and only those.
+# Stops the players and the coach that scripts/start-team.sh recorded, and only those.
 #   scripts/kill-team.sh [TEAM ...]     (default: every team recorded in the pid folder)
-# Each player gets SIGTERM (it says (bye) and exits); PIDs that are gone are skipped.
+# Each process gets SIGTERM (players and coach say (bye) and exit); PIDs that are gone are skipped.
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 piddir=${UNISON_PID_DIR:-$here/logs/pids}
@@ -17,5 +17,5 @@ for team in "$@"; do
     if kill -0 "$pid" 2>/dev/null; then kill -TERM "$pid" && n=$((n + 1)); fi
   done < "$f"
   rm -f "$f"
-  echo "kill-team.sh: stopped $n players of $team" >&2
+  echo "kill-team.sh: stopped $n processes (players and coach) of $team" >&2
 done

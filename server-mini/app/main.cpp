@@ -138,12 +138,12 @@ int main(int argc, char** argv) {
   const auto& m = server.match();
   std::fprintf(stderr,
                "unison-server: %s at cycle %d, %s %d - %d %s, %.1f s wall; log %s; datagrams %llu, dropped "
-               "oversized %llu binary %llu, bad commands %llu, synch timeouts %llu\n",
+               "oversized %llu binary %llu, bad commands %llu, synch timeouts %llu, clients gone %llu\n",
                stop_requested ? "stopped" : "match over", m.time(), m.team(unison::Side::Left).name.c_str(),
                m.team(unison::Side::Left).score, m.team(unison::Side::Right).score,
                m.team(unison::Side::Right).name.c_str(), wall, result->c_str(),
                static_cast<unsigned long long>(st.datagrams), static_cast<unsigned long long>(st.dropped_oversized),
                static_cast<unsigned long long>(st.dropped_binary), static_cast<unsigned long long>(st.bad_commands),
-               static_cast<unsigned long long>(st.synch_timeouts));
+               static_cast<unsigned long long>(st.synch_timeouts), static_cast<unsigned long long>(st.clients_gone));
   return 0;
 }

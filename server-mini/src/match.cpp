@@ -53,6 +53,21 @@ PlayerState& Match::add_player(PlayerId id, bool goalie) {
   return world_.players.back();
 }
 
+std::optional<PlayerId> Match::ball_catcher() const {
+  if (!world_.ball_catcher || *world_.ball_catcher >= world_.players.size()) return std::nullopt;
+  return world_.players[*world_.ball_catcher].id;
+}
+
+std::string_view Match::fullstate_mode_name() const {
+  if (world_.ball_catcher) {
+    if (world_.mode == PlayMode::FreeKickLeft) return "goalie_catch_ball_l";
+    if (world_.mode == PlayMode::FreeKickRight) return "goalie_catch_ball_r";
+  }
+  return to_string(world_.mode);
+}
+
+void Match::set_ball_catcher(PlayerId goalie) { world_.ball_catcher = world_.index_of(goalie); }
+
 void Match::set_mode(PlayMode m) {
   world_.mode = m;
   mode_age_ = 0;
@@ -60,12 +75,12 @@ void Match::set_mode(PlayMode m) {
 }
 
 void Match::change_mode(PlayMode m) {
-  events_.push_back(RefereeEvent{time(), stoppage(), std::string(to_string(m)), m, true});
+  events_.push_back(RefereeEvent{event_time(), event_stoppage(), std::string(to_string(m)), m, true});
   set_mode(m);
 }
 
 void Match::announce(std::string message) {
-  events_.push_back(RefereeEvent{time(), stoppage(), std::move(message), std::nullopt, true});
+  events_.push_back(RefereeEvent{event_time(), event_stoppage(), std::move(message), std::nullopt, true});
 }
 
 void Match::place_ball(Vec2 p) {
@@ -78,23 +93,68 @@ void Match::award_goal(Side side) {
   announce(fmt::format("goal_{}_{}", side_char(side), t.score));
   // The after-goal mode itself is not heard (only goal_l_N), but the game log records it.
   const PlayMode m = sided(PlayMode::AfterGoalLeft, side);
-  events_.push_back(RefereeEvent{time(), stoppage(), std::string(to_string(m)), m, false});
+  events_.push_back(RefereeEvent{event_time(), event_stoppage(), std::string(to_string(m)), m, false});
   set_mode(m);
   world_.ball.vel = Vec2{};
   world_.ball.accel = Vec2{};
   last_toucher_.reset();
 }
 
-void Match::clear_players_from_ball(Side side, double radius) {
-  const double r = radius + sp_.player_size;
-  for (auto& p : world_.players) {
-    if (!p.enabled || p.id.side != side) continue;
-    Vec2 d = p.pos - world_.ball.pos;
-    const double len = d.length();
-    if (len >= r) continue;
-    d = len < 1e-9 ? Vec2{-static_cast<double>(side_sign(side)), 0.0} : d * (1.0 / len);
-    p.pos = world_.ball.pos + d * r;
+void Match::clear_players_from_ball(Side side, double radius, bool indirect) {
+  const Vec2 ball = world_.ball.pos;
+  const double max_x = Pitch::kHalfLength + Pitch::kMargin;
+  const double max_y = Pitch::kHalfWidth + Pitch::kMargin;
+  const bool ball_at_corner = std::fabs(ball.x) > max_x - radius && std::fabs(ball.y) > max_y - radius;
+  // Mirrors a point through the ball (rcssserver rotates the offset by pi).
+  auto mirror = [&](Vec2 q) { return ball - (q - ball); };
+  // rcssserver repeats the clearance (with collisions in between) at most 10 times.
+  for (int loop = 0; loop < 10; ++loop) {
+    bool moved = false;
+    for (auto& p : world_.players) {
+      if (!p.enabled || (side != Side::Neutral && p.id.side != side)) continue;
+      // A defender may stand on its goal line during an indirect free kick.
+      if (indirect && std::fabs(p.pos.x) >= Pitch::kHalfLength) continue;
+      const double size = types_[static_cast<std::size_t>(p.type_id)].player_size;
+      const double r = radius + size;
+      Vec2 d = p.pos - ball;
+      const double len = d.length();
+      if (len >= r) continue;
+      // The nearest point of a slightly larger circle, so the player ends strictly outside.
+      const double out = r + 1.0e-5;
+      d = len < 1e-9 ? Vec2{-static_cast<double>(side_sign(p.id.side)), 0.0} : d * (1.0 / len);
+      Vec2 q = ball + d * out;
+      if (ball_at_corner && std::fabs(q.x) > Pitch::kHalfLength && std::fabs(q.y) > Pitch::kHalfWidth) q = mirror(q);
+      if (indirect && std::fabs(q.x) > Pitch::kHalfLength) {
+        // Projected along the push direction onto the goal line.
+        const double tangent = (q.y - ball.y) / (q.x - ball.x);
+        q.x = Pitch::kHalfLength * (q.x > 0.0 ? 1.0 : -1.0);
+        q.y = ball.y + tangent * (q.x - ball.x);
+      }
+      if (std::fabs(q.x) > max_x) {
+        const double theta = std::acos(std::clamp((max_x - std::fabs(ball.x)) / r, -1.0, 1.0));
+        const double dy = std::fabs(r * std::sin(theta));
+        q.x = q.x < 0.0 ? -max_x : max_x;
+        q.y = ball.y + (q.y < ball.y ? -dy - 1.0e-5 : dy + 1.0e-5);
+      }
+      if (std::fabs(q.y) > max_y) {
+        const double theta = std::acos(std::clamp((max_y - std::fabs(ball.y)) / r, -1.0, 1.0));
+        const double dx = std::fabs(r * std::sin(theta));
+        q.x = ball.x + (q.x < ball.x ? -dx - 1.0e-5 : dx + 1.0e-5);
+        q.y = q.y < 0.0 ? -max_y : max_y;
+      }
+      if (std::fabs(q.x) > max_x || std::fabs(q.y) > max_y) q = mirror(q);
+      p.pos = q;  // Player::place keeps velocity and body
+      moved = true;
+    }
+    if (!moved) break;
+    resolve_collisions();
   }
+}
+
+void Match::place_players_in_field() {
+  const Rect fld = Pitch::field_with_margin();
+  for (auto& p : world_.players)
+    if (p.enabled && !fld.contains(p.pos)) p.pos = fld.clamp(p.pos);
 }
 
 void Match::place_players_in_own_half(Side kicking_side) {
@@ -130,11 +190,19 @@ void Match::begin_next_half() {
   last_toucher_.reset();
   change_mode(PlayMode::BeforeKickOff);
   place_players_in_own_half(kick_off_side_);
+  // Stadium::callHalfTime: the first extra half restores every player's stamina capacity.
+  if (half_ == sp_.nr_normal_halfs + 1)
+    for (auto& p : world_.players)
+      if (p.enabled) p.capacity = sp_.stamina_capacity;
 }
 
-void Match::kick_taken(const PlayerState& kicker) {
+void Match::kick_taken(const PlayerState& kicker, double accel_r) {
   last_toucher_ = kicker.id;
-  for (auto& r : rules_) r->kick_taken(*this, kicker);
+  for (auto& r : rules_) r->kick_taken(*this, kicker, accel_r);
+}
+
+void Match::kick_failed(const PlayerState& kicker) {
+  for (auto& r : rules_) r->kick_failed(*this, kicker);
 }
 
 void Match::ball_touched(const PlayerState& p) {
@@ -143,8 +211,21 @@ void Match::ball_touched(const PlayerState& p) {
 }
 
 void Match::ball_caught(const PlayerState& goalie) {
-  last_toucher_ = goalie.id;
-  for (auto& r : rules_) r->ball_caught(*this, goalie);
+  // Rules may move players (a copy keeps the catcher's identity stable).
+  const PlayerState g = goalie;
+  if (!is_penalty_mode(world_.mode)) announce(fmt::format("goalie_catch_ball_{}", side_char(g.id.side)));
+  last_toucher_ = g.id;
+  for (auto& r : rules_) r->ball_touched(*this, g);
+  for (auto& r : rules_) r->ball_caught(*this, g);
+  // Only a catch that ends in the goalie's free kick holds the ball.
+  if (world_.mode == PlayMode::FreeKickLeft || world_.mode == PlayMode::FreeKickRight) set_ball_catcher(g.id);
+}
+
+void Match::ball_punched(const PlayerState& goalie) {
+  const PlayerState g = goalie;
+  last_toucher_ = g.id;
+  for (auto& r : rules_) r->ball_touched(*this, g);
+  for (auto& r : rules_) r->ball_punched(*this, g);
 }
 
 void Match::player_dashed(const PlayerState& p) {
@@ -155,11 +236,17 @@ sim::CommandOutcome Match::apply_command(PlayerId id, const BodyCommand& cmd) {
   const auto idx = world_.index_of(id);
   if (!idx) return {};
   const sim::CommandOutcome out = sim::apply_command(world_, *idx, cmd, sim_params(), rng_);
-  const PlayerState& p = world_.players[*idx];
-  if (out.kick && out.kick->kicked) kick_taken(p);
-  if (out.tackle && out.tackle->success) kick_taken(p);
+  const PlayerState p = world_.players[*idx];  // a copy: the rules may move the player
+  if (out.kick) {
+    if (out.kick->kicked) kick_taken(p, out.kick->accel.length());
+    else if (out.kick->taken && sim::ball_kicks_allowed(world_.mode)) kick_failed(p);  // not kickable
+  }
+  if (out.tackle) {
+    if (out.tackle->ball_pushed) kick_taken(p, out.tackle->accel.length());
+    else if (out.tackle->taken && !out.tackle->success) kick_failed(p);
+  }
   if (out.catch_ && out.catch_->caught) ball_caught(p);
-  if (out.catch_ && out.catch_->punched) ball_touched(p);
+  if (out.catch_ && out.catch_->punched) ball_punched(p);
   if (out.taken && std::holds_alternative<Dash>(cmd)) player_dashed(p);
   return out;
 }
@@ -177,12 +264,24 @@ void Match::disable_player(PlayerId id) {
 
 void Match::step() {
   prev_ball_pos_ = world_.ball.pos;
-  const bool over = world_.mode == PlayMode::TimeOver;
+  const PlayMode before = world_.mode;
+  const bool over = before == PlayMode::TimeOver;
+  const std::pair<Cycle, int> clock{world_.time, world_.stoppage_time};
   sim::advance(world_, sim_params(), rng_);
   if (!over) ++mode_age_;
-  for (const auto& p : world_.players)
+  // rcssserver reports the collisions of the movement before it advances the clock.
+  event_clock_ = clock;
+  for (std::size_t i = 0; i < world_.players.size(); ++i) {
+    const PlayerState p = world_.players[i];
     if (p.enabled && p.collided_ball) ball_touched(p);
+  }
+  event_clock_.reset();
   run_referees();
+  // Stadium::step: the clock stands during a stoppage and moves on in the step that ends it.
+  if (is_stoppage(before) && world_.mode != before) {
+    ++world_.time;
+    world_.stoppage_time = 0;
+  }
 }
 
 void Match::run_referees() {
@@ -192,13 +291,18 @@ void Match::run_referees() {
 void Match::add_rule(std::unique_ptr<RefereeRule> rule) { rules_.push_back(std::move(rule)); }
 
 void Match::add_default_rules() {
+  // rcssserver registers TimeRef, BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef,
+  // KeepawayRef, PenaltyRef (the auto-mode kick-off runs right after the step there).
   add_rule(std::make_unique<TimeRule>());
   add_rule(std::make_unique<AutoKickOffRule>());
   add_rule(std::make_unique<DropBallRule>());
+  add_rule(std::make_unique<OffsideRule>());
   add_rule(std::make_unique<StoppageRule>());
   add_rule(std::make_unique<SetPlayRule>());
   add_rule(std::make_unique<GoalRule>());
   add_rule(std::make_unique<OutOfFieldRule>());
+  add_rule(std::make_unique<CatchRule>());
+  add_rule(std::make_unique<PenaltyRule>());
 }
 
 std::vector<RefereeEvent> Match::take_events() {

@@ -11,41 +11,9 @@
 #include "unison/protocol/monitor.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/player_types.hpp"
+#include "server_internal.hpp"
 
 namespace unison::server {
-
-struct Server::Client {
-  PlayerId id{};
-  bool goalie = false;
-  std::string team;
-  std::unique_ptr<net::Transport> socket;
-  net::Endpoint peer;
-  SensorState sensor;
-  bool connected = true;  ///< false after (bye) or when given up in synch mode
-  bool done = false;      ///< (done) received this synch cycle
-  int misses = 0;         ///< consecutive synch cycles without (done)
-  bool ear_our = true, ear_opp = true;
-  bool partial_our = false, partial_opp = false;  ///< (ear (on ... partial)): short forms only
-  int hear_cap_our = 1, hear_cap_opp = 1;         ///< hear capacity per team (hear_max)
-  double see_acc_ms = 0.0;  ///< real-time mode without synch_see: time towards the next see
-  /// Synch mode: the cycle's commands, executed at the end of the cycle in player order (see
-  /// Server::run_synch_cycle) so that the same commands give the same match.
-  std::vector<protocol::PlayerCommand> queued;
-};
-
-struct Server::Coach {
-  Side side = Side::Left;
-  std::unique_ptr<net::Transport> socket;  ///< its own port, as for players (errors.txt E1.119)
-  net::Endpoint peer;
-  bool eye = false;
-  bool done = false;
-};
-
-struct Server::Monitor {
-  int version = 1;
-  std::unique_ptr<net::Transport> socket;
-  net::Endpoint peer;
-};
 
 namespace {
 
@@ -64,17 +32,6 @@ bool say_char_ok(char c) {
     default:
       return false;
   }
-}
-
-/// Bytes rcssserver's text protocol never carries: control characters other than tab/newline/
-/// carriage return, and anything >= 0x7f. Such datagrams are dropped (and counted).
-bool is_binary(std::string_view s) {
-  for (char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u >= 0x7f) return true;
-    if (u < 0x20 && u != '\t' && u != '\n' && u != '\r') return true;
-  }
-  return false;
 }
 
 /// The top-level (...) groups of a datagram, so that the commands before a bad one still run
@@ -135,6 +92,18 @@ std::string date_prefix(const std::string& format, std::chrono::system_clock::ti
 
 }  // namespace
 
+namespace detail {
+bool is_binary(std::string_view s) {
+  for (char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 0x7f) return true;
+    if (u < 0x20 && u != '\t' && u != '\n' && u != '\r') return true;
+  }
+  return false;
+}
+}  // namespace detail
+using detail::is_binary;
+
 /// "Left_S-vs-Right_S" ("Left_S" alone when no right team connected).
 std::string teams_stem(const Match& m) {
   const TeamState& l = m.team(Side::Left);
@@ -169,7 +138,9 @@ Server::Server(const Options& options, std::unique_ptr<net::Transport> player_po
   types_ = generate_player_types(options_.server, options_.player,
                                  static_cast<std::uint64_t>(options_.player.random_seed));
   match_ = std::make_unique<Match>(options_.server, match_rng_, types_);
-  match_->add_default_rules();
+  // rcssserver Stadium::init: in coach mode without coach_w_referee all referees are deleted
+  // (nothing reacts to goals, the ball leaving the field, time ...): the trainer runs the game.
+  if (!options_.server.coach || options_.server.coach_w_referee) match_->add_default_rules();
   if (options_.mini.comm_breakdown_every > 0.0)
     next_breakdown_ = static_cast<Cycle>(std::lround(options_.mini.comm_breakdown_every * 1000.0 /
                                                      options_.server.simulator_step));
@@ -389,31 +360,6 @@ protocol::ShowRecord Server::build_show() const {
   return show;
 }
 
-void Server::send_monitor_shows() {
-  if (monitors_.empty()) return;
-  protocol::ShowRecord show = build_show();
-  show.playmode = match_->mode();
-  show.teams = team_scores();
-  for (auto& mon : monitors_) {
-    if (mon->peer.port == 0) continue;
-    const int v = std::clamp(mon->version, 3, 5);
-    send(*mon->socket, mon->peer, protocol::serialize_show(show, protocol::ShowFormat{v, true}));
-  }
-}
-
-void Server::handle_monitor(Monitor& mon, const net::Datagram& d) {
-  ++stats_.datagrams;
-  if (mon.peer.port == 0 || d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) return;
-  const std::string_view text = protocol::truncate_at_nul(d.data);
-  // rcssserver monitor commands: (dispstart) kicks off (Stadium's monitor "kick off" button),
-  // (dispbye) disconnects; the rest (dispfoul, dispdiscard, ...) are not implemented.
-  if (text.starts_with("(dispstart)")) {
-    if (match_->mode() == PlayMode::BeforeKickOff) match_->kick_off(match_->kick_off_side());
-  } else if (text.starts_with("(dispbye)")) {
-    mon.peer = net::Endpoint{"", 0};
-  }
-}
-
 // ---------------------------------------------------------------- receiving
 
 int Server::poll() {
@@ -447,6 +393,9 @@ int Server::poll() {
     }
     if (trainer_port_) {
       drain(trainer_port_, [&](const net::Datagram& d) { handle_trainer_port(d); });
+    }
+    if (trainer_ && trainer_->socket) {
+      drain(trainer_->socket, [&](const net::Datagram& d) { handle_trainer(d); });
     }
     if (!any) break;
   }
@@ -556,6 +505,16 @@ void Server::handle_init_port(const net::Datagram& d) {
   });
   send(ref, fmt::format("(init {} {} {})", side_char(ref.id.side), ref.id.unum, to_string(match_->mode())));
   send_init_params(ref);
+  TypeBook& book = books_[ref.id.side == Side::Left ? 0 : 1];
+  book.add_player(ref.id.unum);
+  // InitSenderPlayer::sendChangedPlayers: the substitutions made so far (teammates with type).
+  if (ref.sensor.version >= 7) {
+    for (const PlayerState& q : match_->players()) {
+      if (q.id == ref.id || !type_book(q.id.side).substituted(q.id.unum)) continue;
+      if (q.id.side == ref.id.side) send(ref, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
+      else send(ref, fmt::format("(change_player_type {})", q.id.unum));
+    }
+  }
   if (ref.sensor.version >= 18) {
     ref.sensor.synch_see = true;  // Player::initObservationMode: v18+ are always synch_see
     send(ref, "(ok synch_see)");
@@ -660,6 +619,7 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
           ++s.say;
           ++stats_.says;
           says_.push_back(Say{c.id, p->pos, x.message});
+          observers_hear_say(c, x.message);
         } else if constexpr (std::is_same_v<T, protocol::ChangeView>) {
           s.width = x.width;
           // In synch_see mode the quality stays high (low is ignored; errors.txt E1.069).
@@ -732,6 +692,13 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
           }
         } else if constexpr (std::is_same_v<T, protocol::Clang>) {
           send(c, fmt::format("(ok clang (ver {} {}))", x.min, x.max));
+          c.clang_min = x.min;
+          c.clang_max = x.max;
+          // Every online coach learns which clang versions the player understands.
+          for (auto& co : coaches_)
+            if (co->connected)
+              send_coach(*co, fmt::format("(clang (ver (p \"{}\" {}{}) {} {}))", c.team, c.id.unum,
+                                          c.goalie ? " goalie" : "", x.min, x.max));
         } else if constexpr (std::is_same_v<T, protocol::SynchSee>) {
           s.synch_see = true;
           send(c, "(ok synch_see)");
@@ -753,96 +720,6 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
         }
       },
       cmd);
-}
-
-void Server::handle_coach_port(const net::Datagram& d) {
-  ++stats_.datagrams;
-  if (d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) {
-    ++stats_.dropped_oversized;
-    return;
-  }
-  const std::string_view text = protocol::truncate_at_nul(d.data);
-  if (is_binary(text)) {
-    ++stats_.dropped_binary;
-    return;
-  }
-  auto reply = [&](std::string_view msg) { send(*coach_port_, d.from, msg); };
-  auto cmds = protocol::parse_coach_commands(text, protocol::CoachKind::Online, 18);
-  if (!cmds || cmds->empty() || !std::holds_alternative<protocol::CoachInit>(cmds->front())) {
-    reply("(error illegal_command_form)");
-    return;
-  }
-  const auto& init = std::get<protocol::CoachInit>(cmds->front());
-  const auto side = init.team ? registry_.side_of(*init.team) : std::nullopt;
-  if (!side) {
-    reply("(error no_such_team)");
-    return;
-  }
-  for (const auto& c : coaches_)
-    if (c->side == *side) {
-      reply("(error already_have_coach)");
-      return;
-    }
-  auto sock = new_socket_();
-  if (!sock) {
-    reply("(error connection_failed)");
-    return;
-  }
-  auto nc = std::make_unique<Coach>();
-  nc->side = *side;
-  nc->peer = d.from;
-  nc->socket = std::move(*sock);
-  Coach& co = *nc;
-  coaches_.push_back(std::move(nc));
-  // Online coach init (Stadium::initCoach): (init l ok) and the parameters from its own port.
-  send(*co.socket, co.peer, fmt::format("(init {} ok)", side_char(*side)));
-  send(*co.socket, co.peer, protocol::serialize(options_.server, 18));
-  send(*co.socket, co.peer, protocol::serialize(options_.player));
-  for (const PlayerType& t : types_) send(*co.socket, co.peer, protocol::serialize(t, 18));
-}
-
-void Server::handle_coach(Coach& co, const net::Datagram& d) {
-  ++stats_.datagrams;
-  if (co.peer.port == 0) return;  // said bye
-  if (d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) {
-    ++stats_.dropped_oversized;
-    return;
-  }
-  const std::string_view text = protocol::truncate_at_nul(d.data);
-  if (is_binary(text)) {
-    ++stats_.dropped_binary;
-    return;
-  }
-  auto reply = [&](std::string_view msg) { send(*co.socket, co.peer, msg); };
-  auto cmds = protocol::parse_coach_commands(text, protocol::CoachKind::Online, 18);
-  if (!cmds) {
-    reply("(error illegal_command_form)");
-    return;
-  }
-  for (const auto& cmd : *cmds) {
-    if (const auto* eye = std::get_if<protocol::Eye>(&cmd)) {
-      co.eye = eye->on;
-      reply(eye->on ? "(ok eye on)" : "(ok eye off)");
-    } else if (std::holds_alternative<protocol::Done>(cmd)) {
-      co.done = true;
-    } else if (std::holds_alternative<protocol::Bye>(cmd)) {
-      co.peer = net::Endpoint{"", 0};
-      return;
-    } else {
-      // change_player_type, say, team_names ... are not implemented yet (README): refused.
-      reply("(error illegal_command_form)");
-    }
-  }
-}
-
-void Server::handle_trainer_port(const net::Datagram& d) {
-  ++stats_.datagrams;
-  if (!options_.server.coach && !options_.server.coach_w_referee) {
-    send(*trainer_port_, d.from, "(error connected_offline_coach_without_coach_mode)");
-    return;
-  }
-  // The trainer's commands are not implemented yet (see the README): refuse them clearly.
-  send(*trainer_port_, d.from, "(error unknown_command)");
 }
 
 // ---------------------------------------------------------------- sensors
@@ -903,6 +780,7 @@ void Server::send_sensors(bool think) {
     const bool fullstate = c.id.side == Side::Left ? options_.server.fullstate_l : options_.server.fullstate_r;
     if (fullstate) send(c, protocol::to_string(protocol::ServerMessage{make_fullstate(m, *p, c.sensor)}));
     deliver_says(c, buf);
+    for (const std::string& h : trainer_says_) send(c, fmt::format("(hear {} coach {})", m.time(), h));
     bool see = false;
     if (c.sensor.synch_see || options_.server.synch_mode) {
       see = step_count_ % static_cast<std::uint64_t>(see_interval_steps(c.sensor.width)) == 0;
@@ -920,10 +798,9 @@ void Server::send_sensors(bool think) {
     if (see) send(c, protocol::to_string(protocol::ServerMessage{make_see(m, *p, c.sensor, sensor_rng_)}));
     if (think) send(c, "(think)");
   }
-  if (think && coach_port_) {
-    for (auto& co : coaches_)
-      if (co->eye && co->peer.port != 0) send(*co->socket, co->peer, "(think)");
-  }
+  trainer_says_.clear();
+  deliver_coach_messages(buf);
+  send_global_views(think);
   says_to_deliver_.clear();
   heard_events_.clear();
 }
@@ -941,6 +818,90 @@ void Server::update_faults() {
     next_breakdown_ = t + static_cast<Cycle>(std::lround(mp.comm_breakdown_every * cycles_per_s));
     if (rcg_)
       (void)rcg_->write_msg(protocol::MsgRecord{t, 1, fmt::format("(comm_breakdown {} {})", b.start, b.end)});
+  }
+}
+
+void Server::publish_events(bool immediate) {
+  Match& m = *match_;
+  for (RefereeEvent& e : m.take_events()) {
+    if (rcl_) {
+      logio::RclRecord r;
+      r.time = e.time;
+      r.stime = e.stoppage;
+      r.kind = logio::RclKind::Referee;
+      r.message = e.message;
+      (void)rcl_->write(r);
+    }
+    if (e.mode) {
+      pending_modes_.push_back(*e.mode);
+      if (*e.mode == PlayMode::PlayOn) last_playon_start_ = e.time;
+    }
+    if (e.heard) {
+      // The trainer hears the referee as (hear referee T msg) with its ear on; online coaches
+      // as (hear T referee msg), both at once.
+      if (trainer_ && trainer_->ear && trainer_->peer.port != 0)
+        send_trainer(fmt::format("(hear referee {} {})", e.time, e.message));
+      for (auto& co : coaches_)
+        if (co->connected) send_coach(*co, fmt::format("(hear {} referee {})", e.time, e.message));
+    }
+    if (immediate) {
+      // A trainer's or monitor's change is heard by the players at once (between their
+      // (think) and the next sense_body), not with the next sensors.
+      if (e.heard)
+        for (auto& c : clients_)
+          if (c->connected) send(*c, fmt::format("(hear {} referee {})", e.time, e.message));
+    } else {
+      heard_events_.push_back(std::move(e));
+    }
+  }
+  // The referee's kick-off (Stadium::kickOff from the auto kick-off) assigns the player types;
+  // a trainer's (change_mode kick_off_l) does not (only kickOff() does it).
+  if (!immediate) assign_types_at_kick_off();
+}
+
+void Server::assign_types_at_kick_off() {
+  // Stadium::kickOff at time 0 runs Team::assignPlayerTypes once.
+  const PlayMode md = match_->mode();
+  if (types_assigned_ || match_->time() != 0 || (md != PlayMode::KickOffLeft && md != PlayMode::KickOffRight)) return;
+  types_assigned_ = true;
+  for (Side side : {Side::Left, Side::Right}) {
+    std::optional<Unum> goalie;
+    for (const auto& c : clients_)
+      if (c->id.side == side && c->goalie) goalie = c->id.unum;
+    for (const auto& [unum, type] :
+         books_[side == Side::Left ? 0 : 1].assign_default_types(options_.player, options_.server, goalie)) {
+      PlayerState* p = match_->player(PlayerId{side, unum});
+      if (!p) continue;
+      // The book already counted it; change the player and tell everyone.
+      const TypeBook saved = books_[side == Side::Left ? 0 : 1];
+      substitute(PlayerId{side, unum}, type);
+      books_[side == Side::Left ? 0 : 1] = saved;
+    }
+  }
+}
+
+void Server::substitute(PlayerId id, int type) {
+  PlayerState* p = match_->player(id);
+  if (!p || type < 0 || type >= static_cast<int>(types_.size())) return;
+  books_[id.side == Side::Left ? 0 : 1].substitute(id.unum, type, match_->time());
+  // Player::substitute: the new type, recoverAll (stamina, effort, recovery, capacity) and the
+  // cards cleared.
+  const PlayerType& t = types_[static_cast<std::size_t>(type)];
+  p->type_id = t.id;
+  p->stamina = options_.server.stamina_max;
+  p->recovery = 1.0;
+  p->effort = t.effort_max;
+  p->capacity = options_.server.stamina_capacity;
+  for (auto& c : clients_) {
+    if (c->id == id) c->hear_cap_our = c->hear_cap_opp = options_.server.hear_max;
+    if (!c->connected || c->sensor.version < 7) continue;
+    if (c->id.side == id.side) send(*c, fmt::format("(change_player_type {} {})", id.unum, type));
+    else send(*c, fmt::format("(change_player_type {})", id.unum));
+  }
+  for (auto& co : coaches_) {
+    if (!co->connected || co->version < 7.0) continue;
+    if (co->side == id.side) send_coach(*co, fmt::format("(change_player_type {} {})", id.unum, type));
+    else send_coach(*co, fmt::format("(change_player_type {})", id.unum));
   }
 }
 
@@ -965,18 +926,7 @@ void Server::step() {
     says_to_deliver_.push_back(std::move(s));
   }
   says_.clear();
-  for (RefereeEvent& e : m.take_events()) {
-    if (rcl_) {
-      logio::RclRecord r;
-      r.time = e.time;
-      r.stime = e.stoppage;
-      r.kind = logio::RclKind::Referee;
-      r.message = e.message;
-      (void)rcl_->write(r);
-    }
-    if (e.mode) pending_modes_.push_back(*e.mode);
-    heard_events_.push_back(std::move(e));
-  }
+  publish_events(false);
   if (m.time() != before) update_faults();
   if (!kicked_off_ && m.mode() != PlayMode::BeforeKickOff) {
     // The match proper starts here: restart every generator and the see schedule from the
@@ -996,7 +946,12 @@ void Server::step() {
 }
 
 bool Server::all_done() const {
-  return std::all_of(clients_.begin(), clients_.end(), [](const auto& c) { return !c->connected || c->done; });
+  if (!std::all_of(clients_.begin(), clients_.end(), [](const auto& c) { return !c->connected || c->done; }))
+    return false;
+  // The trainer and the online coaches are waited for while their eye is on (they get (think)).
+  if (trainer_ && trainer_->eye && trainer_->peer.port != 0 && !trainer_->done) return false;
+  return std::all_of(coaches_.begin(), coaches_.end(),
+                     [](const auto& co) { return !co->connected || !co->eye || co->done; });
 }
 
 void Server::run_synch_cycle() {
@@ -1025,6 +980,24 @@ void Server::run_synch_cycle() {
     }
     c->done = false;
   }
+  // A trainer or coach that stays silent is given up the same way (no longer waited for).
+  auto account = [&](bool waited, bool& done, int& misses) {
+    if (waited) {
+      if (done) misses = 0;
+      else ++misses;
+    }
+    done = false;
+    return misses >= options_.mini.synch_max_misses;
+  };
+  if (trainer_ && account(trainer_->eye, trainer_->done, trainer_->misses)) {
+    trainer_->eye = false;
+    ++stats_.clients_gone;
+  }
+  for (auto& co : coaches_)
+    if (co->connected && account(co->eye, co->done, co->misses)) {
+      co->eye = false;
+      ++stats_.clients_gone;
+    }
   execute_queued();
   if (match_->mode() == PlayMode::BeforeKickOff) {
     const auto min_end = start + std::chrono::milliseconds(options_.mini.before_kick_off_step_ms);

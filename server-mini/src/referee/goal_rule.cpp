@@ -10,8 +10,9 @@ namespace unison::server {
 void GoalRule::analyse(Match& m) {
   const PlayMode mode = m.mode();
   if (mode == PlayMode::AfterGoalLeft || mode == PlayMode::AfterGoalRight) {
-    // 50 stoppage cycles, then the side that conceded kicks off.
-    if (m.mode_age() >= kAfterGoalWait) m.kick_off(mode == PlayMode::AfterGoalLeft ? Side::Right : Side::Left);
+    // The goal was called in a step's analyse; rcssserver counts the following analyses and
+    // kicks off when the count exceeds AFTER_GOAL_WAIT (goal_l at 7,0 -> kick_off_r at 7,51).
+    if (m.mode_age() > kAfterGoalWait) m.kick_off(mode == PlayMode::AfterGoalLeft ? Side::Right : Side::Left);
     return;
   }
   if (mode != PlayMode::PlayOn) return;

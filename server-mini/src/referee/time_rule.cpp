@@ -1,48 +1,50 @@
-// TimeRef: the end of each half and of the match.
+// TimeRef: the end of each half, of normal time, of the extra halves and of the match.
 #include "unison/server/match.hpp"
 #include "unison/server/referee.hpp"
 
 namespace unison::server {
 
 void TimeRule::analyse(Match& m) {
+  const PlayMode pm = m.mode();
+  // The clock stands before a kick-off and in the stoppages; nothing to decide there.
+  if (pm == PlayMode::BeforeKickOff || pm == PlayMode::TimeOver || is_stoppage(pm)) return;
   const auto& sp = m.params();
-  if (m.mode() == PlayMode::TimeOver || m.mode() == PlayMode::BeforeKickOff) return;
-  const Cycle t = m.time();
-  if (t <= 0 || t == handled_at_) return;
   const int half = sp.half_time_cycles();
+  if (half <= 0) return;  // a negative half_time: no time limit (rcssserver)
+  const Cycle t = m.time();
   const int normal = half * sp.nr_normal_halfs;
+  const int extra = sp.extra_half_time_cycles();
+  const int maximum = normal + extra * sp.nr_extra_halfs;
   const bool drawn = m.team(Side::Left).score == m.team(Side::Right).score;
-  auto time_up = [&] {
-    handled_at_ = t;
-    m.announce("time_up");
+  auto time_up = [&](const char* message) {
+    m.announce(message);
     m.change_mode(PlayMode::TimeOver);
   };
-  if (t < normal) {
-    // End of a normal half: rcssserver says half_time and returns to before_kick_off.
-    if (t % half == 0) {
-      handled_at_ = t;
-      m.announce("half_time");
-      m.begin_next_half();
+  auto next_half = [&](const char* message) {
+    ++halves_done_;
+    m.announce(message);
+    m.begin_next_half();
+  };
+
+  if (t >= maximum) {
+    // A draw with penalty shoot-outs enabled is PenaltyRule's (it runs later in this step).
+    if (sp.penalty_shoot_outs && drawn) return;
+    return time_up("time_up");
+  }
+  if (t >= normal) {
+    // Normal time is over and extra time is configured.
+    const int extra_count = halves_done_ + 1 - sp.nr_normal_halfs;
+    if (!m.team_enabled(Side::Left) || !m.team_enabled(Side::Right)) return time_up("time_up_without_a_team");
+    // golden_goal: in extra time the first goal ends the match.
+    if (sp.golden_goal && !drawn) return time_up("time_up");
+    if (t >= normal + extra * extra_count) {
+      // At the end of normal time a decided game is over; otherwise the next extra half.
+      if (extra_count == 0 && !drawn) return time_up("time_up");
+      next_half("time_extended");
     }
     return;
   }
-  if (t == normal) {
-    if (!drawn || sp.nr_extra_halfs <= 0) return time_up();
-    handled_at_ = t;
-    m.announce("time_extended");
-    m.begin_next_half();
-    return;
-  }
-  // Extra halves.
-  const int extra = sp.extra_half_time_cycles();
-  if (extra <= 0) return time_up();
-  const int into = t - normal;
-  if (into % extra != 0) return;
-  const int extra_done = into / extra;
-  if (!drawn || extra_done >= sp.nr_extra_halfs) return time_up();
-  handled_at_ = t;
-  m.announce("time_extended");
-  m.begin_next_half();
+  if (t >= half * (halves_done_ + 1)) next_half("half_time");
 }
 
 }  // namespace unison::server

@@ -274,7 +274,7 @@ protocol::See make_see(const Match& m, const PlayerState& p, const SensorState& 
 protocol::Fullstate make_fullstate(const Match& m, const PlayerState& p, const SensorState& s) {
   protocol::Fullstate f;
   f.time = m.time();
-  f.play_mode = std::string(to_string(m.mode()));
+  f.play_mode = std::string(m.fullstate_mode_name());  // goalie_catch_ball_l/r while held
   f.view_quality = s.quality;
   f.view_width = s.width;
   f.counts = {p.counts.kick, p.counts.dash, p.counts.turn, p.counts.catch_, p.counts.move,

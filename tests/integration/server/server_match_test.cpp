@@ -146,6 +146,10 @@ bool legal(PlayMode from, PlayMode to, Cycle at, int half_cycles) {
            is_set_play_by_name(to);
   }
   if (f.starts_with("free_kick_fault_")) return t.starts_with("free_kick_");
+  // The referee's 30-cycle stoppages end in the other side's (indirect) free kick.
+  if (f.starts_with("offside_") || f.starts_with("catch_fault_"))
+    return t.starts_with("free_kick_") && f.back() != t.back();
+  if (f.starts_with("back_pass_")) return t.starts_with("indirect_free_kick_") && f.back() != t.back();
   if (from == PlayMode::DropBall) return to == PlayMode::PlayOn;
   return false;
 }

@@ -60,7 +60,7 @@ TEST(Referee, KickInAfterLastTouchAndClearance) {
   EXPECT_DOUBLE_EQ(f.m->ball().pos.y, 34.0);
   EXPECT_EQ(f.messages(), Msgs{"kick_in_r"});
   f.step();  // clearance happens while the set play waits
-  EXPECT_NEAR(f.p(Side::Left, 2).pos.y, 24.55, 1e-9);
+  EXPECT_NEAR(f.p(Side::Left, 2).pos.y, 24.55, 2e-5);  // 9.15 + 0.3 + 1e-5 from the ball
   // r2 takes it -> play_on.
   f.m->kick_taken(f.p(Side::Right, 2));
   EXPECT_EQ(f.m->mode(), PlayMode::PlayOn);
@@ -117,8 +117,8 @@ TEST(Referee, CornerAndGoalKick) {
   }
 }
 
-// goal_l: goal_l_1 heard (the goal_l mode only logged), 50 cycles with the clock stopped,
-// then kick_off_r with l2 (40,0) moved to (-9.45,0).
+// goal_l: goal_l_1 heard at 7,0 (the goal_l mode only logged), 51 stoppage cycles with the
+// clock stopped, kick_off_r at 7,51, then the clock moves on to 8; l2 (40,0) moved to (-9.45,0).
 TEST(Referee, GoalAfterGoalAndKickOff) {
   Fixture f;
   f.m->change_mode(PlayMode::PlayOn);
@@ -131,12 +131,16 @@ TEST(Referee, GoalAfterGoalAndKickOff) {
   EXPECT_EQ(f.m->mode(), PlayMode::AfterGoalLeft);
   EXPECT_EQ(f.m->team(Side::Left).score, 1);
   EXPECT_EQ(f.messages(), Msgs{"goal_l_1"});
-  for (int i = 0; i < 49; ++i) f.step();
+  for (int i = 0; i < 50; ++i) f.step();
   EXPECT_EQ(f.m->mode(), PlayMode::AfterGoalLeft);
+  EXPECT_EQ(f.m->time(), t);  // the clock stood still
   f.step();
   EXPECT_EQ(f.m->mode(), PlayMode::KickOffRight);
-  EXPECT_EQ(f.m->time(), t);  // the clock stood still
-  EXPECT_EQ(f.m->stoppage(), 50);
+  const auto ev = f.m->pending_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].time, t);
+  EXPECT_EQ(ev[0].stoppage, 51);
+  EXPECT_EQ(f.m->time(), t + 1);  // the step that ends the stoppage advances the clock
   EXPECT_EQ(f.messages(), Msgs{"kick_off_r"});
   EXPECT_EQ(f.m->ball().pos, (Vec2{0, 0}));
   EXPECT_NEAR(f.p(Side::Left, 2).pos.x, -9.45, 1e-9);
@@ -181,6 +185,7 @@ TEST(Referee, ExtraHalvesWhenDrawn) {
   sp.half_time = 5;
   sp.extra_half_time = 2;
   sp.nr_extra_halfs = 2;
+  sp.penalty_shoot_outs = false;  // else PenaltyRule takes over at 140
   Fixture f(sp);
   int halves = 0;
   while (!f.m->finished() && halves < 10) {
@@ -208,7 +213,8 @@ TEST(Referee, AutoModeKicksOffAfterKickOffWait) {
     ++steps;
   }
   EXPECT_EQ(f.m->mode(), PlayMode::KickOffLeft);
-  EXPECT_EQ(steps, 30 + 9);
+  // Stadium::checkAutoMode: incomplete teams at time 0 count down connect_wait only.
+  EXPECT_EQ(steps, 30);
   EXPECT_EQ(f.m->time(), 0);
 }
 
@@ -238,7 +244,7 @@ TEST(Referee, FreeKickFault) {
   f.m->kick_taken(f.p(Side::Left, 2));
   EXPECT_EQ(f.m->mode(), PlayMode::FreeKickFaultLeft);
   f.messages();
-  for (int i = 0; i < 30; ++i) f.step();
+  for (int i = 0; i < 31; ++i) f.step();  // the fault at T,0 ends at T,31
   EXPECT_EQ(f.messages(), Msgs{"free_kick_r"});
   // After another player touched it, the taker may dash and kick again.
   f.m->kick_taken(f.p(Side::Right, 2));

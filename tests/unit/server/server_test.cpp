@@ -608,7 +608,16 @@ TEST(Server, OnlineCoachInitAsTheRealServer) {
   EXPECT_NE(got[0].from.port, 6002) << "the coach is answered from its own port";
   EXPECT_TRUE(got[1].data.starts_with("(server_param "));
   EXPECT_TRUE(got[20].data.starts_with("(player_type (id 17)"));
-  EXPECT_EQ(ask("(init TeamA (version 18))"), "(error already_have_coach)");
+  // A second coach for TeamA from another socket (E1.120; the first coach's own address is
+  // answered only_init_allowed_on_init_port, as the trainer in E2b.051).
+  auto coach2 = rig.net.open();
+  ASSERT_TRUE(coach2);
+  (void)(*coach2)->send(net::Endpoint{"127.0.0.1", 6002}, std::string("(init TeamA (version 18))") + '\0');
+  rig.server->poll();
+  auto d2 = (*coach2)->try_receive();
+  ASSERT_TRUE(d2);
+  EXPECT_EQ(std::string(protocol::truncate_at_nul(d2->data)), "(error already_have_coach)");
+  EXPECT_EQ(ask("(init TeamA (version 18))"), "(error only_init_allowed_on_init_port)");
 }
 
 // ---------------------------------------------------------------- player types

@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "unison/base/ids.hpp"
@@ -81,6 +83,19 @@ class Match {
   [[nodiscard]] Vec2 prev_ball_pos() const { return prev_ball_pos_; }
   /// True once the match is over (time_over has been called).
   [[nodiscard]] bool finished() const { return world_.mode == PlayMode::TimeOver; }
+  /// A side's team is "enabled" once a player of it connected (rcssserver Team::enabled: it has
+  /// a name); the time referee ends the match with time_up_without_a_team otherwise.
+  [[nodiscard]] bool team_enabled(Side s) const { return !team(s).name.empty(); }
+  /// The goalie holding the ball (after a legal catch, during its free kick), if any.
+  [[nodiscard]] std::optional<PlayerId> ball_catcher() const;
+  /// The play mode name a fullstate shows: goalie_catch_ball_l/r while a goalie holds the ball
+  /// in its free kick (rcssserver FullStateSenderPlayerV5), the mode's name otherwise.
+  [[nodiscard]] std::string_view fullstate_mode_name() const;
+  /// The clock the referee's events are stamped with: the world clock, except while the touches
+  /// of a step's movement are reported (rcssserver detects those inside incMovableObjects,
+  /// before it advances the clock).
+  [[nodiscard]] Cycle event_time() const { return event_clock_ ? event_clock_->first : world_.time; }
+  [[nodiscard]] int event_stoppage() const { return event_clock_ ? event_clock_->second : world_.stoppage_time; }
 
   // ---- adding players (sessions) ----
   /// Adds an enabled player of type 0 placed off the pitch like rcssserver (y = -37, x by unum).
@@ -95,16 +110,25 @@ class Match {
   void place_ball(Vec2 p);
   /// Scores for `side` and announces goal_<side>_<score>; the mode becomes goal_l/goal_r.
   void award_goal(Side side);
-  /// Moves every player of `side` out of the circle of `radius` around the ball (rcssserver's
-  /// clearPlayersFromBall: pushed radially to radius + player_size).
-  void clear_players_from_ball(Side side, double radius);
+  /// Moves every player of `side` (Neutral: both) out of the circle of `radius` around the ball
+  /// (rcssserver's clearPlayersFromBall: pushed radially to radius + player_size + 1e-5, kept
+  /// inside the pitch plus its margin, repeated while any was moved). `indirect`: the defenders
+  /// of an indirect free kick may stay on their goal line (and are projected onto it).
+  void clear_players_from_ball(Side side, double radius, bool indirect = false);
+  /// Players beyond the pitch plus its margin are put back on its edge (placePlayersInField).
+  void place_players_in_field();
+  /// The goalie holds the ball: it stays in front of the goalie until a kick, a placement or a
+  /// play-mode change by the referee releases it (Stadium::M_ball_catcher).
+  void set_ball_catcher(PlayerId goalie);
+  void clear_ball_catcher() { world_.ball_catcher.reset(); }
   /// Before a kick-off: every player into its own half, the non-kicking side also out of the
   /// centre circle (rcssserver placePlayersInTheirField; a player in the wrong half is put at a
   /// random point of its own half, drawn from the match Rng).
   void place_players_in_own_half(Side kicking_side);
   /// Resets the ball to the centre and the mode to kick_off_<side> (Stadium::kickOff).
   void kick_off(Side side);
-  /// Starts the next half: before_kick_off, players into their own half, kick-off side swapped.
+  /// Starts the next half: before_kick_off, players into their own half, kick-off side swapped;
+  /// the first extra half also restores the players' stamina capacity (Stadium::callHalfTime).
   void begin_next_half();
 
   // ---- the step ----
@@ -118,17 +142,26 @@ class Match {
   /// Takes a player off the field (bye, or a client given up): it no longer moves nor is seen.
   void disable_player(PlayerId id);
   /// One Stadium::step after the commands: core/sim's advance (movement, collisions, clock,
-  /// stamina), collisions with the ball reported as touches, then the referee rules.
+  /// stamina), collisions with the ball reported as touches (stamped with the clock before the
+  /// step), then the referee rules. A stoppage the referee ends in this step advances the clock
+  /// by one (rcssserver: goal_l at 7,0 ... kick_off_r at 7,51, then time 8).
   void step();
 
   // ---- what a step reports (also called directly by tests and by step()) ----
   void set_prev_ball_pos(Vec2 p) { prev_ball_pos_ = p; }
-  /// A player kicked (or tackled) the ball: informs the rules (set play taken, fouls, offside).
-  void kick_taken(const PlayerState& kicker);
-  /// A player touched the ball without kicking (collision, failed catch punch).
+  /// A player kicked (or tackled) the ball with an acceleration of `accel_r` [m/cycle^2]:
+  /// informs the rules (set play taken, free kick fault, offside, back pass).
+  void kick_taken(const PlayerState& kicker, double accel_r = 0.0);
+  /// A kick (or tackle) that did not reach the ball (offside: an intentional action near it).
+  void kick_failed(const PlayerState& kicker);
+  /// A player touched the ball without kicking (collision).
   void ball_touched(const PlayerState& p);
-  /// The goalie caught the ball.
+  /// The goalie caught the ball: announces goalie_catch_ball_<side> (not in a penalty
+  /// shoot-out), the rules decide (free kick, catch fault, back pass), and in the resulting free
+  /// kick the goalie holds the ball (Stadium::ballCaught).
   void ball_caught(const PlayerState& goalie);
+  /// The catch failed and the ball bounced off the goalie (Stadium::ballPunched).
+  void ball_punched(const PlayerState& goalie);
   /// A player dashed (free kick fault detection needs it).
   void player_dashed(const PlayerState& p);
 
@@ -160,6 +193,7 @@ class Match {
   std::optional<PlayerId> last_toucher_{};
   std::vector<std::unique_ptr<RefereeRule>> rules_;
   std::vector<RefereeEvent> events_;
+  std::optional<std::pair<Cycle, int>> event_clock_{};
 };
 
 /// The side a sided play mode favours (kick_in_l -> Left); Neutral for play_on etc.

@@ -11,12 +11,14 @@
 // once), the referee's hear from the step, sense_body, fullstate (if on), player hear, see (every
 // 1/2/3 steps for narrow/normal/wide in synch_see mode), and (think) in synch mode.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "unison/base/clock.hpp"
@@ -31,6 +33,7 @@
 #include "unison/server/options.hpp"
 #include "unison/server/sensors.hpp"
 #include "unison/server/session.hpp"
+#include "unison/server/substitution.hpp"
 
 namespace unison::server {
 
@@ -66,7 +69,10 @@ class Server {
   /// Online coach port (6002): `(init TEAM (version V))` -> `(init l ok)`; then (done)/(eye)...
   void set_coach_port(std::unique_ptr<net::Transport> port);
   /// Trainer port (6001): refused with connected_offline_coach_without_coach_mode unless
-  /// server::coach or server::coach_w_referee.
+  /// server::coach or server::coach_w_referee; then (init (version V)) -> (init ok) from a port
+  /// of its own and the trainer commands of coach.cpp (move, change_mode, look, check_ball,
+  /// start, recover, ear, eye, team_names, say, change_player_type, compression, done).
+  /// In coach mode without coach_w_referee the match has no referee (Stadium::init deletes them).
   void set_trainer_port(std::unique_ptr<net::Transport> port);
 
   /// Opens the rcg (server::game_logging) and rcl (server::text_logging) in game_log_dir /
@@ -107,10 +113,19 @@ class Server {
   [[nodiscard]] net::Endpoint player_endpoint() const { return init_port_->local_endpoint(); }
   /// The sensor state of a connected player (tests).
   [[nodiscard]] const SensorState* sensor_state(PlayerId id) const;
+  /// A trainer is connected (it is waited for in synch mode while its eye is on).
+  [[nodiscard]] bool has_trainer() const { return trainer_ != nullptr; }
+  /// The player-type bookkeeping of a side (substitutions, types on the field).
+  [[nodiscard]] const TypeBook& type_book(Side s) const { return books_[s == Side::Left ? 0 : 1]; }
+  /// Stadium::substitute: `id` becomes player type `type` (its stamina, effort, recovery and
+  /// capacity recovered) and every client is told: teammates and the own coach
+  /// `(change_player_type U T)`, opponents and the other coach `(change_player_type U)`.
+  void substitute(PlayerId id, int type);
 
  private:
   struct Client;
   struct Coach;
+  struct Trainer;
   struct Monitor;
   struct Say {
     PlayerId from;
@@ -123,6 +138,28 @@ class Server {
   void handle_coach_port(const net::Datagram& d);
   void handle_coach(Coach& co, const net::Datagram& d);
   void handle_trainer_port(const net::Datagram& d);
+  void handle_trainer(const net::Datagram& d);
+  void trainer_command(std::string_view text);
+  void trainer_move(std::string_view text);
+  void trainer_change_player_type(std::string_view text);
+  void send_trainer(std::string_view text);
+  void coach_command(Coach& co, std::string_view text);
+  void coach_say(Coach& co, std::string_view text);
+  void coach_change_player_type(Coach& co, std::string_view text);
+  void send_coach(Coach& co, std::string_view text);
+  void send_coach_init(Coach& co);
+  /// Queued coach messages that may be heard now go to the players (OnlineCoach queue).
+  void deliver_coach_messages(std::string& buf);
+  /// Drains the Match's events now (trainer / monitor mode changes are heard at once).
+  void publish_events(bool immediate);
+  void send_global_views(bool think);
+  /// The trainer (ear on) and the online coaches hear a player's say at once.
+  void observers_hear_say(const Client& c, const std::string& message);
+  void monitor_command(Monitor& mon, std::string_view text);
+  void send_monitor_msg(Monitor& mon, std::string_view text);
+  /// Team::assignPlayerTypes at the first kick-off.
+  void assign_types_at_kick_off();
+  [[nodiscard]] std::optional<double> pointing_dir(PlayerId id) const;
   void execute(Client& c, const protocol::PlayerCommand& cmd);
   void dispatch(Client& c, const protocol::PlayerCommand& cmd);
   void execute_queued();
@@ -157,6 +194,11 @@ class Server {
   std::vector<std::unique_ptr<Client>> clients_;
   std::vector<std::unique_ptr<Coach>> coaches_;
   std::vector<std::unique_ptr<Monitor>> monitors_;
+  std::unique_ptr<Trainer> trainer_;
+  std::array<TypeBook, 2> books_{};
+  std::vector<std::string> trainer_says_;  ///< trainer (say ...) heard by players at the next sensors
+  Cycle last_playon_start_ = 0;            ///< rcssserver M_last_playon_start (freeform windows)
+  bool types_assigned_ = false;
   std::vector<Say> says_;            ///< says of the current cycle (heard at the next sensors)
   std::vector<Say> says_to_deliver_; ///< says of the previous cycle, heard at this sensors
   std::vector<RefereeEvent> heard_events_;  ///< referee messages of the last step

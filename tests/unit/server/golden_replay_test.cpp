@@ -1,0 +1,341 @@
+// The golden scenarios of fixtures/rcssserver-19/golden/{physics,referee} replayed against our
+// Server in-process (core/net MemoryNetwork, synch mode), with the recorded trainer and player
+// datagrams, and compared with what the real rcssserver 19 sent.
+//
+// The replay follows the harness's lockstep (golden/physics/README.txt): every client datagram of
+// the trace is sent in trace order; a trainer (done) closes a cycle, which is then run with
+// Server::run_synch_cycle (sensors, wait for every (done), the queued player commands in player
+// order after the trainer's placements, one step). Compared, per player, from the setup cycle
+// ("# BEGIN scenario") on:
+//  - every (fullstate ...) in order: time, play mode, score, ball and every player's position,
+//    velocity, body, neck, stamina, effort, recovery, capacity, the k/t markers and the receiver's
+//    command counts. Both sides print 6 significant digits, so two prints of the same double may
+//    differ by one unit in the 6th digit: |ours - theirs| <= 1e-5 |theirs| + 1e-6 (angles mod 360).
+//  - every (hear T referee MODE) the players and the trainer heard, exactly.
+// Scenarios with randomness the real server does not let us reproduce are listed in kKnown with
+// the reason; they are replayed and printed but do not fail.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "unison/net/memory_transport.hpp"
+#include "unison/protocol/sexpr.hpp"
+#include "unison/protocol/server_messages.hpp"
+#include "unison/server/options.hpp"
+#include "unison/server/server.hpp"
+
+namespace unison::server {
+namespace {
+
+const std::string kGolden = std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/golden";
+
+/// Scenarios that cannot match exactly, with the reason (still replayed and printed).
+const std::map<std::string, std::string> kKnown = {
+    {"move_before_kickoff_referee",
+     "before kick-off the real referee moves players in the wrong half to a random spot (drand)"},
+    {"kickoff_start", "the same random placement of a player in the opponent half before the kick-off"},
+};
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::vector<std::string> lines;
+  gzFile f = gzopen(path.c_str(), "rb");  // reads plain text files too
+  if (!f) return lines;
+  std::string cur;
+  char buf[65536];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof buf)) > 0)
+    for (int i = 0; i < n; ++i) {
+      if (buf[i] == '\n') {
+        lines.push_back(cur);
+        cur.clear();
+      } else {
+        cur += buf[i];
+      }
+    }
+  gzclose(f);
+  if (!cur.empty()) lines.push_back(cur);
+  return lines;
+}
+
+std::string unescape_nl(std::string s) {
+  for (std::size_t p = s.find("\\n"); p != std::string::npos; p = s.find("\\n", p + 1)) s.replace(p, 2, "\n");
+  return s;
+}
+
+Options options_of(const std::string& cmd) {
+  std::vector<std::string> words;
+  std::string w;
+  for (char c : cmd) {
+    if (c == ' ') {
+      if (!w.empty()) words.push_back(w);
+      w.clear();
+    } else if (c != '\'') {
+      w += c;
+    }
+  }
+  if (!w.empty()) words.push_back(w);
+  std::vector<std::string_view> args;
+  for (std::size_t i = 1; i < words.size(); ++i)
+    if (words[i].find("log") == std::string::npos) args.push_back(words[i]);
+  auto o = parse_command_line(std::span<const std::string_view>(args));
+  EXPECT_TRUE(o) << cmd << ": " << (o ? "" : o.error().message);
+  Options opt = o ? *o : Options{};
+  opt.server.game_logging = false;
+  opt.server.text_logging = false;
+  opt.mini.seed = 1;
+  opt.mini.synch_timeout_ms = 20;  // only the connection preamble ever waits
+  opt.mini.before_kick_off_step_ms = 0;
+  return opt;
+}
+
+struct Counts {
+  int fullstates = 0, values = 0, hears = 0, cycles = 0;
+  std::vector<std::string> mismatches;
+};
+
+std::string fmt_mismatch(const std::string& where, const std::string& what, double want, double got) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: %s recorded %.6g, ours %.6g", where.c_str(), what.c_str(), want, got);
+  return buf;
+}
+
+bool close(double want, double got) { return std::fabs(got - want) <= 1e-5 * std::fabs(want) + 1e-6; }
+bool close_deg(double want, double got) {
+  double d = std::fmod(got - want, 360.0);
+  if (d > 180.0) d -= 360.0;
+  if (d < -180.0) d += 360.0;
+  return std::fabs(d) <= 1e-5 * std::fabs(want) + 1e-6;
+}
+
+void compare_fullstate(const protocol::Fullstate& want, const protocol::Fullstate& got, const std::string& where,
+                       Counts& c) {
+  auto bad = [&](const std::string& what, double w, double g) {
+    if (c.mismatches.size() < 12) c.mismatches.push_back(fmt_mismatch(where, what, w, g));
+  };
+  ++c.fullstates;
+  auto num = [&](const std::string& what, double w, double g, bool angle = false) {
+    ++c.values;
+    if (!(angle ? close_deg(w, g) : close(w, g))) bad(what, w, g);
+  };
+  num("time", want.time, got.time);
+  ++c.values;
+  if (want.play_mode != got.play_mode)
+    if (c.mismatches.size() < 12) c.mismatches.push_back(where + ": pmode " + want.play_mode + " vs " + got.play_mode);
+  num("score_l", want.score_left, got.score_left);
+  num("score_r", want.score_right, got.score_right);
+  num("ball x", want.ball_x, got.ball_x);
+  num("ball y", want.ball_y, got.ball_y);
+  num("ball vx", want.ball_vx, got.ball_vx);
+  num("ball vy", want.ball_vy, got.ball_vy);
+  for (std::size_t i = 0; i < want.counts.size() && i < got.counts.size(); ++i)
+    num("count " + std::to_string(i), want.counts[i], got.counts[i]);
+  num("players", static_cast<double>(want.players.size()), static_cast<double>(got.players.size()));
+  for (const auto& wp : want.players) {
+    const auto it = std::find_if(got.players.begin(), got.players.end(), [&](const protocol::FullstatePlayer& g) {
+      return g.side == wp.side && g.unum == wp.unum;
+    });
+    const std::string who = std::string(1, side_char(wp.side)) + std::to_string(wp.unum) + " ";
+    if (it == got.players.end()) {
+      bad(who + "missing", 1, 0);
+      continue;
+    }
+    const auto& gp = *it;
+    num(who + "type", wp.type, gp.type);
+    num(who + "x", wp.x, gp.x);
+    num(who + "y", wp.y, gp.y);
+    num(who + "vx", wp.vx, gp.vx);
+    num(who + "vy", wp.vy, gp.vy);
+    num(who + "body", wp.body, gp.body, true);
+    num(who + "neck", wp.neck, gp.neck, true);
+    num(who + "stamina", wp.stamina, gp.stamina);
+    num(who + "effort", wp.effort, gp.effort);
+    num(who + "recovery", wp.recovery, gp.recovery);
+    num(who + "capacity", wp.capacity.value_or(0), gp.capacity.value_or(0));
+    num(who + "kick marker", wp.kick, gp.kick);
+    num(who + "tackle marker", wp.tackle, gp.tackle);
+  }
+}
+
+struct Scenario {
+  std::string name;
+  Counts counts;
+  std::string error;
+};
+
+Scenario replay(const std::string& path) {
+  Scenario sc;
+  sc.name = std::filesystem::path(path).stem().string();
+  if (sc.name.ends_with(".txt")) sc.name = sc.name.substr(0, sc.name.size() - 4);
+  const auto lines = read_lines(path);
+  std::string cmd;
+  for (const auto& l : lines)
+    if (l.starts_with("# SERVER_CMD ")) cmd = l.substr(13);
+  if (cmd.empty()) {
+    sc.error = "no SERVER_CMD";
+    return sc;
+  }
+  // The recording: per client, the fullstates and referee hears received after "# BEGIN scenario".
+  std::map<std::string, std::vector<std::string>> want_fs, want_hear;
+  bool begun = false;
+  for (const auto& l : lines) {
+    if (l.starts_with("# BEGIN scenario")) begun = true;
+    if (!begun || !l.starts_with("S> ")) continue;
+    const auto sp = l.find(' ', 3);
+    const std::string who = l.substr(3, sp - 3);
+    const std::string msg = l.substr(sp + 1);
+    if (msg.starts_with("(fullstate ")) want_fs[who].push_back(msg);
+    if (msg.starts_with("(hear ") && msg.find("referee") != std::string::npos && msg.find('"') == std::string::npos)
+      want_hear[who].push_back(msg);
+  }
+
+  net::MemoryNetwork net;
+  SteadyClock clock;
+  const Options opt = options_of(cmd);
+  auto bind = [&](std::uint16_t port) {
+    auto t = net.open("127.0.0.1", port);
+    EXPECT_TRUE(t);
+    return std::move(*t);
+  };
+  Server server(opt, bind(6000), [&]() -> Expected<std::unique_ptr<net::Transport>> { return std::unique_ptr<net::Transport>(bind(0)); }, clock);
+  server.set_trainer_port(bind(6001));
+  struct Peer {
+    std::unique_ptr<net::MemoryTransport> socket;
+    std::optional<net::Endpoint> server_port;  ///< its dedicated port once answered
+    std::vector<std::string> got_fs, got_hear;
+  };
+  std::map<std::string, Peer> peers;
+  bool collecting = false;
+  bool begin_seen = false;
+  auto drain = [&] {
+    for (auto& [who, p] : peers)
+      while (auto d = p.socket->try_receive()) {
+        if (!p.server_port && d->from.port != 6000 && d->from.port != 6001) p.server_port = d->from;
+        std::string msg(protocol::truncate_at_nul(d->data));
+        if (collecting && msg.starts_with("(fullstate ")) p.got_fs.push_back(msg);
+        if (begin_seen && msg.starts_with("(hear ") && msg.find("referee") != std::string::npos && msg.find('"') == std::string::npos)
+          p.got_hear.push_back(msg);
+      }
+  };
+  int groups_after_begin = 0;
+  for (const auto& l : lines) {
+    if (l.starts_with("# BEGIN scenario")) begin_seen = true;
+    if (!l.starts_with("C> ")) continue;
+    // "C> <cycle> <client> <datagram>"
+    const auto s1 = l.find(' ', 3);
+    const auto s2 = l.find(' ', s1 + 1);
+    const std::string who = l.substr(s1 + 1, s2 - s1 - 1);
+    const std::string datagram = unescape_nl(l.substr(s2 + 1));
+    Peer& p = peers[who];
+    if (!p.socket) p.socket = bind(0);
+    drain();
+    const bool init = datagram.starts_with("(init");
+    net::Endpoint to = p.server_port.value_or(net::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(who == "t" ? 6001 : 6000)});
+    if (init && !p.server_port) to = net::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(who == "t" ? 6001 : 6000)};
+    (void)p.socket->send(to, datagram + std::string(1, '\0'));
+    // Only an init is handled at once (its reply names the client's dedicated port); the rest
+    // waits for the cycle, so that the sensors of the cycle go out before its commands act.
+    if (init) {
+      server.poll();
+      drain();
+    }
+    if (who == "t" && datagram.find("(done)") != std::string::npos && datagram.starts_with("(done)")) {
+      // The trainer's (done) is the last datagram of a harness cycle: run the cycle.
+      if (begin_seen && ++groups_after_begin == 2) collecting = true;
+      if (collecting) drain();
+      server.run_synch_cycle();
+      ++sc.counts.cycles;
+      drain();
+    }
+  }
+  collecting = true;
+  server.send_sensors(true);
+  drain();
+  const bool known = kKnown.count(sc.name) != 0;
+  (void)known;
+  for (auto& [who, p] : peers) {
+    if (who == "t") continue;
+    const auto& w = want_fs[who];
+    const std::size_t n = std::min(w.size(), p.got_fs.size());
+    if (w.size() > p.got_fs.size() + 1 || p.got_fs.size() > w.size() + 1)
+      sc.counts.mismatches.push_back(who + ": " + std::to_string(w.size()) + " fullstates recorded, " +
+                                     std::to_string(p.got_fs.size()) + " sent");
+    for (std::size_t i = 0; i < n; ++i) {
+      auto a = protocol::parse_server_message(w[i], 18);
+      auto b = protocol::parse_server_message(p.got_fs[i], 18);
+      if (!a || !b || !std::holds_alternative<protocol::Fullstate>(*a) || !std::holds_alternative<protocol::Fullstate>(*b)) {
+        sc.counts.mismatches.push_back(who + ": unreadable fullstate " + std::to_string(i));
+        continue;
+      }
+      compare_fullstate(std::get<protocol::Fullstate>(*a), std::get<protocol::Fullstate>(*b),
+                        who + " fullstate #" + std::to_string(i) + " (T=" +
+                            std::to_string(std::get<protocol::Fullstate>(*a).time) + ")",
+                        sc.counts);
+    }
+  }
+  for (auto& [who, p] : peers) {
+    const auto& w = want_hear[who];
+    ++sc.counts.hears;
+    if (w != p.got_hear) {
+      std::string a, b;
+      for (const auto& x : w) a += x + " ";
+      for (const auto& x : p.got_hear) b += x + " ";
+      sc.counts.mismatches.push_back(who + " referee hears: want [" + a.substr(0, 300) + "] got [" + b.substr(0, 300) + "]");
+    } else {
+      sc.counts.hears += static_cast<int>(w.size());
+    }
+  }
+  return sc;
+}
+
+void run_dir(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(kGolden + "/" + dir)) {
+    const std::string p = e.path().string();
+    if (p.ends_with(".txt") || p.ends_with(".txt.gz"))
+      if (e.path().filename().string() != "README.txt") files.push_back(p);
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty()) << dir;
+  int exact = 0, known = 0, failed = 0, fullstates = 0, values = 0, hears = 0;
+  for (const auto& f : files) {
+    const Scenario sc = replay(f);
+    fullstates += sc.counts.fullstates;
+    values += sc.counts.values;
+    hears += sc.counts.hears;
+    const bool ok = sc.error.empty() && sc.counts.mismatches.empty();
+    const auto k = kKnown.find(sc.name);
+    std::printf("  %-40s %4d cycles %4d fullstates %6d values %3d hears: %s\n", sc.name.c_str(), sc.counts.cycles,
+                sc.counts.fullstates, sc.counts.values, sc.counts.hears,
+                ok ? "identical" : (k != kKnown.end() ? "known difference" : "MISMATCH"));
+    if (ok) {
+      ++exact;
+      continue;
+    }
+    for (const auto& m : sc.counts.mismatches) std::printf("      %s\n", m.c_str());
+    if (!sc.error.empty()) std::printf("      %s\n", sc.error.c_str());
+    if (k != kKnown.end()) {
+      std::printf("      (known: %s)\n", k->second.c_str());
+      ++known;
+    } else {
+      ++failed;
+      ADD_FAILURE() << dir << "/" << sc.name << " differs from the recording";
+    }
+  }
+  std::printf("golden %s: %zu scenarios, %d identical, %d known differences, %d mismatching; %d fullstates, %d "
+              "values, %d referee hears compared\n",
+              dir.c_str(), files.size(), exact, known, failed, fullstates, values, hears);
+}
+
+TEST(GoldenReplay, PhysicsScenariosAsTheRealServer) { run_dir("physics"); }
+TEST(GoldenReplay, RefereeScenariosAsTheRealServer) { run_dir("referee"); }
+
+}  // namespace
+}  // namespace unison::server
