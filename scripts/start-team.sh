@@ -69,13 +69,25 @@ pidfile=$piddir/$team.pids
 i=1
 while [ "$i" -le "$n" ]; do
   if [ "$i" -eq 1 ]; then
-    "$player" -h "$host" -p "$port" -t "$team" -g --formations "$here/formations" "$@" &
+    # The goalie must get unum 1: the field players start once the server has accepted it
+    # (it creates the ready file then), or after 10 s.
+    ready=$piddir/$team.goalie-ready
+    rm -f "$ready"
+    "$player" -h "$host" -p "$port" -t "$team" -g --formations "$here/formations" --ready-file "$ready" "$@" &
+    goalie=$!
+    echo $goalie >> "$pidfile"
+    for _ in $(seq 200); do
+      [ -e "$ready" ] && break
+      kill -0 "$goalie" 2>/dev/null || break
+      sleep 0.05
+    done
+    rm -f "$ready"
   else
     "$player" -h "$host" -p "$port" -t "$team" --formations "$here/formations" "$@" &
+    echo $! >> "$pidfile"
+    # Uniform numbers follow the order of the inits: give each a moment to be answered.
+    sleep 0.05
   fi
-  echo $! >> "$pidfile"
-  # The goalie must get unum 1: give each init a moment to be answered before the next.
-  sleep 0.05
   i=$((i + 1))
 done
 started="$n players"

@@ -5,4 +5,5 @@ unison_add_library(player_client SOURCES src/player_client.cpp src/decision_log.
                    PRIVATE_DEPS nlohmann_json::nlohmann_json)
 unison_add_executable(unison-player SOURCES src/main.cpp
                       DEPS unison::player_client Boost::program_options)
-target_compile_definitions(unison-player PRIVATE UNISON_DEFAULT_FORMATIONS="${CMAKE_SOURCE_DIR}/formations")
+target_compile_definitions(unison-player PRIVATE UNISON_DEFAULT_FORMATIONS="${CMAKE_SOURCE_DIR}/formations"
+                                                UNISON_DEFAULT_MODELS="${CMAKE_SOURCE_DIR}/learning/models")

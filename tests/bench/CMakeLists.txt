@@ -14,3 +14,5 @@ unison_add_benchmark(server_bench SOURCES server_bench.cpp DEPS unison::server u
 unison_add_benchmark(predictor_bench SOURCES predictor_bench.cpp DEPS unison::predictor unison::learning)
 # agent: one player's full cycle (parse + world model + decision) on the real transcript (goal p99 <= 2 ms).
 unison_add_benchmark(agent_bench SOURCES agent_bench.cpp DEPS unison::player_client unison::logio)
+# agent/coordination: one team decision incl. the mental simulation of 10 teammates (goal <= 1 ms), eq. 3/eq. 1, P inference.
+unison_add_benchmark(coordination_bench SOURCES coordination_bench.cpp DEPS unison::coordination)

@@ -17,23 +17,30 @@ Expected<DecisionLog> DecisionLog::open(const std::string& dir, const std::strin
   const std::string path = (std::filesystem::path(dir) / (team + "-" + std::to_string(unum) + ".jsonl")).string();
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return unexpected("cannot open for writing", path);
+  // Unbuffered: the log buffers whole lines itself (pending_), so that a player killed at any
+  // moment leaves a file of complete lines.
+  std::setvbuf(f, nullptr, _IONBF, 0);
   return DecisionLog(f, path);
 }
 
-DecisionLog::DecisionLog(DecisionLog&& o) noexcept : file_(o.file_), path_(std::move(o.path_)), records_(o.records_) {
+DecisionLog::DecisionLog(DecisionLog&& o) noexcept
+    : file_(o.file_), path_(std::move(o.path_)), pending_(std::move(o.pending_)), records_(o.records_) {
   o.file_ = nullptr;
 }
 DecisionLog& DecisionLog::operator=(DecisionLog&& o) noexcept {
   if (this != &o) {
+    flush();
     if (file_) std::fclose(file_);
     file_ = o.file_;
     path_ = std::move(o.path_);
+    pending_ = std::move(o.pending_);
     records_ = o.records_;
     o.file_ = nullptr;
   }
   return *this;
 }
 DecisionLog::~DecisionLog() {
+  flush();
   if (file_) std::fclose(file_);
 }
 
@@ -64,25 +71,45 @@ std::string DecisionLog::record(const WorldModel& wm, const Decision& d, std::st
     players.push_back(std::move(q));
   }
   j["players"] = std::move(players);
+  j["strategy"] = d.strategy;
+  j["comm"] = d.comm;
   j["action"] = d.action;
+  j["task"] = d.task;
+  j["partner"] = d.partner ? json(*d.partner) : json(nullptr);
   j["target"] = d.target ? json::array({r3(d.target->x), r3(d.target->y)}) : json(nullptr);
   j["receiver"] = d.receiver ? json(*d.receiver) : json(nullptr);
   const auto opt = [](const std::optional<int>& v) { return v ? json(*v) : json(nullptr); };
   j["reach"] = {{"me", opt(d.my_reach)}, {"mate", opt(d.mate_reach)}, {"opp", opt(d.opp_reach)}};
+  if (d.assignment) {
+    json a = json::array();
+    for (const auto& e : *d.assignment) {
+      json q = {{"unum", e.unum}, {"task", e.task}};
+      q["partner"] = e.partner ? json(*e.partner) : json(nullptr);
+      q["cost"] = e.cost ? json(r3(*e.cost)) : json(nullptr);
+      q["target"] = e.target ? json::array({r3(e.target->x), r3(e.target->y)}) : json(nullptr);
+      a.push_back(std::move(q));
+    }
+    j["assignment"] = std::move(a);
+  } else {
+    j["assignment"] = nullptr;
+  }
+  j["stuck"] = d.stuck;
+  j["dead"] = d.dead;
   j["commands"] = std::string(commands);
   return j.dump();
 }
 
 void DecisionLog::flush() {
-  if (file_) std::fflush(file_);
+  if (file_ && !pending_.empty()) std::fwrite(pending_.data(), 1, pending_.size(), file_);
+  pending_.clear();
 }
 
 void DecisionLog::write(const WorldModel& wm, const Decision& d, std::string_view commands) {
   if (!file_) return;
-  const std::string line = record(wm, d, commands);
-  std::fwrite(line.data(), 1, line.size(), file_);
-  std::fputc('\n', file_);
+  pending_ += record(wm, d, commands);
+  pending_ += '\n';
   ++records_;
+  if (pending_.size() >= kFlushBytes) flush();
 }
 
 }  // namespace unison

@@ -23,12 +23,19 @@ std::string default_formations() {
     if (std::filesystem::exists(std::filesystem::path(dir) / "normal.conf")) return dir;
   return UNISON_DEFAULT_FORMATIONS;
 }
+
+std::string default_models() {
+  for (const char* dir : {"learning/models", "../learning/models", UNISON_DEFAULT_MODELS})
+    if (std::filesystem::exists(std::filesystem::path(dir) / "projector.nn")) return dir;
+  return UNISON_DEFAULT_MODELS;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace unison;
   PlayerOptions o;
-  std::string strategy = "default", config, formations = default_formations(), log_level = "info";
+  std::string strategy = "paper", config, formations = default_formations(), log_level = "info";
+  std::string comm = "on", models = default_models(), method = "greedy";
   int unum = 0;
   po::options_description desc("unison-player options");
   // clang-format off
@@ -43,7 +50,13 @@ int main(int argc, char** argv) {
     ("gaussian-see", po::bool_switch(&o.gaussian_see), "ask rcssserver 19 for Gaussian observation noise")
     ("config", po::value(&config), "read options from this file (name = value lines)")
     ("log-dir", po::value(&o.log_dir), "write the decision log (JSON Lines) into this folder")
-    ("strategy", po::value(&strategy)->default_value(strategy), "default | solo")
+    ("ready-file", po::value(&o.ready_file), "create this file once the server accepted the init")
+    ("strategy", po::value(&strategy)->default_value(strategy),
+     "paper (the coordination paper: prioritized assignment by mental simulation) | default | solo")
+    ("comm", po::value(&comm)->default_value(comm), "on | off: off = never say, ignore what teammates say")
+    ("models", po::value(&models)->default_value(models), "folder of projector.nn and dynamics.nn (paper)")
+    ("assignment", po::value(&method)->default_value(method),
+     "paper: greedy (eq. 3, the paper's) | optimal (eq. 1, Hungarian)")
     ("formations", po::value(&formations)->default_value(formations), "folder of the formation files")
     ("server-timeout", po::value(&o.server_timeout_ms)->default_value(o.server_timeout_ms),
      "[ms] exit when the server is silent this long")
@@ -82,6 +95,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.strategy = *st;
+  if (comm != "on" && comm != "off") {
+    std::fprintf(stderr, "unison-player: --comm '%s' is not on or off\n", comm.c_str());
+    return 2;
+  }
+  o.comm = comm == "on";
+  if (method != "greedy" && method != "optimal") {
+    std::fprintf(stderr, "unison-player: --assignment '%s' is not greedy or optimal\n", method.c_str());
+    return 2;
+  }
+  o.models_dir = models;
   const LogLevel level = log_level == "debug" ? LogLevel::Debug
                          : log_level == "warn" ? LogLevel::Warn
                          : log_level == "error" ? LogLevel::Error
@@ -106,7 +129,18 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  PlayerClient client(*udp, net::Endpoint{*addr, o.port}, o, *fset, log);
+  std::unique_ptr<coordination::Coordinator> coordinator;
+  if (o.strategy == Strategy::Paper) {
+    coordination::CoordParams cp;
+    cp.method = method == "optimal" ? coordination::Method::Optimal : coordination::Method::Greedy;
+    auto c = make_coordinator(*fset, models, cp);
+    if (!c) {
+      std::fprintf(stderr, "unison-player: --models: %s\n", c.error().to_string().c_str());
+      return 2;
+    }
+    coordinator = std::move(*c);
+  }
+  PlayerClient client(*udp, net::Endpoint{*addr, o.port}, o, *fset, log, std::move(coordinator));
   if (auto c = client.connect(&g_stop); !c) {
     std::fprintf(stderr, "unison-player: %s\n", c.error().to_string().c_str());
     return 1;

@@ -1,5 +1,7 @@
 #include "unison/app/player_client.hpp"
 
+#include <fstream>
+
 #include <netdb.h>
 #include <sys/socket.h>
 
@@ -35,13 +37,26 @@ WorldModelConfig wm_config(const PlayerOptions& o) {
 }  // namespace
 
 PlayerClient::PlayerClient(net::Transport& transport, net::Endpoint server, PlayerOptions options,
-                           const FormationSet& formations, Logger& log)
+                           const FormationSet& formations, Logger& log,
+                           std::unique_ptr<coordination::Coordinator> coordinator)
     : transport_(transport),
       server_(std::move(server)),
       options_(std::move(options)),
       log_(log),
       wm_(wm_config(options_)),
       brain_(formations, options_.strategy) {
+  if (options_.strategy == Strategy::Paper) {
+    if (!coordinator && !options_.models_dir.empty()) {
+      auto c = make_coordinator(formations, options_.models_dir);
+      if (c)
+        coordinator = std::move(*c);
+      else
+        log_.warn("client", "paper strategy unavailable ({}); playing default", c.error().to_string());
+    }
+    if (coordinator && !coordinator->has_dynamics()) log_.warn("client", "no dynamics model: stuck detection off");
+    brain_.set_coordinator(std::move(coordinator));
+  }
+  brain_.set_comm(options_.comm);
   wm_.set_team_name(options_.team);
   wm_.set_identity(Side::Left, options_.unum.value_or(0), options_.goalie);
 }
@@ -87,6 +102,8 @@ Expected<void> PlayerClient::connect(const std::atomic<bool>* stop) {
         log_.info("client", "{} {} connected as {} {} (server port {})", options_.team, options_.goalie ? "goalie" : "player",
                   side_char(wm_.side()), wm_.unum(), server_.port);
         if (options_.gaussian_see) send("(gaussian_see)");
+        if (!options_.ready_file.empty() && !std::ofstream(options_.ready_file))
+          log_.warn("client", "cannot create the ready file {}", options_.ready_file);
         if (!options_.log_dir.empty()) {
           auto dl = DecisionLog::open(options_.log_dir, options_.team, wm_.unum());
           if (dl)
@@ -119,6 +136,7 @@ void PlayerClient::act() {
   const auto cmds = commands_of(d, synch_);
   const std::string text = protocol::to_string(cmds);
   if (!text.empty()) send(text);
+  brain_.note_sent(wm_, d.body);
   wm_.on_commands_sent(d.body, d.neck);
   ++summary_.decisions;
   if (dlog_) dlog_->write(wm_, d, text);
@@ -152,6 +170,13 @@ bool PlayerClient::handle_datagram(std::string_view data) {
       send("(done)");
     }
     return true;
+  }
+  if (!options_.comm) {
+    // The "no communication" condition: what teammates say never reaches the world model.
+    if (const auto* h = std::get_if<protocol::Hear>(&*msg); h && h->from == protocol::Hear::From::Teammate) {
+      ++summary_.muted_hears;
+      return true;
+    }
   }
   wm_.update(*msg);
   if (std::holds_alternative<protocol::SenseBody>(*msg)) {

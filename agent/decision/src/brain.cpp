@@ -52,16 +52,46 @@ double own_x(const WorldModel& wm, const Vec2& global) { return global_to_own(gl
 
 }  // namespace
 
-std::string_view strategy_name(Strategy s) { return s == Strategy::Solo ? "solo" : "default"; }
+std::string_view strategy_name(Strategy s) {
+  switch (s) {
+    case Strategy::Solo: return "solo";
+    case Strategy::Paper: return "paper";
+    case Strategy::Default: break;
+  }
+  return "default";
+}
 
 Expected<Strategy> parse_strategy(std::string_view s) {
+  if (s == "paper") return Strategy::Paper;
   if (s == "default") return Strategy::Default;
   if (s == "solo") return Strategy::Solo;
-  return unexpected("unknown strategy '" + std::string(s) + "' (expected default or solo)");
+  return unexpected("unknown strategy '" + std::string(s) + "' (expected paper, default or solo)");
+}
+
+std::string task_of_action(std::string_view action, PlayMode mode) {
+  using coordination::Task;
+  std::string_view a = action;
+  const bool setplay_prefix = a.rfind("setplay_", 0) == 0;
+  if (setplay_prefix) a.remove_prefix(8);
+  Task t = Task::GoHome;
+  if (a == "intercept" || a == "chase") t = Task::Go2Ball;
+  else if (a == "shoot") t = Task::Shoot2Goal;
+  else if (a == "pass") t = Task::Pass2Player;
+  else if (a == "dribble" || a == "hold") t = Task::Dribble;
+  else if (a == "clear" || a == "kick_forward") t = Task::ClearBall;
+  else if (a == "tackle") t = Task::Block;
+  else if (a == "catch" || a == "goalie_position") t = Task::Goalie;
+  else if (a == "move" || a == "wait_kick_off") t = Task::SetPlay;
+  // Any non-play-on positioning or restart is set_play (decision-log.md).
+  if (mode != PlayMode::PlayOn && t != Task::Goalie) t = Task::SetPlay;
+  if (setplay_prefix && t != Task::Goalie) t = Task::SetPlay;
+  return std::string(coordination::task_name(t));
 }
 
 Decision Brain::decide(const WorldModel& wm) {
   Decision d;
+  d.strategy = std::string(strategy_name(paper_active() || strategy_ != Strategy::Paper ? strategy_ : Strategy::Default));
+  d.comm = comm_;
   const PlayMode mode = wm.play_mode();
   if (mode != last_mode_) {
     last_mode_ = mode;
@@ -70,15 +100,30 @@ Decision Brain::decide(const WorldModel& wm) {
   if (mode == PlayMode::TimeOver) {
     d.action = "idle";
   } else if (wm.self().tackle_expires > 0) {
-    d.action = "frozen";  // after a tackle the server ignores body commands
+    // After a tackle the server ignores body commands; the paper's coordinator still runs (its
+    // team assignment leaves this player out: no_operation).
+    if (paper_active() && wm.ball().known && !is_move_mode(mode)) {
+      play_paper(wm, d);
+      d.body.reset();
+    }
+    d.action = "frozen";
   } else if (is_move_mode(mode)) {
     before_kick_off(wm, d);
   } else if (strategy_ == Strategy::Solo) {
     play_solo(wm, d);
+  } else if (paper_active()) {
+    play_paper(wm, d);
   } else {
     play_default(wm, d);
   }
   neck_and_view(wm, d);
+  if (d.task.empty()) d.task = task_of_action(d.action, mode);
+  if (d.task == "pass2player" && !d.partner) d.partner = d.receiver;
+  if (!comm_) return d;
+  if (paper_active()) {
+    paper_say(wm, d);
+    return d;
+  }
   // Tell the team what we know. A listener hears one teammate a cycle (hear_max 1), so the ball
   // is said only by those who see it well (close), and positions alone only now and then.
   if (wm.self().localized) {

@@ -50,21 +50,21 @@ Vec2 unpack_pos(std::uint64_t k) { return {dequant(k / kNy, kXMin, kPosStep), de
 
 std::string encode_say(const TeamSay& say) {
   const std::uint64_t self = pack_pos(say.sender_pos);
-  if (!say.ball) return "v" + to_base(self, 3);
+  if (!say.ball) return (say.stuck ? "V" : "v") + to_base(self, 3);
   const Vec2 v = say.ball_vel.value_or(Vec2{});
   const std::uint64_t vel = quant(v.x, kVMin, kVelStep, kNv) * kNv + quant(v.y, kVMin, kVelStep, kNv);
   // ball (577*393) * vel (61*61) * self (577*393) = 1.9e14 < 71^8 = 6.5e14.
   const std::uint64_t n = (pack_pos(*say.ball) * (kNv * kNv) + vel) * (kNx * kNy) + self;
-  return "u" + to_base(n, 8);
+  return (say.stuck ? "U" : "u") + to_base(n, 8);
 }
 
 std::optional<TeamSay> decode_say(std::string_view text) {
-  if (text.size() == 4 && text[0] == 'v') {
+  if (text.size() == 4 && (text[0] == 'v' || text[0] == 'V')) {
     const auto n = from_base(text.substr(1));
     if (!n || *n >= kNx * kNy) return std::nullopt;
-    return TeamSay{unpack_pos(*n), std::nullopt, std::nullopt};
+    return TeamSay{unpack_pos(*n), std::nullopt, std::nullopt, text[0] == 'V'};
   }
-  if (text.size() == 9 && text[0] == 'u') {
+  if (text.size() == 9 && (text[0] == 'u' || text[0] == 'U')) {
     const auto n = from_base(text.substr(1));
     if (!n) return std::nullopt;
     const std::uint64_t self = *n % (kNx * kNy);
@@ -76,6 +76,7 @@ std::optional<TeamSay> decode_say(std::string_view text) {
     s.sender_pos = unpack_pos(self);
     s.ball = unpack_pos(ball);
     s.ball_vel = Vec2{dequant(vel / kNv, kVMin, kVelStep), dequant(vel % kNv, kVMin, kVelStep)};
+    s.stuck = text[0] == 'U';
     return s;
   }
   return std::nullopt;

@@ -40,6 +40,8 @@ class DecisionLog {
   DecisionLog(std::FILE* f, std::string path) : file_(f), path_(std::move(path)) {}
   std::FILE* file_ = nullptr;
   std::string path_;
+  std::string pending_;  ///< complete lines not yet written
+  static constexpr std::size_t kFlushBytes = 64 * 1024;
   long records_ = 0;
 };
 

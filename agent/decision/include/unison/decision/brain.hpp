@@ -12,12 +12,22 @@
 //  * Solo: every player decides only from its own view by plain distance: it chases the ball
 //    when it believes it is the closest of its team, passes to the nearest teammate it sees,
 //    and otherwise goes to its normal-formation home. Team name "Solo", the ablation baseline.
+//  * Paper (the default of unison-player): the coordination of Buck, Schmitt and Beetz
+//    (agent/coordination): every cycle the agent computes the whole team's assignment of the
+//    paper's actions by the prioritized greedy algorithm with the neural projector P as cost,
+//    simulates each teammate's view to know its choice, and executes its own task with the
+//    skills (paper.cpp). Needs a Coordinator (make_coordinator loads P and Δ).
+// Every strategy also reports the paper's task name of what it does (Decision::task), so that the
+// statistics compare the strategies on the same terms.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "unison/base/expected.hpp"
+#include "unison/coordination/coordinator.hpp"
 #include "unison/formation/formation.hpp"
 #include "unison/model/commands.hpp"
 #include "unison/skills/skills.hpp"
@@ -25,10 +35,19 @@
 
 namespace unison {
 
-enum class Strategy { Default, Solo };
+enum class Strategy { Default, Solo, Paper };
 std::string_view strategy_name(Strategy s);
-/// "default" | "solo"; the error names the token.
+/// "paper" | "default" | "solo"; the error names the token.
 Expected<Strategy> parse_strategy(std::string_view s);
+
+/// One teammate's part of the team assignment an agent computed (decision log `assignment`).
+struct TeamTask {
+  Unum unum = 0;
+  std::string task;                ///< coordination::task_name
+  std::optional<Unum> partner{};
+  std::optional<double> cost{};    ///< [cycles]
+  std::optional<Vec2> target{};    ///< [m, global]
+};
 
 /// What to send this cycle and why.
 struct Decision {
@@ -42,7 +61,23 @@ struct Decision {
   std::optional<int> my_reach{};     ///< [cycles] my intercept cycles (core/sim)
   std::optional<int> mate_reach{};   ///< [cycles] the fastest teammate's estimated reach
   std::optional<int> opp_reach{};    ///< [cycles] the fastest opponent's estimated reach
+  std::string strategy;              ///< "paper" | "default" | "solo": what actually decided
+  bool comm = true;                  ///< false with --comm=off
+  std::string task;                  ///< the paper's action name (decision-log.md `task`)
+  std::optional<Unum> partner{};     ///< pass2player: receiver; receive_pass: passer
+  std::optional<std::vector<TeamTask>> assignment{};  ///< paper only: the whole team assignment
+  bool stuck = false;                ///< this player believes itself stuck (paper only)
+  std::vector<Unum> dead{};          ///< teammates treated as dead (paper only)
 };
+
+/// The paper's task name for a Default/Solo skill-level action in play mode `mode`.
+std::string task_of_action(std::string_view action, PlayMode mode);
+
+/// Loads P (projector.nn) and Δ (dynamics.nn) from `models_dir` and makes the paper's
+/// coordinator. Errors name the file. Δ is optional: without dynamics.nn, stuck detection is off.
+Expected<std::unique_ptr<coordination::Coordinator>> make_coordinator(const FormationSet& formations,
+                                                                      const std::string& models_dir,
+                                                                      coordination::CoordParams params = {});
 
 struct DecisionParams {
   skills::SkillParams skills{};
@@ -66,13 +101,22 @@ struct DecisionParams {
 
 class Brain {
  public:
-  Brain(const FormationSet& formations, Strategy strategy, DecisionParams params = {})
-      : formations_(formations), strategy_(strategy), params_(params) {}
+  Brain(const FormationSet& formations, Strategy strategy, DecisionParams params = {},
+        std::unique_ptr<coordination::Coordinator> coordinator = nullptr)
+      : formations_(formations), strategy_(strategy), params_(params), coord_(std::move(coordinator)) {}
+  /// Without a coordinator the Paper strategy cannot run: it falls back to Default.
+  void set_coordinator(std::unique_ptr<coordination::Coordinator> c) { coord_ = std::move(c); }
+  /// --comm=off: never say (the caller also drops heard teammate messages).
+  void set_comm(bool on) { comm_ = on; }
+  [[nodiscard]] bool comm() const { return comm_; }
+  /// After the commands were sent (the paper's stuck detection needs the command).
+  void note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body);
 
   /// This cycle's decision. Never throws; with an unknown world it scans.
   Decision decide(const WorldModel& wm);
 
   [[nodiscard]] Strategy strategy() const { return strategy_; }
+  [[nodiscard]] bool paper_active() const { return strategy_ == Strategy::Paper && coord_ != nullptr; }
   [[nodiscard]] const DecisionParams& params() const { return params_; }
 
  private:
@@ -85,10 +129,17 @@ class Brain {
   void formation_position(const WorldModel& wm, Decision& d, Situation s);
   void goalie_play(const WorldModel& wm, Decision& d);
   void neck_and_view(const WorldModel& wm, Decision& d);
+  // Paper strategy (paper.cpp).
+  void play_paper(const WorldModel& wm, Decision& d);
+  void execute_task(const WorldModel& wm, const coordination::TeamDecision& td, Decision& d);
+  void paper_say(const WorldModel& wm, Decision& d);
 
   const FormationSet& formations_;
   Strategy strategy_;
   DecisionParams params_;
+  std::unique_ptr<coordination::Coordinator> coord_;
+  bool comm_ = true;
+  std::optional<coordination::Task> paper_task_{};  ///< this cycle's own task (for the say schedule)
   PlayMode last_mode_ = PlayMode::Null;
   Cycle mode_start_ = 0;
 };

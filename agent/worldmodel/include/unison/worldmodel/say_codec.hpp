@@ -6,6 +6,8 @@
 // parentheses so that the message survives any hear form):
 //   'u' + 8 chars: ball position (0.2 m grid), ball velocity (0.1 m/cycle grid), sender position
 //   'v' + 3 chars: sender position only (the sender does not know where the ball is)
+//   'U' / 'V': the same two layouts from a sender that believes itself stuck (coordination: the
+//   paper's stuck robot "is posted among the robots"; Δ-based detection in agent/coordination)
 // Frame: global (rcssserver's left-team frame), so both sides decode the same numbers.
 
 #include <optional>
@@ -21,6 +23,7 @@ struct TeamSay {
   Vec2 sender_pos{};            ///< [m, global]
   std::optional<Vec2> ball{};   ///< [m, global]
   std::optional<Vec2> ball_vel{};  ///< [m/cycle, global]; only together with ball
+  bool stuck = false;           ///< the sender believes itself stuck (header letter upper case)
   friend bool operator==(const TeamSay&, const TeamSay&) = default;
 };
 

@@ -1,0 +1,77 @@
+#pragma once
+// The per-agent coordinator: mental simulation of every teammate (paper section 2, fig. 1).
+// Each cycle the agent
+//   1. updates its stuck belief with Δ and the dead teammates (monitor.hpp),
+//   2. builds its own team view and, for every alive teammate j, j's view (its own estimate plus
+//      the key features j said last, their uncertainty growing with age; its own estimate alone
+//      when communication fails or is off),
+//   3. runs the same assignment j runs (assign_team on j's view) and reads j's part, and
+//   4. acts on its own part of the assignment of its own view. When the simulation shows that a
+//      teammate handles the ball in its own view while this agent would go to the ball too, the
+//      better claim wins (the lower cost each claimant has in its own view, ties: lower number),
+//      which both sides compute alike from their simulations; when nobody would handle a loose
+//      ball but a teammate's view assigns it to this agent, it takes it.
+// simulate_team() is the pure core (views in, team assignment out), so that tests can check that
+// every agent given the same inputs computes the same assignment.
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "unison/coordination/monitor.hpp"
+#include "unison/coordination/soccer.hpp"
+#include "unison/coordination/team_view.hpp"
+#include "unison/predictor/dynamics.hpp"
+#include "unison/predictor/projector.hpp"
+
+namespace unison::coordination {
+
+struct TeamDecision {
+  Phase phase = Phase::Offense;
+  TeamAssignment own;        ///< the assignment of the agent's own view
+  std::vector<Entry> team;   ///< the team assignment: own part + each teammate's simulated part
+  Entry mine{};              ///< what this agent executes
+  bool yielded = false;      ///< a teammate's better claim on the ball took it from this agent
+  bool took_over = false;    ///< a teammate's view gave this agent the ball nobody else handles
+  int views_computed = 0;    ///< teammate views whose assignment had to be recomputed
+};
+
+/// Pure core: own view + the teammates' views (any order; a view equal to `own` except for its
+/// viewer is not recomputed unless `always_recompute`).
+TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,
+                           const FormationSet& f, const CoordParams& p, bool always_recompute = false);
+
+class Coordinator {
+ public:
+  Coordinator(const FormationSet& formations, predictor::Projector projector,
+              std::optional<predictor::Dynamics> dynamics, CoordParams params = {}, StuckParams stuck = {},
+              DeadParams dead = {});
+
+  /// This cycle's team decision. `comm` false: heard key features are not used.
+  TeamDecision decide(const WorldModel& wm, bool comm);
+  /// After sending: the body command of this cycle (Δ's input for next cycle's stuck check).
+  void note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body);
+
+  [[nodiscard]] bool stuck() const { return stuck_.stuck(); }
+  [[nodiscard]] std::vector<Unum> dead() const { return dead_.dead_list(); }
+  [[nodiscard]] const CoordParams& params() const { return params_; }
+  [[nodiscard]] bool has_dynamics() const { return dynamics_.has_value(); }
+  [[nodiscard]] const FormationSet& formations() const { return formations_; }
+
+ private:
+  const FormationSet& formations_;
+  predictor::Projector projector_;
+  std::optional<predictor::Dynamics> dynamics_;
+  CoordParams params_;
+  StuckDetector stuck_;
+  DeadDetector dead_;
+  ViewMemory mem_{};
+  std::optional<predictor::MotionState> sent_state_{};
+  double sent_effort_ = 1.0;
+  std::optional<BodyCommand> sent_body_{};
+  Cycle sent_time_ = -1;
+  PlayMode last_mode_ = PlayMode::Null;
+  Cycle mode_start_ = 0;
+};
+
+}  // namespace unison::coordination

@@ -1,0 +1,177 @@
+#pragma once
+// The paper's cooperative action selection instantiated for soccer (sections 2, 3.2 and 4):
+//  * classify_phase(): offense / defense / set play, which selects the priority list;
+//  * priority_list(): the actions in priority order (eq. 4), one slot per action instance;
+//  * the feasibility function F(r, a) (eq. 2) as named hand-coded functions (section 4.1: "F is
+//    instantiated by hand-coded functions based on situation dependent features");
+//  * the cost c(r, a) (eq. 5): infinite when infeasible, else the neural projector's predicted
+//    cycles P(r, a) for r to reach the action's target state, through an intermediate state
+//    around already-assigned teammates' targets (eq. 8), minus a small stability bonus when r
+//    keeps the task it executed last cycle;
+//  * assign_team(): the greedy algorithm (eq. 3) or, as an option, the optimal assignment (eq. 1).
+// Everything is a pure function of (TeamView, CostModel, FormationSet, CoordParams).
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "unison/coordination/assignment.hpp"
+#include "unison/coordination/team_view.hpp"
+#include "unison/formation/formation.hpp"
+#include "unison/predictor/projector.hpp"
+#include "unison/sim/world.hpp"
+
+namespace unison::coordination {
+
+enum class Method { Greedy, Optimal };
+
+struct CoordParams {
+  ViewParams view{};
+  double shoot_dist = 22.0;        ///< [m] shoot2goal feasible when the goal centre is closer
+  double pass_min = 5.0;           ///< [m]
+  double pass_max = 32.0;          ///< [m]
+  double lane_width = 1.6;         ///< [m] an opponent closer to the pass line blocks it ...
+  double lane_growth = 0.09;       ///< [m/m] ... plus this per metre along the line
+  double receiver_free = 2.5;      ///< [m] a receiver with an opponent this close is not a target
+  double pass_gain = 4.0;          ///< [m] a pass must advance the ball this much (own-frame x) ...
+  double pressure_dist = 4.0;      ///< [m] ... unless an opponent is this close to the holder
+  double pass_back_max = 12.0;     ///< [m] under pressure, a pass may go back at most this far
+  double receiver_max_sigma = 4.0; ///< [m] only teammates believed this well are pass targets
+  double dribble_space = 5.0;      ///< [m] dribble feasible when no opponent this close ahead ...
+  double dribble_cone = 60.0;      ///< [deg] ... inside this half-angle towards the goal
+  double dribble_step = 8.0;       ///< [m] the dribble target: this far ahead
+  int intercept_horizon = 60;      ///< [cycles] go2ball search horizon
+  double offer_ahead = 10.0;       ///< [m] offer4pass points: ahead of the ball ...
+  double offer_side = 12.0;        ///< [m] ... and to each side
+  int offer_count = 2;             ///< offer4pass slots in offense
+  int mark_count = 3;              ///< mark slots in defense
+  double mark_dist = 1.5;          ///< [m] marking point: goal-side of the opponent
+  double block_dist = 3.5;         ///< [m] block point: goal-side of the ball
+  double detour_radius = 2.0;      ///< [m] eq. 8: paths keep this far from assigned targets
+  double stability_bonus = 2.0;    ///< [cycles] subtracted from c(r, a) when r keeps its task a
+  double home_stability_bonus = 0.5;///< [cycles] the same for offer/mark/block/gohome
+  int control_margin = 1;          ///< [cycles] we control the ball when our reach <= theirs + this
+  int setplay_wait = 15;           ///< [cycles] our set-play kicker waits this long before kicking
+  Method method = Method::Greedy;
+};
+
+/// One instance of an action in the priority list.
+struct Slot {
+  Task task = Task::NoOperation;
+  int index = 0;                              ///< which offer point / marked opponent
+  std::optional<predictor::TargetState> target{};  ///< fixed target state (offer/block/mark)
+};
+
+/// One robot's part of an assignment.
+struct Entry {
+  Unum unum = 0;
+  Task task = Task::NoOperation;
+  std::optional<Unum> partner{};              ///< pass2player: receiver; receive_pass: passer
+  std::optional<double> cost{};               ///< [cycles] c(r, a) used by the assignment
+  std::optional<predictor::TargetState> target{};
+};
+
+struct TeamAssignment {
+  Phase phase = Phase::Offense;
+  std::vector<Entry> entries;  ///< one per teammate of the view, in the view's order
+  double total = 0.0;          ///< [cycles] sum of the assigned costs
+  [[nodiscard]] const Entry* of(Unum u) const;
+  /// The teammate executing a ball-handling task, if exactly one does.
+  [[nodiscard]] std::vector<Unum> ball_handlers() const;
+};
+
+/// P(r, a): the projector on teammates' motion states, with the player types, and the P-based
+/// intercept search for go2ball. Results of the intercept search are cached per (state, ball)
+/// until clear_cache(), because the mental simulation asks the same question in many views.
+class CostModel {
+ public:
+  CostModel(const predictor::Projector& projector, sim::SimParams prm) : projector_(projector), prm_(std::move(prm)) {}
+  [[nodiscard]] const sim::SimParams& prm() const { return prm_; }
+  [[nodiscard]] const PlayerType& type_of(const Mate& m) const;
+  /// [cycles] P from the mate's state to t.
+  [[nodiscard]] double cycles(const Mate& m, const predictor::TargetState& t) const;
+  /// Eq. 8: when the straight path to t passes closer than `radius` to one of `obstacles` (other
+  /// than t itself), the time through the intermediate state beside the nearest such obstacle.
+  [[nodiscard]] double cycles_avoiding(const Mate& m, const predictor::TargetState& t, std::span<const Vec2> obstacles,
+                                       double radius) const;
+  struct Intercept {
+    double cycles = 0.0;  ///< [cycles] when the mate can be at the ball
+    Vec2 point{};         ///< [m] where
+  };
+  /// The earliest n (<= horizon) at which P(mate -> ball position after n cycles) <= n.
+  [[nodiscard]] std::optional<Intercept> intercept(const Mate& m, const BallState& ball, int horizon) const;
+  void clear_cache() const { cache_.clear(); }
+  [[nodiscard]] long projector_calls() const { return calls_; }
+
+ private:
+  struct CacheEntry {
+    predictor::MotionState s;
+    int type;
+    BallState ball;
+    std::optional<Intercept> result;
+  };
+  const predictor::Projector& projector_;
+  sim::SimParams prm_;
+  mutable std::vector<CacheEntry> cache_;
+  mutable long calls_ = 0;
+};
+
+/// The receiver chosen by a ball holder, and the pass's target.
+struct PassChoice {
+  Unum receiver = 0;
+  Vec2 point{};        ///< [m] where the ball is kicked to (the receiver's position)
+  double score = 0.0;
+};
+
+/// [cycles] Physical lower bounds used to skip projector calls (branch and bound): the earliest
+/// cycle a mate could meet the ball moving at most player_speed_max per cycle, and the cycles to
+/// walk to a target. The assignment allows P 1.5 cycles below them.
+double intercept_lower_bound(const Mate& r, const BallState& ball, const PlayerType& type, double decay, int horizon);
+double move_lower_bound(const Mate& r, const Vec2& target, const PlayerType& type);
+
+// ---------------------------------------------------------------- situation and feasibility (eq. 2)
+/// Set plays from the play mode; in play-on, offense when a teammate controls the ball or our
+/// fastest P-intercept is not later than the opponents' closed-form reach + control_margin.
+Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p);
+/// The mate controls the ball in this view (the viewer: exact kickable area; others: within the
+/// kickable area of their type by their believed distance).
+bool has_ball(const TeamView& v, const Mate& r, const CostModel& m);
+/// F(r, get_unstuck): only a stuck robot; F(r, a) = false for every other a when r is stuck.
+bool feasible_get_unstuck(const Mate& r);
+/// F(r, shoot2goal): controls the ball and the opponent goal is within shoot_dist.
+bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
+/// F(r, pass2player(k)) for the k best_pass() chooses: controls the ball and some teammate is in
+/// range with a clear lane, free of opponents, and the pass gains ground (or r is pressed).
+std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
+/// F(r, dribble): controls the ball, play-on, and no opponent close in the cone to the goal.
+bool feasible_dribble(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
+/// F(r, clear_ball): controls the ball (always possible then: the fallback ball action).
+bool feasible_clear(const TeamView& v, const Mate& r, const CostModel& m);
+/// F(r, go2ball) given the higher-priority actions: the ball is known, nobody was given a
+/// ball-holding action, a goalie only for balls it meets inside its penalty area, and in our goal
+/// kick only the goalie (the other set plays: field players only).
+bool feasible_go2ball(const TeamView& v, const Mate& r, bool ball_action_assigned, Phase phase,
+                      std::optional<Vec2> meet_point);
+/// F(r, goalie) = r is the goalie; F(r, offer4pass | block | mark | gohome | set_play) = not.
+bool feasible_goalie(const Mate& r);
+bool feasible_field_task(const Mate& r);
+
+// ---------------------------------------------------------------- priorities (eq. 4) and targets
+/// Offense: get_unstuck (one per stuck mate), shoot2goal, pass2player, dribble, clear_ball,
+///   go2ball, receive_pass, offer4pass x offer_count, gohome x N, goalie.
+/// Defense: get_unstuck..., go2ball, block, mark x mark_count, gohome x N, goalie.
+/// Our set play: get_unstuck..., go2ball (the kicker), offer4pass x offer_count, gohome x N, goalie;
+///   once the kicker holds the ball and waited setplay_wait cycles, the offense list.
+/// Opponent set play: get_unstuck..., set_play x N, goalie.
+std::vector<Slot> priority_list(const TeamView& v, Phase phase, const CostModel& m, const CoordParams& p);
+/// The formation home of a mate for the phase (global).
+Vec2 home_of(const TeamView& v, const Mate& r, Phase phase, const FormationSet& f);
+
+// ---------------------------------------------------------------- the assignment (eq. 1, 3, 5)
+TeamAssignment assign_team(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p);
+/// The same with one mate's ball-handling made infeasible (used to resolve a conflict found by
+/// the mental simulation: that mate yields the ball to a teammate with a better claim).
+TeamAssignment assign_team_excluding_ball(const TeamView& v, const CostModel& m, const FormationSet& f,
+                                          const CoordParams& p, Unum excluded);
+
+}  // namespace unison::coordination

@@ -1,0 +1,90 @@
+#pragma once
+// A team view: the world as one robot believes it (paper section 2: "the robot constructs a model
+// of the environment from each other robot's local view by primarily relying on the key features
+// of that robot"). The assignment (soccer.hpp) is a pure function of a TeamView, so that every
+// agent given the same view computes the same assignment.
+//
+// Frame: rcssserver's global frame (m, m/cycle). Teammates are kept sorted by uniform number;
+// dead teammates are left out.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "unison/base/ids.hpp"
+#include "unison/coordination/task.hpp"
+#include "unison/model/play_mode.hpp"
+#include "unison/model/state.hpp"
+#include "unison/predictor/features.hpp"
+#include "unison/worldmodel/world_model.hpp"
+
+namespace unison::coordination {
+
+struct Mate {
+  Unum unum = 0;
+  bool goalie = false;
+  predictor::MotionState state{};  ///< [m, m/cycle, global]
+  int type_id = 0;
+  double sigma = 0.0;        ///< [m] 1-sigma position uncertainty in this view
+  bool known = true;         ///< false: never observed (state is a guess; placed at its home)
+  bool stuck = false;        ///< believes / announced itself stuck (only get_unstuck is feasible)
+  bool frozen = false;       ///< after a tackle (rcssserver tackle_cycles): no action is feasible
+  Task previous = Task::NoOperation;      ///< the task it executed last cycle (stability bonus)
+  std::optional<Unum> previous_partner{};
+};
+
+struct Opponent {
+  Vec2 pos{};
+  Vec2 vel{};
+  bool goalie = false;
+};
+
+struct TeamView {
+  Unum viewer = 0;                 ///< whose view this is
+  Side side = Side::Left;          ///< our side
+  PlayMode mode = PlayMode::PlayOn;
+  Cycle time = 0;
+  int setplay_elapsed = 0;         ///< [cycles] since the current play mode began
+  bool ball_known = false;
+  BallState ball{};                ///< [m, m/cycle]
+  double ball_sigma = 100.0;       ///< [m]
+  std::vector<Mate> mates;         ///< alive teammates (the viewer included), sorted by unum
+  std::vector<Opponent> opps;      ///< opponents believed (tracks of the other side)
+
+  [[nodiscard]] const Mate* mate(Unum u) const;
+  [[nodiscard]] int index_of(Unum u) const;  ///< -1 when not in the view
+};
+
+/// What the coordinator knows beyond the world model (kept across cycles).
+struct ViewMemory {
+  std::array<Task, kMaxPlayers + 1> previous{};                  ///< last cycle's team assignment
+  std::array<std::optional<Unum>, kMaxPlayers + 1> previous_partner{};
+  std::array<std::optional<Vec2>, kMaxPlayers + 1> previous_target{};  ///< [m] where each was going
+  std::array<bool, kMaxPlayers + 1> dead{};                      ///< left out of the assignment
+  std::array<bool, kMaxPlayers + 1> stuck{};                     ///< announced (say) or own detection
+  int setplay_elapsed = 0;
+};
+
+struct ViewParams {
+  int mate_max_age = 60;               ///< [cycles] older teammate tracks count as not observed
+  double mate_sigma_growth = 0.3;      ///< [m/cycle] uncertainty added per cycle of a track's age
+  int heard_ball_max_age = 10;         ///< [cycles] a teammate's said ball older than this is ignored
+  double heard_ball_sigma_growth = 0.25;///< [m/cycle] said-ball uncertainty added per cycle of age
+  int opp_max_age = 30;                ///< [cycles] older opponent tracks are left out
+  double task_speed = 0.6;             ///< [m/cycle] a teammate not seen lately is believed to have moved
+                                       ///  this fast towards the target of its task (dead reckoning by
+                                       ///  the team assignment: "all sequences of chosen actions are
+                                       ///  locally known")
+  double home_speed = 0.5;             ///< [m/cycle] the same for gohome / set_play
+};
+
+/// The viewer's own view, from its world model.
+TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewParams& p = {});
+/// Teammate j's view as the owner of `own` imagines it (mental simulation): the owner's view with
+/// j as viewer, and the ball j said last (advanced to now with the free-ball model, its
+/// uncertainty growing with age) when that is more certain than the owner's own ball; without
+/// j's key features (communication failed / off) the owner's own estimate is used.
+TeamView build_teammate_view(const TeamView& own, const WorldModel& wm, Unum j, bool use_heard,
+                             const ViewParams& p = {});
+
+}  // namespace unison::coordination

@@ -1,0 +1,81 @@
+#include "unison/coordination/monitor.hpp"
+
+namespace unison::coordination {
+
+bool StuckDetector::update(const predictor::Dynamics& delta, const predictor::MotionState& before, double effort,
+                           const std::optional<BodyCommand>& cmd, const predictor::MotionState& observed,
+                           const PlayerType& type) {
+  return update_predicted(delta.predict(before, effort, cmd, type), before, observed);
+}
+
+bool StuckDetector::update_predicted(const predictor::MotionState& predicted, const predictor::MotionState& before,
+                                     const predictor::MotionState& observed) {
+  (void)before;
+  const double pv = predicted.vel.length();
+  if (pv < p_.min_predicted_speed) {
+    // No commanded motion to compare with: the belief stays (a stuck robot that stops trying is
+    // still stuck until it moves as told).
+    return stuck_;
+  }
+  const double along = observed.vel.dot(predicted.vel) / pv;  // observed speed along the prediction
+  const bool bad = along < p_.max_ratio * pv;
+  if (bad) {
+    ++bad_;
+    good_ = 0;
+    if (bad_ >= p_.cycles_to_stuck) stuck_ = true;
+  } else {
+    ++good_;
+    bad_ = 0;
+    if (good_ >= p_.cycles_to_free) stuck_ = false;
+  }
+  return stuck_;
+}
+
+void DeadDetector::observe_seen(Unum u, const Vec2& pos, long now) {
+  auto& t = t_[static_cast<std::size_t>(u)];
+  t.seen = now;
+  if (!t.anchor || t.anchor->dist(pos) > p_.move_dist) {
+    if (t.anchor) t.alive = now;  // moved since the last anchor
+    t.anchor = pos;
+  }
+}
+
+void DeadDetector::observe_heard(Unum u, long now) { t_[static_cast<std::size_t>(u)].alive = now; }
+
+void DeadDetector::update(const WorldModel& wm, bool use_heard) {
+  if (wm.play_mode() != PlayMode::PlayOn) return;
+  ++now_;
+  for (const auto& e : wm.players()) {
+    if (e.side != wm.side() || !e.unum || *e.unum < 1 || *e.unum > kMaxPlayers) continue;
+    if (e.age == 0 && !e.heard) observe_seen(*e.unum, e.pos, now_);
+  }
+  if (!use_heard) return;
+  for (Unum u = 1; u <= kMaxPlayers; ++u) {
+    const auto& h = wm.heard(u);
+    if (!h || h->time == heard_time_[static_cast<std::size_t>(u)]) continue;
+    heard_time_[static_cast<std::size_t>(u)] = h->time;
+    observe_heard(u, now_);
+  }
+}
+
+bool DeadDetector::dead(Unum u) const {
+  if (u < 1 || u > kMaxPlayers) return false;
+  const auto& t = t_[static_cast<std::size_t>(u)];
+  // Dead: no evidence of life for silent_cycles, and sighted in that time (standing still);
+  // a teammate we never look at is not declared dead by us.
+  return now_ - t.alive > p_.silent_cycles && t.seen >= 0 && now_ - t.seen <= p_.silent_cycles;
+}
+
+std::vector<Unum> DeadDetector::dead_list() const {
+  std::vector<Unum> out;
+  for (Unum u = 1; u <= kMaxPlayers; ++u)
+    if (dead(u)) out.push_back(u);
+  return out;
+}
+
+bool speaks_now(Cycle time, Unum me, bool i_handle_ball) {
+  if (time % 2 == 0) return i_handle_ball;
+  return static_cast<Unum>((time / 2) % kMaxPlayers) + 1 == me;
+}
+
+}  // namespace unison::coordination

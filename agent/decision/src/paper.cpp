@@ -1,0 +1,260 @@
+// The Paper strategy: executes the task agent/coordination assigns to this player, each task
+// mapped to a target state reached with the skills (go2ball: plan_intercept; receive_pass,
+// offer4pass, block, mark: the go-to-state driver P was trained on; the ball actions: kick skills).
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "unison/decision/brain.hpp"
+#include "unison/decision/situation.hpp"
+#include "unison/model/pitch.hpp"
+#include "unison/predictor/drive.hpp"
+#include "unison/sim/physics.hpp"
+#include "unison/worldmodel/say_codec.hpp"
+
+namespace unison {
+namespace {
+
+using coordination::Task;
+using skills::SkillContext;
+
+double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+std::optional<Vec2> goalie_of_opponents(const WorldModel& wm) {
+  for (const auto& p : wm.players())
+    if (p.side == opposite(wm.side()) && p.goalie && p.age <= 10) return p.pos;
+  return std::nullopt;
+}
+
+}  // namespace
+
+Expected<std::unique_ptr<coordination::Coordinator>> make_coordinator(const FormationSet& formations,
+                                                                      const std::string& models_dir,
+                                                                      coordination::CoordParams params) {
+  const ServerParams sp{};
+  const PlayerType type0{};
+  const std::string pp = (std::filesystem::path(models_dir) / "projector.nn").string();
+  auto proj = predictor::Projector::load(pp, sp, type0);
+  if (!proj) return unexpected(proj.error());
+  std::optional<predictor::Dynamics> dyn;
+  const std::string dp = (std::filesystem::path(models_dir) / "dynamics.nn").string();
+  if (std::filesystem::exists(dp)) {
+    auto d = predictor::Dynamics::load(dp, sp, type0);
+    if (!d) return unexpected(d.error());
+    dyn.emplace(std::move(*d));
+  }
+  return std::make_unique<coordination::Coordinator>(formations, std::move(*proj), std::move(dyn), params);
+}
+
+void Brain::note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body) {
+  if (coord_) coord_->note_sent(wm, body);
+}
+
+void Brain::play_paper(const WorldModel& wm, Decision& d) {
+  const coordination::TeamDecision td = coord_->decide(wm, comm_);
+  d.stuck = coord_->stuck();
+  d.dead = coord_->dead();
+  const bool play_on = wm.play_mode() == PlayMode::PlayOn;
+  std::vector<TeamTask> team;
+  for (const auto& e : td.team) {
+    TeamTask t;
+    t.unum = e.unum;
+    // Any non-play-on positioning or restart is set_play (decision-log.md).
+    const bool sp = !play_on && e.task != Task::Goalie && e.task != Task::NoOperation;
+    t.task = std::string(coordination::task_name(sp ? Task::SetPlay : e.task));
+    if (!sp) t.partner = e.partner;
+    if (e.cost) t.cost = r3(*e.cost);
+    if (e.target) t.target = e.target->pos;
+    team.push_back(std::move(t));
+  }
+  d.assignment = std::move(team);
+  paper_task_ = td.mine.task;
+  execute_task(wm, td, d);
+  if (!play_on && td.mine.task != Task::Goalie) {
+    d.task = "set_play";
+    d.partner.reset();
+  } else {
+    d.task = std::string(coordination::task_name(td.mine.task));
+    d.partner = td.mine.partner;
+  }
+}
+
+void Brain::execute_task(const WorldModel& wm, const coordination::TeamDecision& td, Decision& d) {
+  const SkillContext c = skill_context(wm);
+  const auto& ball = wm.ball();
+  const Side us = wm.side();
+  const coordination::Entry& me = td.mine;
+  if (me.target) d.target = me.target->pos;
+  if (!ball.known) {
+    d.body = Turn{60.0};
+    d.action = "search_ball";
+    return;
+  }
+  const bool kickable = sim::ball_kickable(c.self, c.ball, c.type(), c.sp());
+  const PlayMode mode = wm.play_mode();
+  if (wm.goalie() && mode == PlayMode::PlayOn) {
+    if (auto k = skills::goalie_catch(c, params_.skills);
+        k && Pitch::penalty_area(us).contains(ball.state.pos) && ball.pos_age <= 1) {
+      d.body = *k;
+      d.action = "catch";
+      return;
+    }
+  }
+  // The standing target states (receive_pass, offer4pass, block, mark): the go-to-state driver,
+  // at reduced power when tired.
+  const auto go_to_target = [&](const char* action) {
+    if (!me.target) return false;
+    d.action = action;
+    if (c.self.stamina < params_.low_stamina) {
+      d.body = skills::go_to_pose(c, me.target->pos, me.target->body, 0.5, 10.0, 50.0, params_.skills);
+    } else {
+      d.body = predictor::drive_to_state(c, *me.target);
+    }
+    if (!d.body && std::fabs(((c.ball.pos - c.self.pos).dir() - c.self.body).deg()) > 30.0)
+      d.body = skills::turn_to_point(c, c.ball.pos);
+    return true;
+  };
+  const auto kick = [&](const std::optional<skills::KickPlan>& k, const char* action) {
+    if (!k) return false;
+    d.body = k->first;
+    d.action = action;
+    return true;
+  };
+  switch (me.task) {
+    case Task::GetUnstuck: {
+      // Move away from the nearest player (what blocks us): dash in the direction opposite to it.
+      std::optional<Vec2> nearest;
+      for (const auto& p : wm.players())
+        if (p.age <= 3 && (!nearest || p.pos.dist(c.self.pos) < nearest->dist(c.self.pos))) nearest = p.pos;
+      const Vec2 away = nearest ? c.self.pos - *nearest : Vec2::polar(1.0, c.self.body + Angle::deg(180.0));
+      const double rel = (away.dir() - c.self.body).deg();
+      d.body = Dash{100.0, std::round(rel / 45.0) * 45.0};
+      d.action = "get_unstuck";
+      return;
+    }
+    case Task::Shoot2Goal:
+      if (kickable && kick(skills::shoot(c, us, goalie_of_opponents(wm)), "shoot")) {
+        d.target = skills::shoot_target(c.sp(), us, goalie_of_opponents(wm));
+        return;
+      }
+      break;
+    case Task::Pass2Player:
+      if (kickable && me.target && kick(skills::pass(c, me.target->pos, params_.skills), "pass")) {
+        d.receiver = me.partner;
+        return;
+      }
+      break;
+    case Task::Dribble:
+      if (kickable && me.target) {
+        if (auto cmd = skills::dribble(c, me.target->pos, params_.skills)) {
+          d.body = *cmd;
+          d.action = "dribble";
+          return;
+        }
+      }
+      break;
+    case Task::ClearBall:
+      if (kickable && kick(skills::clear_ball(c, us), "clear")) return;
+      break;
+    case Task::Go2Ball: {
+      if (mode != PlayMode::PlayOn) {
+        // Our set play's kicker: go to the ball and wait there for the others.
+        if (!kickable) {
+          const double tol = 0.5 * c.type().kickable_area(c.sp().ball_size);
+          d.body = skills::go_to_point(c, c.ball.pos, tol);
+          if (!d.body) d.body = skills::turn_to_point(c, c.ball.pos);
+          d.action = "setplay_approach";
+        } else {
+          const Vec2 goal = own_to_global({Pitch::kHalfLength, 0}, us);
+          if (std::fabs(((goal - c.self.pos).dir() - c.self.body).deg()) > 10.0) d.body = skills::turn_to_point(c, goal);
+          d.action = "setplay_wait";
+        }
+        return;
+      }
+      if (kickable) break;  // the ball came to us before the assignment knew: hold below
+      // Tackle an opponent at the ball when it surely works.
+      for (const auto& p : wm.players()) {
+        if (p.side != opposite(us) || p.age > 1 || p.pos.dist(c.ball.pos) > 1.2) continue;
+        if (auto t = skills::tackle(c, own_to_global({52.5, 0}, us), params_.skills)) {
+          d.body = *t;
+          d.action = "tackle";
+          return;
+        }
+      }
+      if (auto plan = skills::plan_intercept(c, params_.skills)) {
+        d.my_reach = plan->cycles;
+        d.body = plan->first;
+        d.target = plan->point;
+        d.action = "intercept";
+        if (!d.body) d.body = skills::turn_to_point(c, c.ball.pos);
+        return;
+      }
+      d.body = skills::go_to_point(c, c.ball.pos + c.ball.vel, 0.5);
+      d.action = "chase";
+      return;
+    }
+    case Task::ReceivePass:
+      if (go_to_target("receive")) return;
+      break;
+    case Task::Offer4Pass:
+      if (go_to_target("offer")) return;
+      break;
+    case Task::Mark:
+      if (go_to_target("mark")) return;
+      break;
+    case Task::Block:
+      for (const auto& p : wm.players()) {
+        if (p.side != opposite(us) || p.age > 1 || p.pos.dist(c.ball.pos) > 1.2) continue;
+        if (auto t = skills::tackle(c, own_to_global({52.5, 0}, us), params_.skills)) {
+          d.body = *t;
+          d.action = "tackle";
+          return;
+        }
+      }
+      if (go_to_target("block")) return;
+      break;
+    case Task::GoHome:
+      if (me.target) {
+        const double dist = c.self.pos.dist(me.target->pos);
+        const double power = c.self.stamina < params_.low_stamina ? 50.0 : dist > 6.0 ? 100.0 : 70.0;
+        d.body = skills::go_to_point(c, me.target->pos, params_.home_tolerance, power, params_.skills);
+        if (!d.body && std::fabs(((c.ball.pos - c.self.pos).dir() - c.self.body).deg()) > 30.0)
+          d.body = skills::turn_to_point(c, c.ball.pos);
+        d.action = mode == PlayMode::PlayOn ? "formation" : "setplay_position";
+        return;
+      }
+      break;
+    case Task::SetPlay: return opp_set_play(wm, d);
+    case Task::Goalie: return goalie_play(wm, d);
+    case Task::NoOperation: break;
+  }
+  // Fallbacks: with the ball, keep it; else look at it.
+  if (kickable) {
+    if (auto k = skills::hold_ball(c, std::nullopt, params_.skills)) {
+      d.body = *k;
+      d.action = "hold";
+      return;
+    }
+  }
+  if (std::fabs(((c.ball.pos - c.self.pos).dir() - c.self.body).deg()) > 20.0) d.body = skills::turn_to_point(c, c.ball.pos);
+  d.action = "wait";
+}
+
+void Brain::paper_say(const WorldModel& wm, Decision& d) {
+  // Minimal communication: the key features (own position, the ball when seen this or last
+  // cycle, the stuck flag) on the speaking schedule (coordination::speaks_now), so that the one
+  // teammate a listener can hear per cycle (hear_max 1) is the one that matters.
+  if (!wm.self().localized) return;
+  const bool handles = paper_task_ && coordination::is_ball_handling(*paper_task_);
+  if (!coordination::speaks_now(wm.time(), wm.unum(), handles)) return;
+  const auto& b = wm.ball();
+  TeamSay s{wm.self().state.pos, std::nullopt, std::nullopt, coord_->stuck()};
+  if (b.known && b.pos_age <= 1 && !b.from_heard) {
+    s.ball = b.state.pos;
+    s.ball_vel = b.state.vel;
+  }
+  d.say = encode_say(s);
+}
+
+}  // namespace unison

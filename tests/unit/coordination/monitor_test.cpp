@@ -1,0 +1,125 @@
+// Stuck detection with Δ, dead teammates, the speaking schedule, the say's stuck flag.
+#include <gtest/gtest.h>
+
+#include "unison/coordination/monitor.hpp"
+#include "unison/worldmodel/say_codec.hpp"
+
+namespace unison::coordination {
+namespace {
+
+predictor::Dynamics load_delta() {
+  auto d = predictor::Dynamics::load(std::string(UNISON_SOURCE_DIR) + "/learning/models/dynamics.nn", ServerParams{},
+                                     PlayerType{});
+  if (!d) throw std::runtime_error(d.error().to_string());
+  return std::move(*d);
+}
+
+TEST(StuckDetector, CommandedMotionThatDoesNotHappenMeansStuck) {
+  const auto delta = load_delta();
+  const PlayerType type{};
+  StuckDetector s;
+  predictor::MotionState st{{0.0, 0.0}, {0.3, 0.0}, Angle{}};
+  const std::optional<BodyCommand> dash = BodyCommand{Dash{100.0}};
+  // Δ predicts ~0.5 m/cycle after a full dash from 0.3 m/cycle; we observe almost nothing.
+  const auto pred = delta.predict(st, 1.0, dash, type);
+  EXPECT_GT(pred.vel.x, 0.35);
+  int cycles = 0;
+  while (!s.stuck() && cycles < 20) {
+    predictor::MotionState obs{st.pos, {0.02, 0.0}, st.body};
+    s.update(delta, st, 1.0, dash, obs, type);
+    ++cycles;
+  }
+  EXPECT_TRUE(s.stuck());
+  EXPECT_EQ(cycles, StuckParams{}.cycles_to_stuck);
+  // Moving as predicted again frees it.
+  int free_cycles = 0;
+  while (s.stuck() && free_cycles < 20) {
+    s.update(delta, st, 1.0, dash, delta.predict(st, 1.0, dash, type), type);
+    ++free_cycles;
+  }
+  EXPECT_FALSE(s.stuck());
+  EXPECT_EQ(free_cycles, StuckParams{}.cycles_to_free);
+  std::printf("stuck after %d cycles of blocked dashes, free after %d cycles of motion as Δ predicts\n", cycles,
+              free_cycles);
+}
+
+TEST(StuckDetector, NoCommandedMotionIsNoEvidence) {
+  const auto delta = load_delta();
+  StuckDetector s;
+  predictor::MotionState st{{0.0, 0.0}, {}, Angle{}};
+  for (int i = 0; i < 30; ++i) s.update(delta, st, 1.0, BodyCommand{Turn{30.0}}, st, PlayerType{});
+  EXPECT_FALSE(s.stuck());
+  for (int i = 0; i < 30; ++i) s.update(delta, st, 1.0, std::nullopt, st, PlayerType{});
+  EXPECT_FALSE(s.stuck());
+  // Running normally: never stuck.
+  const std::optional<BodyCommand> dash = BodyCommand{Dash{100.0}};
+  for (int i = 0; i < 50; ++i) {
+    const auto next = delta.predict(st, 1.0, dash, PlayerType{});
+    s.update(delta, st, 1.0, dash, next, PlayerType{});
+    st = next;
+  }
+  EXPECT_FALSE(s.stuck());
+}
+
+TEST(DeadDetector, StillAndSilentIsDeadMovingAgainIsAlive) {
+  DeadParams p;
+  DeadDetector d(p);
+  long now = 0;
+  for (; now < p.silent_cycles + 5; ++now) {
+    d.tick();
+    d.observe_seen(5, {10.0, 3.0}, d.now());  // 5 stands still
+    d.observe_seen(6, {10.0 + now * 0.3, 3.0}, d.now());  // 6 runs
+    if (now % 20 == 0) d.observe_heard(7, d.now());       // 7 stands but talks
+    d.observe_seen(7, {0.0, 0.0}, d.now());
+  }
+  EXPECT_TRUE(d.dead(5));
+  EXPECT_FALSE(d.dead(6));
+  EXPECT_FALSE(d.dead(7));
+  EXPECT_FALSE(d.dead(8));  // never seen: no evidence either way
+  EXPECT_EQ(d.dead_list(), std::vector<Unum>{5});
+  d.tick();
+  d.observe_seen(5, {14.0, 3.0}, d.now());  // 5 moves again
+  EXPECT_FALSE(d.dead(5));
+}
+
+TEST(SpeakSchedule, OneRoundRobinSpeakerOnOddCyclesTheBallHandlerOnEven) {
+  int checked = 0;
+  for (Cycle t = 1; t < 200; ++t) {
+    int speakers = 0;
+    for (Unum u = 1; u <= kMaxPlayers; ++u) speakers += speaks_now(t, u, u == 7);
+    EXPECT_EQ(speakers, 1) << t;
+    if (t % 2 == 0) {
+      EXPECT_TRUE(speaks_now(t, 7, true));
+    }
+    ++checked;
+  }
+  // Everybody gets its turn within 22 cycles.
+  for (Unum u = 1; u <= kMaxPlayers; ++u) {
+    bool spoke = false;
+    for (Cycle t = 100; t < 122; ++t) spoke = spoke || speaks_now(t, u, false);
+    EXPECT_TRUE(spoke) << u;
+  }
+  std::printf("%d cycles: exactly one speaker each\n", checked);
+}
+
+TEST(SayCodec, StuckFlagRoundTripsWithinTenCharacters) {
+  for (bool stuck : {false, true}) {
+    for (bool ball : {false, true}) {
+      TeamSay s{{10.2, -5.4}, std::nullopt, std::nullopt, stuck};
+      if (ball) {
+        s.ball = Vec2{3.0, 4.0};
+        s.ball_vel = Vec2{0.5, -0.3};
+      }
+      const std::string text = encode_say(s);
+      EXPECT_LE(text.size(), 10u);
+      const auto back = decode_say(text);
+      ASSERT_TRUE(back) << text;
+      EXPECT_EQ(back->stuck, stuck);
+      EXPECT_EQ(back->ball.has_value(), ball);
+      EXPECT_NEAR(back->sender_pos.x, 10.2, 0.11);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace unison::coordination
