@@ -3,6 +3,8 @@
 // Each rcg may be followed by its rcl. Every game of a batch is analysed even when another fails;
 // failures are printed as "file:line: message" and make the exit status 1.
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -12,10 +14,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "unison/logstats/decision_log.hpp"
 #include "unison/logstats/events.hpp"
 #include "unison/logstats/game.hpp"
 #include "unison/logstats/stats.hpp"
 #include "unison/logstats/svg.hpp"
+#include "unison/logstats/wm_error.hpp"
 
 namespace po = boost::program_options;
 using namespace unison;
@@ -40,6 +44,18 @@ std::string numbered(const std::string& path, std::size_t i, std::size_t n) {
   return fmt::format("{}-{}{}", path.substr(0, dot), i + 1, path.substr(dot));
 }
 
+/// The decision logs (*.jsonl, *.jsonl.gz) directly in `dir`, sorted.
+std::vector<std::string> decision_logs_in(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.ends_with(".jsonl") || name.ends_with(".jsonl.gz")) out.push_back(it->path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,14 +64,17 @@ int main(int argc, char** argv) {
                                "pieces, offsides, penalty-area entries and disconnected players of rcssserver\n"
                                "game logs (rcg v4-v6, plain or gzip), kicks from the rcl when one follows the rcg.\n\n"
                                "Options");
-  std::string csv, svg, side_text;
+  std::string csv, svg, side_text, decisions_dir;
   opts.add_options()("help,h", "this help")
       ("json", "print the figures as JSON (an array when several games are given)")
       ("csv", po::value(&csv), "write the event list (rcgamestats event.csv columns) to this file")
       ("svg", po::value(&svg), "draw the match (heat maps, ball path, passes, shots) into this SVG file")
       ("side", po::value(&side_text), "only this team: l or r")
       ("no-rcl", "detect kicks from the rcg state bits only, even when an rcl is given")
-      ("lenient", "skip bad lines with a warning instead of failing on the first one");
+      ("lenient", "skip bad lines with a warning instead of failing on the first one")
+      ("wm-error", "world-model error of the players' decision logs (*.jsonl beside the rcg) against the rcg: "
+                   "self position, body angle, ball position and velocity (ball seen in the last 3 cycles)")
+      ("decisions", po::value(&decisions_dir), "with --wm-error: read the decision logs from this folder");
   po::options_description hidden;
   std::vector<std::string> files;
   hidden.add_options()("files", po::value(&files));
@@ -114,8 +133,31 @@ int main(int argc, char** argv) {
     const auto touches = detect_touches(*game, touch);
     const auto events = extract_events(*game, touches);
     const auto stats = compute_stats(*game, touches, events);
-    if (json) json_out.push_back(to_json(stats, out_opts));
-    else write_report(std::cout, stats, out_opts);
+    nlohmann::json j = json ? to_json(stats, out_opts) : nlohmann::json();
+    if (!json) write_report(std::cout, stats, out_opts);
+    if (vm.count("wm-error")) {
+      const auto dir = decisions_dir.empty() ? std::filesystem::path(job.rcg).parent_path() : std::filesystem::path(decisions_dir);
+      std::vector<DecisionLog> logs;
+      for (const auto& path : decision_logs_in(dir.empty() ? std::filesystem::path(".") : dir)) {
+        auto l = read_decision_log(path);
+        if (!l) {
+          std::cerr << "unison-logstats: warning: " << l.error().to_string() << "\n";
+          continue;
+        }
+        std::size_t cut = 0;
+        for (const auto& w : l->warnings) {
+          if (w.text.find("last line cut off") != std::string::npos) ++cut;
+          else std::cerr << "unison-logstats: warning: " << w.text << "\n";
+        }
+        if (cut > 0) std::cerr << "unison-logstats: note: " << path << ": last line cut off, skipped\n";
+        logs.push_back(std::move(*l));
+      }
+      if (logs.empty()) std::cerr << "unison-logstats: --wm-error: no decision logs in " << dir.string() << "\n";
+      const auto wm = world_model_error(*game, logs);
+      if (json) j["wm_error"] = to_json(wm);
+      else write_wm_report(std::cout, wm);
+    }
+    if (json) json_out.push_back(std::move(j));
     if (!csv.empty()) {
       const std::string path = numbered(csv, i, jobs.size());
       std::ofstream f(path);

@@ -1,6 +1,7 @@
 #include "unison/logstats/game.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <string_view>
 
 #include "unison/logio/rcg.hpp"
@@ -31,8 +32,16 @@ class FrameCollector : public logio::RcgVisitor {
     game_.score_l = r.teams.score_l;
     game_.score_r = r.teams.score_r;
   }
-  void on_msg(const protocol::MsgRecord& r, std::size_t) override {
+  void on_msg(const protocol::MsgRecord& r, std::size_t line) override {
     if (r.text.starts_with("(result ")) game_.result = r.text;
+    if (r.text.starts_with("(comm_breakdown ")) {
+      CommBreakdown b;
+      if (std::sscanf(r.text.c_str(), "(comm_breakdown %d %d)", &b.start, &b.end) == 2 && b.end >= b.start)
+        game_.breakdowns.push_back(b);
+      else
+        game_.warnings.push_back({game_.rcg_path + ":" + std::to_string(line) + ": bad comm_breakdown message '" +
+                                  r.text + "', ignored"});
+    }
   }
   void on_show(const protocol::ShowRecord& r, std::size_t line) override {
     Frame f;
@@ -49,6 +58,9 @@ class FrameCollector : public logio::RcgVisitor {
       slot.state = p.state;
       slot.x = static_cast<float>(p.x);
       slot.y = static_cast<float>(p.y);
+      slot.vx = static_cast<float>(p.vx);
+      slot.vy = static_cast<float>(p.vy);
+      slot.body = static_cast<float>(p.body);
     }
     // A show older than the last one (a damaged log) would break the clock's order: skip it.
     if (!game_.frames.empty() && f.time < game_.frames.back().time) {

@@ -38,6 +38,8 @@ constexpr PlayerId player_of_slot(int slot) {
 struct PlayerFrame {
   std::uint32_t state = 0;
   float x = 0, y = 0;
+  float vx = 0, vy = 0;  ///< [m/cycle]
+  float body = 0;        ///< [deg] global body direction
 };
 
 struct BallFrame {
@@ -74,6 +76,13 @@ struct RefereeCall {
   std::string message;
 };
 
+/// A communication breakdown of unison-server (mini::comm_breakdown_every): the rcg line
+/// `(msg T 1 "(comm_breakdown START END)")`; no player hears a teammate in cycles START..END.
+struct CommBreakdown {
+  Cycle start = 0, end = 0;
+  [[nodiscard]] bool covers(Cycle t) const { return t >= start && t <= end; }
+};
+
 /// A line the lenient reader skipped.
 struct Warning {
   std::string text;  ///< "file:line: message"
@@ -88,9 +97,16 @@ struct GameLog {
   std::vector<Frame> frames;
   std::vector<PlayerCommand> commands;  ///< rcl only, in file order
   std::vector<RefereeCall> referee;     ///< rcl only
+  std::vector<CommBreakdown> breakdowns;  ///< unison-server's comm breakdown windows, in order
   std::vector<Warning> warnings;
   [[nodiscard]] bool has_rcl() const { return !rcl_path.empty(); }
   [[nodiscard]] const std::string& team_name(Side s) const { return s == Side::Right ? right_name : left_name; }
+  /// Whether cycle t lies in a communication breakdown window.
+  [[nodiscard]] bool in_breakdown(Cycle t) const {
+    for (const auto& b : breakdowns)
+      if (b.covers(t)) return true;
+    return false;
+  }
 };
 
 /// Index of the first frame whose (time, stime) is greater than (time, stime): the show that holds

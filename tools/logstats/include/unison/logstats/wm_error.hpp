@@ -1,0 +1,49 @@
+#pragma once
+// World-model error: what the players believed (their decision logs) against the ground truth of
+// the rcg, per team and protocol version.
+//
+// A decision record of cycle t describes the sensation of cycle t, i.e. the state rcssserver wrote
+// in the show of time t (the show follows the step that produced the state the sensors report).
+// Only play_on records are compared (then every cycle has exactly one show; in stoppages several
+// shows share one time and the match would be ambiguous). Compared:
+//  - self position |est - true| [m] and body angle |est - true| [deg, wrapped to 0..180];
+//  - ball position and velocity [m], [m/cycle] when the player saw the ball in the last 3 cycles
+//    (`ball.age <= 3`; older estimates are a prediction, not perception).
+
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "unison/logstats/decision_log.hpp"
+#include "unison/logstats/game.hpp"
+
+namespace unison::logstats {
+
+/// Sample statistics of absolute errors.
+struct ErrorSummary {
+  std::size_t n = 0;
+  double mean = 0, p95 = 0, max = 0;
+};
+/// n, mean, 95th percentile (nearest rank) and maximum of `values` (reordered).
+ErrorSummary summarize_errors(std::vector<double>& values);
+
+struct WmErrorGroup {
+  std::string team;
+  Side side = Side::Neutral;
+  std::string version;  ///< "18", "19" or "unknown" (the decision log has no `version`)
+  std::size_t records = 0;  ///< play_on records compared
+  ErrorSummary self_pos, body, ball_pos, ball_vel;
+};
+
+inline constexpr int kBallSeenMaxAge = 3;  ///< [cycles]
+
+/// One group per (team side, version) that has decision logs, left team first.
+std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vector<DecisionLog>& logs);
+
+nlohmann::json to_json(const std::vector<WmErrorGroup>& groups);
+void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups);
+
+}  // namespace unison::logstats

@@ -1,0 +1,121 @@
+#include "unison/logstats/wm_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <ostream>
+#include <tuple>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace unison::logstats {
+
+ErrorSummary summarize_errors(std::vector<double>& values) {
+  ErrorSummary s;
+  s.n = values.size();
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(s.n);
+  // Nearest rank: the smallest value with at least 95% of the sample at or below it.
+  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(s.n)));
+  s.p95 = values[std::max<std::size_t>(rank, 1) - 1];
+  s.max = values.back();
+  return s;
+}
+
+namespace {
+struct Samples {
+  std::size_t records = 0;
+  std::vector<double> self_pos, body, ball_pos, ball_vel;
+};
+double angle_diff_deg(double a, double b) {
+  double d = std::fmod(a - b, 360.0);
+  if (d < -180.0) d += 360.0;
+  if (d > 180.0) d -= 360.0;
+  return std::abs(d);
+}
+}  // namespace
+
+std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vector<DecisionLog>& logs) {
+  // time -> frame index, only for times with exactly one show that is play_on.
+  std::map<Cycle, std::size_t> single;
+  for (std::size_t i = 0; i < game.frames.size(); ++i) {
+    const Frame& f = game.frames[i];
+    const bool alone = (i == 0 || game.frames[i - 1].time != f.time) &&
+                       (i + 1 == game.frames.size() || game.frames[i + 1].time != f.time);
+    if (alone && f.mode == PlayMode::PlayOn) single.emplace(f.time, i);
+  }
+  std::map<std::tuple<int, std::string>, Samples> groups;  // (0 left / 1 right, version)
+  for (const DecisionLog& log : logs) {
+    const int slot = slot_of(log.side, log.unum);
+    for (const DecisionRecord& r : log.records) {
+      if (r.mode && *r.mode != PlayMode::PlayOn) continue;
+      const auto it = single.find(r.t);
+      if (it == single.end()) continue;
+      const Frame& f = game.frames[it->second];
+      const PlayerFrame& p = f.players[static_cast<std::size_t>(slot)];
+      if (p.state == 0) continue;
+      Samples& s = groups[{log.side == Side::Right ? 1 : 0, r.version ? std::to_string(*r.version) : "unknown"}];
+      ++s.records;
+      if (r.self) {
+        s.self_pos.push_back(std::hypot(r.self->x - p.x, r.self->y - p.y));
+        s.body.push_back(angle_diff_deg(r.self->body, p.body));
+      }
+      if (r.ball && r.ball->age <= kBallSeenMaxAge) {
+        s.ball_pos.push_back(std::hypot(r.ball->x - f.ball.x, r.ball->y - f.ball.y));
+        s.ball_vel.push_back(std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy));
+      }
+    }
+  }
+  std::vector<WmErrorGroup> out;
+  for (auto& [key, s] : groups) {
+    WmErrorGroup g;
+    g.side = std::get<0>(key) == 0 ? Side::Left : Side::Right;
+    g.team = game.team_name(g.side);
+    g.version = std::get<1>(key);
+    g.records = s.records;
+    g.self_pos = summarize_errors(s.self_pos);
+    g.body = summarize_errors(s.body);
+    g.ball_pos = summarize_errors(s.ball_pos);
+    g.ball_vel = summarize_errors(s.ball_vel);
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+nlohmann::json to_json(const std::vector<WmErrorGroup>& groups) {
+  auto e = [](const ErrorSummary& s) { return nlohmann::json{{"n", s.n}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}}; };
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& g : groups)
+    out.push_back({{"team", g.team},
+                   {"side", std::string(1, side_char(g.side))},
+                   {"version", g.version},
+                   {"records", g.records},
+                   {"self_pos_m", e(g.self_pos)},
+                   {"body_deg", e(g.body)},
+                   {"ball_pos_m", e(g.ball_pos)},
+                   {"ball_vel_m_per_cycle", e(g.ball_vel)}});
+  return out;
+}
+
+void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups) {
+  out << "world-model error (decision logs vs rcg, play_on; ball when seen in the last 3 cycles)\n";
+  if (groups.empty()) {
+    out << "  no decision records matched a play_on show\n";
+    return;
+  }
+  out << fmt::format("  {:<14} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version", "records",
+                     "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95", "ball vel mean/p95");
+  auto c = [](const ErrorSummary& s) {
+    return s.n == 0 ? std::string("-") : fmt::format("{:.3f}/{:.3f}", s.mean, s.p95);
+  };
+  for (const auto& g : groups)
+    out << fmt::format("  {:<14} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n",
+                       g.team + " (" + side_char(g.side) + ")", g.version, g.records, c(g.self_pos), c(g.body),
+                       c(g.ball_pos), c(g.ball_vel));
+}
+
+}  // namespace unison::logstats
