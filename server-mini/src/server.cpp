@@ -402,6 +402,22 @@ int Server::poll() {
   return handled;
 }
 
+void Server::wait_for_datagrams(Clock::TimePoint until) {
+  // One ppoll over every socket instead of sleeping and re-reading each of them: the server wakes
+  // as soon as a client speaks and spends no system time while it waits. At most 20 ms, so that
+  // a clock that does not advance (tests) or a signal never blocks the loop for long.
+  wait_list_.clear();
+  wait_list_.push_back(init_port_.get());
+  for (const auto& c : clients_) wait_list_.push_back(c->socket.get());
+  wait_list_.push_back(coach_port_.get());
+  for (const auto& mon : monitors_) wait_list_.push_back(mon->socket.get());
+  for (const auto& co : coaches_) wait_list_.push_back(co->socket.get());
+  wait_list_.push_back(trainer_port_.get());
+  if (trainer_) wait_list_.push_back(trainer_->socket.get());
+  const auto left = std::chrono::duration_cast<std::chrono::microseconds>(until - clock_.now());
+  net::wait_any(wait_list_, std::clamp(left, std::chrono::microseconds{0}, std::chrono::microseconds{20000}));
+}
+
 void Server::handle_init_port(const net::Datagram& d) {
   ++stats_.datagrams;
   if (d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) {
@@ -966,7 +982,7 @@ void Server::run_synch_cycle() {
       timed_out = true;
       break;
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    wait_for_datagrams(deadline);
   }
   if (timed_out) ++stats_.synch_timeouts;
   for (auto& c : clients_) {
@@ -1003,7 +1019,7 @@ void Server::run_synch_cycle() {
     const auto min_end = start + std::chrono::milliseconds(options_.mini.before_kick_off_step_ms);
     while (clock_.now() < min_end) {
       poll();
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      wait_for_datagrams(min_end);
     }
   }
   step();
@@ -1015,7 +1031,7 @@ void Server::run_realtime_cycle() {
   const auto end = start + std::chrono::milliseconds(options_.server.simulator_step);
   while (clock_.now() < end) {
     poll();
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    wait_for_datagrams(end);
   }
   step();
 }

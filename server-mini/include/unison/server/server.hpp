@@ -85,6 +85,8 @@ class Server {
 
   /// Handles every datagram waiting on any socket now. Returns how many were handled.
   int poll();
+  /// Sleeps until a datagram arrives on any socket or `until` (at most 20 ms).
+  void wait_for_datagrams(Clock::TimePoint until);
   /// Sends the per-cycle messages of this step (referee hear, sense_body, fullstate, hear, see,
   /// and (think) when `think`).
   void send_sensors(bool think);
@@ -183,6 +185,7 @@ class Server {
   std::unique_ptr<net::Transport> init_port_;
   std::unique_ptr<net::Transport> coach_port_;
   std::unique_ptr<net::Transport> trainer_port_;
+  std::vector<net::Transport*> wait_list_;  ///< every socket, rebuilt by wait_for_datagrams()
   SocketFactory new_socket_;
   std::uint64_t seed_ = 0;
   SeededRng match_rng_;
