@@ -840,7 +840,8 @@ void Server::update_faults() {
 void Server::publish_events(bool immediate) {
   Match& m = *match_;
   for (RefereeEvent& e : m.take_events()) {
-    if (rcl_) {
+    // The text log has what the players hear: rcssserver writes goal_l_N, not the goal_l mode.
+    if (rcl_ && e.heard) {
       logio::RclRecord r;
       r.time = e.time;
       r.stime = e.stoppage;

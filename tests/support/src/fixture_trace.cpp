@@ -14,6 +14,14 @@ std::optional<PlayerId> client_player(std::string_view client) {
   return PlayerId{client[0] == 'l' ? Side::Left : Side::Right, static_cast<Unum>(unum)};
 }
 
+std::vector<std::string> read_text_lines(const std::string& path) {
+  std::vector<std::string> out;
+  auto reader = logio::LineReader::open(path);
+  if (!reader) return out;
+  while (auto l = reader->next()) out.emplace_back(*l);
+  return out;
+}
+
 Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path) {
   auto reader = logio::LineReader::open(path);
   if (!reader) return unexpected(reader.error());

@@ -1,10 +1,10 @@
 unison_add_test(server_options_test SOURCES options_test.cpp DEPS unison::server)
 unison_add_test(server_referee_test SOURCES referee_test.cpp DEPS unison::server)
 unison_add_test(server_session_test SOURCES session_test.cpp DEPS unison::server)
-unison_add_test(server_server_test SOURCES server_test.cpp DEPS unison::server unison::net ZLIB::ZLIB)
-unison_add_test(server_referee_golden_test SOURCES referee_golden_test.cpp DEPS unison::server ZLIB::ZLIB)
+unison_add_test(server_server_test SOURCES server_test.cpp DEPS unison::server unison::net unison::test_support)
+unison_add_test(server_referee_golden_test SOURCES referee_golden_test.cpp DEPS unison::server unison::test_support)
 unison_add_test(server_referee_rules_test SOURCES referee_rules_test.cpp DEPS unison::server)
 # Trainer, online coach and substitutions against golden/errors/errors.txt (E1 coach probes, E2a, E2b).
 unison_add_test(server_coach_trainer_test SOURCES coach_trainer_test.cpp DEPS unison::server unison::net)
 # The golden physics/referee scenarios replayed through the whole server (trainer + players).
-unison_add_test(server_golden_replay_test SOURCES golden_replay_test.cpp DEPS unison::server unison::net ZLIB::ZLIB)
+unison_add_test(server_golden_replay_test SOURCES golden_replay_test.cpp DEPS unison::server unison::net unison::test_support)

@@ -15,7 +15,6 @@
 // Scenarios with randomness the real server does not let us reproduce are listed in kKnown with
 // the reason; they are replayed and printed but do not fail.
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +30,7 @@
 #include "unison/protocol/server_messages.hpp"
 #include "unison/server/options.hpp"
 #include "unison/server/server.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 
 namespace unison::server {
 namespace {
@@ -43,27 +43,6 @@ const std::map<std::string, std::string> kKnown = {
      "before kick-off the real referee moves players in the wrong half to a random spot (drand)"},
     {"kickoff_start", "the same random placement of a player in the opponent half before the kick-off"},
 };
-
-std::vector<std::string> read_lines(const std::string& path) {
-  std::vector<std::string> lines;
-  gzFile f = gzopen(path.c_str(), "rb");  // reads plain text files too
-  if (!f) return lines;
-  std::string cur;
-  char buf[65536];
-  int n = 0;
-  while ((n = gzread(f, buf, sizeof buf)) > 0)
-    for (int i = 0; i < n; ++i) {
-      if (buf[i] == '\n') {
-        lines.push_back(cur);
-        cur.clear();
-      } else {
-        cur += buf[i];
-      }
-    }
-  gzclose(f);
-  if (!cur.empty()) lines.push_back(cur);
-  return lines;
-}
 
 std::string unescape_nl(std::string s) {
   for (std::size_t p = s.find("\\n"); p != std::string::npos; p = s.find("\\n", p + 1)) s.replace(p, 2, "\n");
@@ -174,10 +153,18 @@ Scenario replay(const std::string& path) {
   Scenario sc;
   sc.name = std::filesystem::path(path).stem().string();
   if (sc.name.ends_with(".txt")) sc.name = sc.name.substr(0, sc.name.size() - 4);
-  const auto lines = read_lines(path);
+  const auto trace = test_support::read_fixture_trace(path);
+  if (!trace) {
+    sc.error = trace.error().to_string();
+    return sc;
+  }
+  using test_support::TraceLine;
+  const auto is_begin = [](const TraceLine& l) {
+    return l.kind == TraceLine::Kind::Comment && l.text.starts_with("BEGIN scenario");
+  };
   std::string cmd;
-  for (const auto& l : lines)
-    if (l.starts_with("# SERVER_CMD ")) cmd = l.substr(13);
+  for (const TraceLine& l : *trace)
+    if (l.kind == TraceLine::Kind::Comment && l.text.starts_with("SERVER_CMD ")) cmd = l.text.substr(11);
   if (cmd.empty()) {
     sc.error = "no SERVER_CMD";
     return sc;
@@ -185,12 +172,11 @@ Scenario replay(const std::string& path) {
   // The recording: per client, the fullstates and referee hears received after "# BEGIN scenario".
   std::map<std::string, std::vector<std::string>> want_fs, want_hear;
   bool begun = false;
-  for (const auto& l : lines) {
-    if (l.starts_with("# BEGIN scenario")) begun = true;
-    if (!begun || !l.starts_with("S> ")) continue;
-    const auto sp = l.find(' ', 3);
-    const std::string who = l.substr(3, sp - 3);
-    const std::string msg = l.substr(sp + 1);
+  for (const TraceLine& l : *trace) {
+    if (is_begin(l)) begun = true;
+    if (!begun || l.kind != TraceLine::Kind::FromServer) continue;
+    const std::string& who = l.client;
+    const std::string& msg = l.text;
     if (msg.starts_with("(fullstate ")) want_fs[who].push_back(msg);
     if (msg.starts_with("(hear ") && msg.find("referee") != std::string::npos && msg.find('"') == std::string::npos)
       want_hear[who].push_back(msg);
@@ -225,14 +211,11 @@ Scenario replay(const std::string& path) {
       }
   };
   int groups_after_begin = 0;
-  for (const auto& l : lines) {
-    if (l.starts_with("# BEGIN scenario")) begin_seen = true;
-    if (!l.starts_with("C> ")) continue;
-    // "C> <cycle> <client> <datagram>"
-    const auto s1 = l.find(' ', 3);
-    const auto s2 = l.find(' ', s1 + 1);
-    const std::string who = l.substr(s1 + 1, s2 - s1 - 1);
-    const std::string datagram = unescape_nl(l.substr(s2 + 1));
+  for (const TraceLine& l : *trace) {
+    if (is_begin(l)) begin_seen = true;
+    if (l.kind != TraceLine::Kind::FromClient) continue;
+    const std::string& who = l.client;
+    const std::string datagram = unescape_nl(l.text);
     Peer& p = peers[who];
     if (!p.socket) p.socket = bind(0);
     drain();

@@ -4,7 +4,6 @@
 // server's text log (rcl "T,S<TAB>(referee MSG)") and every play-mode change with its game log
 // (rcg "(playmode T MODE)"), plus the ball at each rcg show.
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "unison/protocol/client_messages.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 #include "unison/server/match.hpp"
 #include "unison/server/options.hpp"
 #include "unison/server/referee.hpp"
@@ -24,27 +24,7 @@ namespace {
 
 const std::string kDir = std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/golden/referee/";
 
-std::vector<std::string> read_gz_lines(const std::string& path) {
-  std::vector<std::string> out;
-  gzFile g = gzopen(path.c_str(), "rb");
-  if (!g) return out;
-  std::string cur;
-  char buf[1 << 15];
-  int n = 0;
-  while ((n = gzread(g, buf, sizeof buf)) > 0) {
-    for (int i = 0; i < n; ++i) {
-      if (buf[i] == '\n') {
-        out.push_back(cur);
-        cur.clear();
-      } else {
-        cur.push_back(buf[i]);
-      }
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  gzclose(g);
-  return out;
-}
+using test_support::read_text_lines;
 
 std::vector<std::string> tokens(const std::string& s) {
   std::string t = s;
@@ -77,7 +57,7 @@ struct Replay {
 };
 
 Replay replay(const std::string& scenario, int pre_steps) {
-  const auto lines = read_gz_lines(kDir + scenario + ".txt.gz");
+  const auto lines = read_text_lines(kDir + scenario + ".txt.gz");
   EXPECT_FALSE(lines.empty()) << scenario;
   Options opt;
   std::map<std::string, PlayerId> ids;
@@ -207,7 +187,7 @@ struct Recorded {
 
 Recorded recorded(const std::string& scenario) {
   Recorded r;
-  for (const auto& l : read_gz_lines(kDir + "logs/" + scenario + ".rcl.gz")) {
+  for (const auto& l : read_text_lines(kDir + "logs/" + scenario + ".rcl.gz")) {
     const auto tab = l.find('\t');
     const auto ref = l.find("(referee ");
     if (tab == std::string::npos || ref != tab + 1) continue;
@@ -215,7 +195,7 @@ Recorded recorded(const std::string& scenario) {
     r.referee.push_back({std::stoi(l.substr(0, comma)), std::stoi(l.substr(comma + 1, tab - comma - 1)),
                          l.substr(ref + 9, l.size() - ref - 10)});
   }
-  for (const auto& l : read_gz_lines(kDir + "logs/" + scenario + ".rcg.gz")) {
+  for (const auto& l : read_text_lines(kDir + "logs/" + scenario + ".rcg.gz")) {
     if (l.rfind("(playmode ", 0) == 0) {
       const auto t = tokens(l);
       r.playmodes.push_back({std::stoi(t[1]), 0, t[2]});
@@ -247,7 +227,7 @@ TEST_P(RefereeGolden, DecisionsAndPlayModesMatchRcssserver) {
   {
     bool begun = false;
     int dones = 0;
-    for (const auto& l : read_gz_lines(kDir + name + ".txt.gz")) {
+    for (const auto& l : read_text_lines(kDir + name + ".txt.gz")) {
       if (l.rfind("# BEGIN scenario", 0) == 0) begun = true;
       if (!begun || l.rfind("C> ", 0) != 0 || l.find(" t ") == std::string::npos) continue;
       if (l.find("(change_mode") != std::string::npos || l.find("(start)") != std::string::npos) break;

@@ -2,10 +2,10 @@
 // the init sequence of fixtures/rcssserver-19/transcripts/player.txt.gz, the replies of
 // golden/errors/errors.txt to every command of a connected player (E1 .043-.116), oversized and
 // binary datagrams, hear / comm faults, the heterogeneous type generator and the see message.
+#include "unison/test_support/fixture_trace.hpp"
 #include "unison/server/server.hpp"
 
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,27 +32,7 @@ namespace {
 
 std::string fixture(const std::string& rel) { return std::string(UNISON_FIXTURES_DIR) + "/" + rel; }
 
-std::vector<std::string> gz_lines(const std::string& path) {
-  std::vector<std::string> lines;
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) return lines;
-  std::string cur;
-  char buf[65536];
-  int n = 0;
-  while ((n = gzread(f, buf, sizeof buf)) > 0) {
-    for (int i = 0; i < n; ++i) {
-      if (buf[i] == '\n') {
-        lines.push_back(cur);
-        cur.clear();
-      } else {
-        cur += buf[i];
-      }
-    }
-  }
-  gzclose(f);
-  if (!cur.empty()) lines.push_back(cur);
-  return lines;
-}
+using test_support::read_text_lines;
 
 std::string unescape(std::string_view s) {
   std::string out;
@@ -147,7 +127,7 @@ bool periodic(std::string_view s) {
 // ---------------------------------------------------------------- init sequence
 
 TEST(Server, InitSequenceMatchesTheRealServerTranscript) {
-  const auto lines = gz_lines(fixture("rcssserver-19/transcripts/player.txt.gz"));
+  const auto lines = read_text_lines(fixture("rcssserver-19/transcripts/player.txt.gz"));
   ASSERT_GT(lines.size(), 30u);
   std::vector<std::string> real;  // server datagrams up to (ok synch_see)
   std::string client_init;
@@ -626,7 +606,7 @@ TEST(PlayerTypes, GeneratedTypesObeyRcssserversTradeOffsLikeTheRecordedOnes) {
   const ServerParams sp;
   const PlayerParams pp;
   // The recorded types satisfy the trade-offs the generator implements...
-  const auto lines = gz_lines(fixture("rcssserver-19/transcripts/player.txt.gz"));
+  const auto lines = read_text_lines(fixture("rcssserver-19/transcripts/player.txt.gz"));
   std::vector<PlayerType> recorded;
   for (const auto& l : lines)
     if (auto p = l.find("(player_type "); p != std::string::npos)

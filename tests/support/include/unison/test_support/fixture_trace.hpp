@@ -26,6 +26,10 @@ struct TraceLine {
   [[nodiscard]] bool is_trainer() const { return client == "t"; }
 };
 
+/// Every line of a text file, plain or gzip (core/logio), without the '\n'; empty when the file
+/// cannot be read (the tests then fail on the missing content).
+std::vector<std::string> read_text_lines(const std::string& path);
+
 /// Every line of a recording. Errors name "file:line".
 Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path);
 
