@@ -51,6 +51,7 @@ std::string DecisionLog::record(const WorldModel& wm, const Decision& d, std::st
   j["mode"] = std::string(to_string(wm.play_mode()));
   j["side"] = side_str(wm.side());
   j["unum"] = wm.unum();
+  j["version"] = wm.config().protocol_version;
   const auto& s = wm.self();
   j["self"] = {{"x", r3(s.state.pos.x)},     {"y", r3(s.state.pos.y)},         {"vx", r3(s.state.vel.x)},
                {"vy", r3(s.state.vel.y)},    {"body", r3(s.state.body.deg())}, {"neck", r3(s.state.neck.deg())},
