@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "unison-player: %s\n", fset.error().to_string().c_str());
     return 2;
   }
-  auto addr = resolve_host(o.host);
+  auto addr = net::resolve_host(o.host);
   if (!addr) {
     std::fprintf(stderr, "unison-player: %s\n", addr.error().to_string().c_str());
     return 2;

@@ -13,20 +13,6 @@ namespace unison {
 
 using Clock = std::chrono::steady_clock;
 
-Expected<std::string> resolve_host(const std::string& host) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_DGRAM;
-  addrinfo* res = nullptr;
-  if (const int rc = getaddrinfo(host.c_str(), nullptr, &hints, &res); rc != 0 || !res)
-    return unexpected(std::string("cannot resolve host: ") + gai_strerror(rc), host);
-  char buf[NI_MAXHOST];
-  const int rc = getnameinfo(res->ai_addr, res->ai_addrlen, buf, sizeof buf, nullptr, 0, NI_NUMERICHOST);
-  freeaddrinfo(res);
-  if (rc != 0) return unexpected(std::string("cannot resolve host: ") + gai_strerror(rc), host);
-  return std::string(buf);
-}
-
 namespace {
 WorldModelConfig wm_config(const PlayerOptions& o) {
   WorldModelConfig c;

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   } else {
     std::fprintf(stderr, "unison-coach: %s; using helios-base's 4-3-3 role table\n", f.error().to_string().c_str());
   }
-  auto addr = coach_resolve_host(host);
+  auto addr = net::resolve_host(host);
   if (!addr) {
     std::fprintf(stderr, "unison-coach: %s\n", addr.error().to_string().c_str());
     return 2;

@@ -98,7 +98,4 @@ class PlayerClient {
   std::optional<std::chrono::steady_clock::time_point> decide_by_{};
 };
 
-/// Numeric address of a host name ("localhost" -> "127.0.0.1"); the error names the host.
-Expected<std::string> resolve_host(const std::string& host);
-
 }  // namespace unison

@@ -111,7 +111,4 @@ class CoachClient {
   std::vector<std::string> warning_texts_{};
 };
 
-/// Numeric IPv4 address of a host name ("localhost" -> "127.0.0.1"); the error names the host.
-Expected<std::string> coach_resolve_host(const std::string& host);
-
 }  // namespace unison

@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "unison/base/expected.hpp"
+
 namespace unison::net {
 
 /// A UDP endpoint as plain values, so that it can key maps and be printed without Asio.
@@ -20,6 +22,10 @@ struct Endpoint {
   /// "127.0.0.1:6000" ("[::1]:6000" for IPv6).
   [[nodiscard]] std::string to_string() const;
 };
+
+/// The numeric IPv4 address of a host name or address ("localhost" -> "127.0.0.1"), as the
+/// clients' -h HOST option takes it. The error names the host and the resolver's reason.
+Expected<std::string> resolve_host(const std::string& host);
 
 }  // namespace unison::net
 
