@@ -51,12 +51,14 @@ RoleNeed need_of(RoleType type, bool wing) {
   return RoleNeed::Balanced;
 }
 
-// Groups in picking order: forwards, wing players, central midfielders, central defenders.
+// Groups in picking order, as helios-base's sample coach picks: the centre forward, the central
+// defenders (a slow centre back is what a fast forward beats), then the wing players (side forwards
+// and side backs), then the central midfielders, who need stamina more than speed.
 int group_of(const RoleDemand& r) {
   if (r.type == RoleType::Goalie) return 9;
+  if (r.wing) return 2;
   if (r.type == RoleType::Forward) return 0;
-  if (r.wing) return 1;
-  if (r.type == RoleType::Midfielder) return 2;
+  if (r.type == RoleType::Defender) return 1;
   return 3;
 }
 
@@ -66,6 +68,9 @@ void set_priorities(std::array<RoleDemand, kMaxPlayers>& roles, const std::array
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     const int ga = group_of(roles[a]), gb = group_of(roles[b]);
     if (ga != gb) return ga < gb;
+    // Among the wing players the side forwards first, then the side backs, then the midfielders.
+    const auto line = [](RoleType t) { return t == RoleType::Forward ? 0 : t == RoleType::Defender ? 1 : 2; };
+    if (line(roles[a].type) != line(roles[b].type)) return line(roles[a].type) < line(roles[b].type);
     // Inside a group the most central first (the centre forward before the side forwards).
     if (std::abs(abs_y[a] - abs_y[b]) > 1e-6) return abs_y[a] < abs_y[b];
     return roles[a].unum < roles[b].unum;

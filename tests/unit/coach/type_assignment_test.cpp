@@ -99,6 +99,9 @@ TEST(RoleDemands, FromTheNormalFormation) {
   // The centre forward picks first, the goalie last.
   EXPECT_EQ(roles[10].priority, 0);
   EXPECT_EQ(roles[0].priority, 10);
+  // The central defenders pick next, before the wing players (helios-base's order): they used to
+  // get the slow leftovers.
+  for (Unum u : {2, 3}) EXPECT_LE(roles[u - 1].priority, 2) << u;
   const auto table = default_role_demands();
   for (int i = 0; i < kMaxPlayers; ++i) EXPECT_EQ(table[i].type, roles[i].type) << i + 1;
 }
