@@ -1,7 +1,9 @@
 #include "unison/app/decision_log.hpp"
 
+#include "unison/app/json_line.hpp"
+
+#include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <system_error>
 
 namespace unison {
@@ -45,59 +47,83 @@ DecisionLog::~DecisionLog() {
 }
 
 std::string DecisionLog::record(const WorldModel& wm, const Decision& d, std::string_view commands) {
-  using nlohmann::json;
-  json j;
-  j["t"] = wm.time();
-  j["mode"] = std::string(to_string(wm.play_mode()));
-  j["side"] = side_str(wm.side());
-  j["unum"] = wm.unum();
-  j["version"] = wm.config().protocol_version;
-  const auto& s = wm.self();
-  j["self"] = {{"x", r3(s.state.pos.x)},     {"y", r3(s.state.pos.y)},         {"vx", r3(s.state.vel.x)},
-               {"vy", r3(s.state.vel.y)},    {"body", r3(s.state.body.deg())}, {"neck", r3(s.state.neck.deg())},
-               {"stamina", r3(s.state.stamina)}, {"effort", r3(s.state.effort)}, {"sigma", r3(s.pos_sigma)},
-               {"fix", s.last_fix}};
-  const auto& b = wm.ball();
-  if (b.known) {
-    j["ball"] = {{"x", r3(b.state.pos.x)}, {"y", r3(b.state.pos.y)}, {"vx", r3(b.state.vel.x)},
-                 {"vy", r3(b.state.vel.y)}, {"age", b.pos_age},       {"vel_age", b.vel_age},
-                 {"sigma", r3(b.pos_sigma)}};
-  } else {
-    j["ball"] = nullptr;
-  }
-  json players = json::array();
-  for (const auto& p : wm.players()) {
-    json q = {{"side", side_str(p.side)}, {"goalie", p.goalie}, {"x", r3(p.pos.x)}, {"y", r3(p.pos.y)}, {"age", p.age}};
-    q["unum"] = p.unum ? json(*p.unum) : json(nullptr);
-    players.push_back(std::move(q));
-  }
-  j["players"] = std::move(players);
-  j["strategy"] = d.strategy;
-  j["comm"] = d.comm;
-  j["action"] = d.action;
-  j["task"] = d.task;
-  j["partner"] = d.partner ? json(*d.partner) : json(nullptr);
-  j["target"] = d.target ? json::array({r3(d.target->x), r3(d.target->y)}) : json(nullptr);
-  j["receiver"] = d.receiver ? json(*d.receiver) : json(nullptr);
-  const auto opt = [](const std::optional<int>& v) { return v ? json(*v) : json(nullptr); };
-  j["reach"] = {{"me", opt(d.my_reach)}, {"mate", opt(d.mate_reach)}, {"opp", opt(d.opp_reach)}};
-  if (d.assignment) {
-    json a = json::array();
-    for (const auto& e : *d.assignment) {
-      json q = {{"unum", e.unum}, {"task", e.task}};
-      q["partner"] = e.partner ? json(*e.partner) : json(nullptr);
-      q["cost"] = e.cost ? json(r3(*e.cost)) : json(nullptr);
-      q["target"] = e.target ? json::array({r3(e.target->x), r3(e.target->y)}) : json(nullptr);
-      a.push_back(std::move(q));
+  std::string out;
+  out.reserve(2048);
+  append_record(out, wm, d, commands);
+  return out;
+}
+
+void DecisionLog::append_record(std::string& out, const WorldModel& wm, const Decision& d,
+                                std::string_view commands) {
+  JsonLine j(out);
+  const auto xy = [&j](const char* name, const std::optional<Vec2>& v) {
+    j.key(name);
+    if (!v) {
+      j.null();
+      return;
     }
-    j["assignment"] = std::move(a);
+    j.begin_array().value(r3(v->x)).value(r3(v->y)).end_array();
+  };
+  j.begin_object();
+  j.field("t", wm.time()).field("mode", to_string(wm.play_mode())).field("side", side_str(wm.side()));
+  j.field("unum", wm.unum()).field("version", wm.config().protocol_version);
+  const auto& s = wm.self();
+  j.key("self").begin_object();
+  j.field("x", r3(s.state.pos.x)).field("y", r3(s.state.pos.y));
+  j.field("vx", r3(s.state.vel.x)).field("vy", r3(s.state.vel.y));
+  j.field("body", r3(s.state.body.deg())).field("neck", r3(s.state.neck.deg()));
+  j.field("stamina", r3(s.state.stamina)).field("effort", r3(s.state.effort));
+  j.field("sigma", r3(s.pos_sigma)).field("fix", s.last_fix);
+  j.end_object();
+  const auto& b = wm.ball();
+  j.key("ball");
+  if (b.known) {
+    j.begin_object();
+    j.field("x", r3(b.state.pos.x)).field("y", r3(b.state.pos.y));
+    j.field("vx", r3(b.state.vel.x)).field("vy", r3(b.state.vel.y));
+    j.field("age", b.pos_age).field("vel_age", b.vel_age).field("sigma", r3(b.pos_sigma));
+    j.end_object();
   } else {
-    j["assignment"] = nullptr;
+    j.null();
   }
-  j["stuck"] = d.stuck;
-  j["dead"] = d.dead;
-  j["commands"] = std::string(commands);
-  return j.dump();
+  j.key("players").begin_array();
+  for (const auto& p : wm.players()) {
+    j.begin_object();
+    j.field("side", side_str(p.side)).field("goalie", p.goalie);
+    j.field("x", r3(p.pos.x)).field("y", r3(p.pos.y)).field("age", p.age);
+    j.key("unum").value(p.unum);
+    j.end_object();
+  }
+  j.end_array();
+  j.field("strategy", d.strategy).field("comm", d.comm).field("action", d.action).field("task", d.task);
+  j.field("partner", d.partner);
+  xy("target", d.target);
+  j.field("receiver", d.receiver);
+  j.key("reach").begin_object();
+  j.field("me", d.my_reach).field("mate", d.mate_reach).field("opp", d.opp_reach);
+  j.end_object();
+  j.key("assignment");
+  if (d.assignment) {
+    j.begin_array();
+    for (const auto& e : *d.assignment) {
+      j.begin_object();
+      j.field("unum", e.unum).field("task", e.task).field("partner", e.partner);
+      j.key("cost");
+      if (e.cost) j.value(r3(*e.cost));
+      else j.null();
+      xy("target", e.target);
+      j.end_object();
+    }
+    j.end_array();
+  } else {
+    j.null();
+  }
+  j.field("stuck", d.stuck);
+  j.key("dead").begin_array();
+  for (const Unum u : d.dead) j.value(u);
+  j.end_array();
+  j.field("commands", commands);
+  j.end_object();
 }
 
 void DecisionLog::flush() {
@@ -107,7 +133,7 @@ void DecisionLog::flush() {
 
 void DecisionLog::write(const WorldModel& wm, const Decision& d, std::string_view commands) {
   if (!file_) return;
-  pending_ += record(wm, d, commands);
+  append_record(pending_, wm, d, commands);
   pending_ += '\n';
   ++records_;
   if (pending_.size() >= kFlushBytes) flush();

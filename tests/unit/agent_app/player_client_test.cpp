@@ -100,6 +100,17 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     ASSERT_TRUE(j.contains("self") && j.contains("ball") && j.contains("players") && j.contains("action"));
+    // The schema of agent/decision-log.md, field by field.
+    ASSERT_TRUE(j["t"].is_number_integer() && j["unum"] == 11 && j["side"].is_string() && j["mode"].is_string());
+    for (const char* k : {"x", "y", "vx", "vy", "body", "neck", "stamina", "effort", "sigma", "fix"})
+      ASSERT_TRUE(j["self"][k].is_number()) << k << " in " << line;
+    if (!j["ball"].is_null()) {
+      for (const char* k : {"x", "y", "vx", "vy", "age", "vel_age", "sigma"}) ASSERT_TRUE(j["ball"][k].is_number()) << k;
+    }
+    for (const auto& p : j["players"]) ASSERT_TRUE(p["x"].is_number() && p["age"].is_number() && p["goalie"].is_boolean());
+    ASSERT_TRUE(j["reach"].is_object() && j["dead"].is_array() && j["stuck"].is_boolean() && j["comm"].is_boolean());
+    ASSERT_TRUE(j["target"].is_null() || (j["target"].is_array() && j["target"].size() == 2u));
+    ASSERT_TRUE(j["commands"].is_string());
     if (!j["ball"].is_null()) ++with_ball;
     ++records;
   }

@@ -1,0 +1,118 @@
+#pragma once
+// A minimal streaming writer for one JSON object per line, for the decision log. Building a
+// nlohmann::json tree per record cost a fifth of a player's CPU (allocations, a std::map per
+// object); this writes the same JSON straight into a reused buffer. Numbers use fmt's shortest
+// round-trip form, strings are escaped as RFC 8259 requires.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace unison {
+
+class JsonLine {
+ public:
+  explicit JsonLine(std::string& out) : out_(out) {}
+
+  JsonLine& begin_object() { return open('{'); }
+  JsonLine& end_object() { return close('}'); }
+  JsonLine& begin_array() { return open('['); }
+  JsonLine& end_array() { return close(']'); }
+
+  /// The key of the next value inside an object.
+  JsonLine& key(std::string_view k) {
+    comma();
+    string_literal(k);
+    out_ += ':';
+    after_key_ = true;
+    return *this;
+  }
+
+  JsonLine& value(std::string_view s) {
+    comma();
+    string_literal(s);
+    return *this;
+  }
+  JsonLine& value(const char* s) { return value(std::string_view(s)); }
+  JsonLine& value(bool b) {
+    comma();
+    out_ += b ? "true" : "false";
+    return *this;
+  }
+  JsonLine& value(long long v) {
+    comma();
+    fmt::format_to(std::back_inserter(out_), "{}", v);
+    return *this;
+  }
+  JsonLine& value(int v) { return value(static_cast<long long>(v)); }
+  JsonLine& value(long v) { return value(static_cast<long long>(v)); }
+  /// Non-finite numbers have no JSON form: they are written as null.
+  JsonLine& value(double v) {
+    comma();
+    if (!std::isfinite(v)) out_ += "null";
+    else fmt::format_to(std::back_inserter(out_), "{}", v);
+    return *this;
+  }
+  JsonLine& null() {
+    comma();
+    out_ += "null";
+    return *this;
+  }
+  template <typename T>
+  JsonLine& value(const std::optional<T>& v) {
+    return v ? value(*v) : null();
+  }
+
+  template <typename T>
+  JsonLine& field(std::string_view k, const T& v) {
+    key(k);
+    return value(v);
+  }
+
+ private:
+  JsonLine& open(char c) {
+    comma();
+    out_ += c;
+    first_ = true;
+    return *this;
+  }
+  JsonLine& close(char c) {
+    out_ += c;
+    first_ = false;
+    return *this;
+  }
+  void comma() {
+    if (after_key_) {
+      after_key_ = false;
+      return;
+    }
+    if (!first_) out_ += ',';
+    first_ = false;
+  }
+  void string_literal(std::string_view s) {
+    out_ += '"';
+    for (const char ch : s) {
+      const auto c = static_cast<unsigned char>(ch);
+      switch (ch) {
+        case '"': out_ += "\\\""; break;
+        case '\\': out_ += "\\\\"; break;
+        case '\n': out_ += "\\n"; break;
+        case '\r': out_ += "\\r"; break;
+        case '\t': out_ += "\\t"; break;
+        default:
+          if (c < 0x20) fmt::format_to(std::back_inserter(out_), "\\u{:04x}", c);
+          else out_ += ch;
+      }
+    }
+    out_ += '"';
+  }
+
+  std::string& out_;
+  bool first_ = true;       ///< nothing written yet in the current object/array
+  bool after_key_ = false;  ///< a key was written; its value needs no comma
+};
+
+}  // namespace unison
