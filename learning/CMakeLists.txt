@@ -4,4 +4,4 @@ unison_add_library(learning SOURCES src/dataset.cpp src/rprop.cpp src/trainer.cp
                    PRIVATE_DEPS Threads::Threads)
 # build/bin/unison-train: regenerates the data and the weights of P (and Δ) in one command.
 unison_add_executable(unison-train SOURCES app/unison_train.cpp
-                      DEPS unison::learning unison::predictor Boost::program_options fmt::fmt)
+                      DEPS unison::learning unison::predictor unison::cli fmt::fmt)

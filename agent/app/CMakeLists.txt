@@ -4,6 +4,6 @@ unison_add_library(player_client SOURCES src/player_client.cpp src/decision_log.
                    DEPS unison::decision unison::worldmodel unison::protocol unison::net unison::base
                    PRIVATE_DEPS nlohmann_json::nlohmann_json)
 unison_add_executable(unison-player SOURCES src/main.cpp
-                      DEPS unison::player_client Boost::program_options)
+                      DEPS unison::player_client unison::cli)
 target_compile_definitions(unison-player PRIVATE UNISON_DEFAULT_FORMATIONS="${CMAKE_SOURCE_DIR}/formations"
                                                 UNISON_DEFAULT_MODELS="${CMAKE_SOURCE_DIR}/learning/models")

@@ -11,7 +11,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <boost/program_options.hpp>
+#include <optional>
 #include <chrono>
 #include <ctime>
 #include <iostream>
@@ -19,13 +19,14 @@
 #include <string>
 #include <vector>
 
+#include "unison/cli/options.hpp"
 #include "unison/learning/dynamics_data.hpp"
 #include "unison/learning/projector_data.hpp"
 #include "unison/learning/trainer.hpp"
 #include "unison/predictor/dynamics.hpp"
 #include "unison/predictor/projector.hpp"
 
-namespace po = boost::program_options;
+namespace po = unison::cli::po;
 using namespace unison;
 
 namespace {
@@ -60,6 +61,41 @@ struct Options {
   int report_every = 100;
 };
 
+// iRprop+ with the options' network shape and early stopping, printing the validation error every
+// --report-every epochs. An error is printed; the caller exits with 1.
+std::optional<TrainResult> train_reporting(const DatasetSplit& split, const Options& o, std::string_view kind,
+                                           std::string_view feature_set, Clock::time_point t1) {
+  TrainerConfig cfg;
+  cfg.hidden = parse_hidden(o.hidden);
+  cfg.max_epochs = o.max_epochs;
+  cfg.patience = o.patience;
+  cfg.seed = o.seed;
+  cfg.threads = o.threads;
+  cfg.kind = std::string(kind);
+  cfg.feature_set = std::string(feature_set);
+  auto res = train_mlp(split.train, split.validation, cfg, [&](const EpochRecord& r) {
+    if (o.report_every > 0 && r.epoch % o.report_every == 0) {
+      fmt::print("  epoch {:5d}  train loss {:.6f}  validation MAE {:.4f}  ({:.0f} s)\n", r.epoch, r.train_loss,
+                 r.validation_mae, seconds_since(t1));
+      std::fflush(stdout);
+    }
+  });
+  if (!res) {
+    std::cerr << "unison-train: " << res.error().to_string() << "\n";
+    return std::nullopt;
+  }
+  return std::move(*res);
+}
+
+int save_reporting(const MlpModel& model, const std::string& path) {
+  if (auto ok = save_model(model, path); !ok) {
+    std::cerr << "unison-train: " << ok.error().to_string() << "\n";
+    return 1;
+  }
+  fmt::print("wrote {}\n", path);
+  return 0;
+}
+
 int train_projector(const Options& o) {
   const ServerParams sp;  // rcssserver's defaults (the competition values)
   const PlayerType type = PlayerType::default_type(sp);
@@ -79,26 +115,9 @@ int train_projector(const Options& o) {
              split.validation.size(), split.test.size());
   fmt::print("labels: mean {:.2f} cycles, max {:.0f}\n", all.y.mean(), all.y.maxCoeff());
 
-  TrainerConfig cfg;
-  cfg.hidden = parse_hidden(o.hidden);
-  cfg.max_epochs = o.max_epochs;
-  cfg.patience = o.patience;
-  cfg.seed = o.seed;
-  cfg.threads = o.threads;
-  cfg.kind = std::string(predictor::kProjectorKind);
-  cfg.feature_set = std::string(predictor::kProjectorFeatureSet);
   const auto t1 = Clock::now();
-  auto res = train_mlp(split.train, split.validation, cfg, [&](const EpochRecord& r) {
-    if (o.report_every > 0 && r.epoch % o.report_every == 0) {
-      fmt::print("  epoch {:5d}  train loss {:.5f}  validation MAE {:.3f} cycles  ({:.0f} s)\n", r.epoch,
-                 r.train_loss, r.validation_mae, seconds_since(t1));
-      std::fflush(stdout);
-    }
-  });
-  if (!res) {
-    std::cerr << "unison-train: " << res.error().to_string() << "\n";
-    return 1;
-  }
+  auto res = train_reporting(split, o, predictor::kProjectorKind, predictor::kProjectorFeatureSet, t1);
+  if (!res) return 1;
   const double t_train = seconds_since(t1);
   const double test_mae = mean_absolute_error(res->model, split.test);
   const double med = median_of(split.train.y);
@@ -109,12 +128,7 @@ int train_projector(const Options& o) {
              res->train_mae, res->validation_mae, test_mae, med, const_mae);
   fmt::print("time: data {:.1f} s, training {:.1f} s, total {:.1f} s wall on {} threads ({:.1f} s CPU)\n", t_gen,
              t_train, seconds_since(t0), o.threads, cpu_seconds());
-  if (auto ok = save_model(res->model, o.out); !ok) {
-    std::cerr << "unison-train: " << ok.error().to_string() << "\n";
-    return 1;
-  }
-  fmt::print("wrote {}\n", o.out);
-  return 0;
+  return save_reporting(res->model, o.out);
 }
 
 // Per-output MAE of a model on d [raw units].
@@ -138,26 +152,9 @@ int train_dynamics(const Options& o) {
   const DatasetSplit split = split_by_episode(all, 0.7, 0.15, split_rng);
   fmt::print("data: {} transitions from {} episodes, {:.1f} s; split by episode: train {}, validation {}, test {}\n",
              all.size(), gs.episodes, t_gen, split.train.size(), split.validation.size(), split.test.size());
-  TrainerConfig cfg;
-  cfg.hidden = parse_hidden(o.hidden);
-  cfg.max_epochs = o.max_epochs;
-  cfg.patience = o.patience;
-  cfg.seed = o.seed;
-  cfg.threads = o.threads;
-  cfg.kind = std::string(predictor::kDynamicsKind);
-  cfg.feature_set = std::string(predictor::kDynamicsFeatureSet);
   const auto t1 = Clock::now();
-  auto res = train_mlp(split.train, split.validation, cfg, [&](const EpochRecord& r) {
-    if (o.report_every > 0 && r.epoch % o.report_every == 0) {
-      fmt::print("  epoch {:5d}  train loss {:.6f}  validation MAE {:.4f}  ({:.0f} s)\n", r.epoch, r.train_loss,
-                 r.validation_mae, seconds_since(t1));
-      std::fflush(stdout);
-    }
-  });
-  if (!res) {
-    std::cerr << "unison-train: " << res.error().to_string() << "\n";
-    return 1;
-  }
+  auto res = train_reporting(split, o, predictor::kDynamicsKind, predictor::kDynamicsFeatureSet, t1);
+  if (!res) return 1;
   const double t_train = seconds_since(t1);
   const Eigen::VectorXd test = per_output_mae(res->model, split.test);
   fmt::print("network: {} -> {} -> {}; {} epochs, best {}\n", predictor::kDynamicsNumFeatures, o.hidden,
@@ -173,12 +170,7 @@ int train_dynamics(const Options& o) {
              res->validation_mae, mean_absolute_error(res->model, split.test));
   fmt::print("time: data {:.1f} s, training {:.1f} s, total {:.1f} s wall on {} threads ({:.1f} s CPU)\n", t_gen,
              t_train, seconds_since(t0), o.threads, cpu_seconds());
-  if (auto ok = save_model(res->model, o.out); !ok) {
-    std::cerr << "unison-train: " << ok.error().to_string() << "\n";
-    return 1;
-  }
-  fmt::print("wrote {}\n", o.out);
-  return 0;
+  return save_reporting(res->model, o.out);
 }
 
 }  // namespace
@@ -200,17 +192,9 @@ int main(int argc, char** argv) {
   po::positional_options_description pos;
   pos.add("what", 1);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(desc).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "unison-train: " << e.what() << "\n" << desc;
-    return 2;
-  }
-  if (vm.count("help") || what.empty()) {
-    std::cout << desc;
-    return what.empty() && !vm.count("help") ? 2 : 0;
-  }
+  if (auto status = cli::parse(
+          {.program = "unison-train", .visible = &desc, .positional = &pos, .positional_name = "what"}, argc, argv, vm))
+    return *status;
   if (o.out.empty()) o.out = "learning/models/" + what + ".nn";
   if (what == "projector") return train_projector(o);
   if (what == "dynamics") return train_dynamics(o);

@@ -8,4 +8,4 @@ unison_add_library(logstats
 
 unison_add_executable(unison-logstats
   SOURCES app/main.cpp
-  DEPS unison::logstats Boost::program_options fmt::fmt)
+  DEPS unison::logstats unison::cli fmt::fmt)

@@ -7,8 +7,8 @@ unison_add_library(passstats
 
 unison_add_executable(unison-passstats
   SOURCES app/passstats_main.cpp
-  DEPS unison::passstats Boost::program_options fmt::fmt)
+  DEPS unison::passstats unison::cli fmt::fmt)
 
 unison_add_executable(unison-runsummary
   SOURCES app/runsummary_main.cpp
-  DEPS unison::passstats Boost::program_options fmt::fmt)
+  DEPS unison::passstats unison::cli fmt::fmt)

@@ -1,17 +1,18 @@
 // unison-player: one Unison player. Options in helios-base style (-h HOST -p PORT -t TEAM -g);
 // every option can also come from a config file (--config FILE, "name = value" lines).
 
-#include <boost/program_options.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "unison/cli/options.hpp"
+
 #include "unison/app/player_client.hpp"
 #include "unison/net/udp_transport.hpp"
 
-namespace po = boost::program_options;
+namespace po = unison::cli::po;
 
 namespace {
 // Set by SIGINT/SIGTERM; a signal handler can only reach a global.
@@ -63,21 +64,8 @@ int main(int argc, char** argv) {
     ("log-level", po::value(&log_level)->default_value(log_level), "debug | info | warn | error");
   // clang-format on
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("config")) {
-      const std::string file = vm["config"].as<std::string>();
-      po::store(po::parse_config_file<char>(file.c_str(), desc), vm);
-    }
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "unison-player: %s (see --help)\n", e.what());
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << "\n";
-    return 0;
-  }
+  if (auto status = cli::parse({.program = "unison-player", .visible = &desc, .config_option = "config"}, argc, argv, vm))
+    return *status;
   if (o.version != 18 && o.version != 19) {
     std::fprintf(stderr, "unison-player: --version %d is not supported (18 or 19)\n", o.version);
     return 2;
@@ -105,11 +93,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.models_dir = models;
-  const LogLevel level = log_level == "debug" ? LogLevel::Debug
-                         : log_level == "warn" ? LogLevel::Warn
-                         : log_level == "error" ? LogLevel::Error
-                                                : LogLevel::Info;
-  StreamLogger log(level, stderr, o.team + (o.goalie ? " goalie" : " player"));
+  const auto level = cli::parse_log_level(log_level);
+  if (!level) {
+    std::fprintf(stderr, "unison-player: --log-level: %s\n", level.error().to_string().c_str());
+    return 2;
+  }
+  StreamLogger log(*level, stderr, o.team + (o.goalie ? " goalie" : " player"));
   auto fset = load_formation_set(formations);
   if (!fset) {
     std::fprintf(stderr, "unison-player: %s\n", fset.error().to_string().c_str());

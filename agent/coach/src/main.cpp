@@ -1,17 +1,18 @@
 // unison-coach: the Unison online coach (helios-base's sample_coach role). Options in helios-base
 // style: -h HOST -p PORT (6002) -t TEAM; it assigns heterogeneous player types at kick-off.
 
-#include <boost/program_options.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "unison/cli/options.hpp"
+
 #include "unison/coach/coach_client.hpp"
 #include "unison/net/udp_transport.hpp"
 
-namespace po = boost::program_options;
+namespace po = unison::cli::po;
 
 namespace {
 // Set by SIGINT/SIGTERM; a signal handler can only reach a global.
@@ -51,31 +52,19 @@ int main(int argc, char** argv) {
     ("log-level", po::value(&log_level)->default_value(log_level), "debug | info | warn | error");
   // clang-format on
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("config")) {
-      const std::string file = vm["config"].as<std::string>();
-      po::store(po::parse_config_file<char>(file.c_str(), desc), vm);
-    }
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "unison-coach: %s (see --help)\n", e.what());
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << "\n";
-    return 0;
-  }
+  if (auto status = cli::parse({.program = "unison-coach", .visible = &desc, .config_option = "config"}, argc, argv, vm))
+    return *status;
   if (o.version < 5 || o.version > 19) {
     std::fprintf(stderr, "unison-coach: --version %d is not supported (5..19)\n", o.version);
     return 2;
   }
   o.hetero = !no_hetero;
-  const LogLevel level = log_level == "debug" ? LogLevel::Debug
-                         : log_level == "warn" ? LogLevel::Warn
-                         : log_level == "error" ? LogLevel::Error
-                                                : LogLevel::Info;
-  StreamLogger log(level, stderr, o.team + " coach");
+  const auto level = cli::parse_log_level(log_level);
+  if (!level) {
+    std::fprintf(stderr, "unison-coach: --log-level: %s\n", level.error().to_string().c_str());
+    return 2;
+  }
+  StreamLogger log(*level, stderr, o.team + " coach");
   std::array<RoleDemand, kMaxPlayers> roles = default_role_demands();
   if (auto f = load_formation(std::filesystem::path(formations) / "normal.conf")) {
     roles = role_demands(*f);

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "unison/cli/options.hpp"
 #include "unison/logstats/decision_log.hpp"
 #include "unison/logstats/events.hpp"
 #include "unison/logstats/game.hpp"
@@ -21,7 +21,7 @@
 #include "unison/logstats/svg.hpp"
 #include "unison/logstats/wm_error.hpp"
 
-namespace po = boost::program_options;
+namespace po = unison::cli::po;
 using namespace unison;
 using namespace unison::logstats;
 
@@ -80,20 +80,11 @@ int main(int argc, char** argv) {
   hidden.add_options()("files", po::value(&files));
   po::positional_options_description pos;
   pos.add("files", -1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "unison-logstats: " << e.what() << "\n" << opts << "\n";
-    return 2;
-  }
-  if (vm.count("help") || files.empty()) {
-    std::cout << opts << "\n";
-    return files.empty() && !vm.count("help") ? 2 : 0;
-  }
+  if (auto status = cli::parse({.program = "unison-logstats", .visible = &opts, .hidden = &hidden, .positional = &pos,
+                                .positional_name = "files"},
+                               argc, argv, vm))
+    return *status;
   OutputOptions out_opts;
   if (!side_text.empty()) {
     if (side_text == "l" || side_text == "left") out_opts.side = Side::Left;

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "unison/cli/options.hpp"
 #include "unison/passstats/passstats.hpp"
 
-namespace po = boost::program_options;
+namespace po = unison::cli::po;
 using namespace unison;
 using namespace unison::passstats;
 
@@ -35,20 +35,11 @@ int main(int argc, char** argv) {
   hidden.add_options()("roots", po::value(&roots));
   po::positional_options_description pos;
   pos.add("roots", -1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "unison-passstats: " << e.what() << "\n" << opts << "\n";
-    return 2;
-  }
-  if (vm.count("help") || roots.empty()) {
-    std::cout << opts << "\n";
-    return vm.count("help") ? 0 : 2;
-  }
+  if (auto status = cli::parse({.program = "unison-passstats", .visible = &opts, .hidden = &hidden, .positional = &pos,
+                                .positional_name = "roots"},
+                               argc, argv, vm))
+    return *status;
   if (ao.window < 0) {
     std::cerr << "unison-passstats: --window must be >= 0\n";
     return 2;

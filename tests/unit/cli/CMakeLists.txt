@@ -1,0 +1,1 @@
+unison_add_test(cli_test SOURCES options_test.cpp DEPS unison::cli)
