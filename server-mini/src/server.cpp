@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -179,7 +180,24 @@ void Server::send(net::Transport& t, const net::Endpoint& to, std::string_view t
 }
 
 void Server::send(Client& c, std::string_view text) {
-  if (c.connected) send(*c.socket, c.peer, text);
+  if (!c.connected) return;
+  if (c.hold) {
+    // Composed now, sent by flush(): the message buffers are reused from cycle to cycle and
+    // already carry rcssserver's trailing NUL.
+    if (c.outbox_n == c.outbox.size()) c.outbox.emplace_back();
+    std::string& b = c.outbox[c.outbox_n++];
+    b.assign(text);
+    b.push_back('\0');
+    return;
+  }
+  send(*c.socket, c.peer, text);
+}
+
+void Server::flush(Client& c) {
+  c.hold = false;
+  for (std::size_t i = 0; i < c.outbox_n; ++i)
+    if (c.connected) (void)c.socket->send(c.peer, c.outbox[i]);  // UDP: failures are counted, never fatal
+  c.outbox_n = 0;
 }
 
 void Server::send_init_params(Client& c) {
@@ -364,14 +382,30 @@ protocol::ShowRecord Server::build_show() const {
 
 int Server::poll() {
   int handled = 0;
+  // Right after a wait_for_datagrams that polled every socket, only the sockets it found
+  // readable (and any it could not poll) are read, once: a synch cycle wakes ~22 times for the
+  // (done)s, and reading all ~25 sockets until a round finds nothing cost ~50 failing recvfrom
+  // calls per wake-up. Anything that arrived since is found by the next wait at once. Without
+  // that hint (a poll() of its own), every socket is read until a round finds nothing.
+  const bool hinted = ready_hint_;
+  ready_hint_ = false;
+  auto is_ready = [&](const net::Transport* t) {
+    if (!hinted) return true;
+    const auto it = std::find(wait_list_.begin(), wait_list_.end(), t);
+    return it == wait_list_.end() || ready_[static_cast<std::size_t>(it - wait_list_.begin())] != 0;
+  };
   for (;;) {
     bool any = false;
     // Reads every datagram waiting on one socket and hands each to its handler.
     auto drain = [&](auto& socket, auto&& handle) {
+      if (!is_ready(socket.get())) return;
       while (auto d = socket->try_receive()) {
         ++handled;
         any = true;
         handle(*d);
+        // After a wait, one datagram per readable socket: a (done) comes alone, and the
+        // level-triggered wait reports a socket with more at once (no failing read per socket).
+        if (hinted) break;
       }
     };
     drain(init_port_, [&](const net::Datagram& d) { handle_init_port(d); });
@@ -397,14 +431,13 @@ int Server::poll() {
     if (trainer_ && trainer_->socket) {
       drain(trainer_->socket, [&](const net::Datagram& d) { handle_trainer(d); });
     }
-    if (!any) break;
+    if (!any || hinted) break;
   }
   return handled;
 }
 
 void Server::wait_for_datagrams(Clock::TimePoint until) {
-  // One ppoll over every socket instead of sleeping and re-reading each of them: the server wakes
-  // as soon as a client speaks and spends no system time while it waits. At most 20 ms, so that
+  // The server wakes as soon as a client speaks and spends no system time while it waits. At most 20 ms, so that
   // a clock that does not advance (tests) or a signal never blocks the loop for long.
   wait_list_.clear();
   wait_list_.push_back(init_port_.get());
@@ -415,7 +448,12 @@ void Server::wait_for_datagrams(Clock::TimePoint until) {
   wait_list_.push_back(trainer_port_.get());
   if (trainer_) wait_list_.push_back(trainer_->socket.get());
   const auto left = std::chrono::duration_cast<std::chrono::microseconds>(until - clock_.now());
-  net::wait_any(wait_list_, std::clamp(left, std::chrono::microseconds{0}, std::chrono::microseconds{20000}));
+  auto timeout = std::clamp(left, std::chrono::microseconds{0}, std::chrono::microseconds{20000});
+  // One epoll set over the sockets, kept from wake to wake (net::ReadySet): a wake-up costs
+  // O(readable sockets), and the readable ones are kept for the next poll().
+  const auto ready = ready_set_.wait(wait_list_, timeout);
+  ready_.assign(ready.begin(), ready.end());
+  ready_hint_ = ready_set_.selective();
 }
 
 void Server::handle_init_port(const net::Datagram& d) {
@@ -637,8 +675,11 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
           says_.push_back(Say{c.id, p->pos, x.message});
           observers_hear_say(c, x.message);
         } else if constexpr (std::is_same_v<T, protocol::ChangeView>) {
+          // In synch_see mode a (change_view W low) is ignored as a whole: neither the width
+          // nor the change_view count change (Player::change_view; errors.txt E1.069,
+          // golden/sensors cycle 350).
+          if (s.synch_see && x.quality == ViewQuality::Low) return;
           s.width = x.width;
-          // In synch_see mode the quality stays high (low is ignored; errors.txt E1.069).
           if (!s.synch_see && x.quality) s.quality = *x.quality;
           ++s.change_view;
           const double half = view_width_deg(s) / 2.0;
@@ -783,22 +824,42 @@ void Server::deliver_says(Client& c, std::string& buf) {
 void Server::send_sensors(bool think) {
   Match& m = *match_;
   std::string buf;
+  // The pointing arms (Arm::isPointing: for point_to_duration cycles after a pointto), seen by
+  // the others in (see) and (fullstate).
+  arms_.clear();
+  for (const auto& cp : clients_)
+    if (cp->sensor.point_target && cp->sensor.arm_expires > 0) arms_.push_back(PointingArm{cp->id, *cp->sensor.point_target});
   for (auto& cp : clients_) {
     Client& c = *cp;
+    c.waited = false;
     if (!c.connected) continue;
     const PlayerState* p = m.player(c.id);
     if (!p) continue;
+    c.waited = think;
+    // A player's messages of the cycle are composed first and then sent back to back: the
+    // client then wakes once for the burst instead of once per datagram (in a 22-client synch
+    // match each datagram cost a context switch); what each client receives, and in which
+    // order, is unchanged.
+    c.hold = true;
     for (const RefereeEvent& e : heard_events_) {
       if (!e.heard) continue;
       send(c, fmt::format("(hear {} referee {})", e.time, e.message));
     }
     send(c, protocol::to_string(protocol::ServerMessage{make_sense_body(m, *p, c.sensor)}));
     const bool fullstate = c.id.side == Side::Left ? options_.server.fullstate_l : options_.server.fullstate_r;
-    if (fullstate) send(c, protocol::to_string(protocol::ServerMessage{make_fullstate(m, *p, c.sensor)}));
+    if (fullstate) send(c, protocol::to_string(protocol::ServerMessage{make_fullstate(m, *p, c.sensor, arms_)}));
     deliver_says(c, buf);
     for (const std::string& h : trainer_says_) send(c, fmt::format("(hear {} coach {})", m.time(), h));
     bool see = false;
-    if (c.sensor.synch_see || options_.server.synch_mode) {
+    if (c.sensor.synch_see) {
+      // Player::sendSynchVisual -> VisualSenderPlayer::sendVisual: a per-player counter of the
+      // cycles since its last see (from its connection on, not reset by change_view) reaching the
+      // view width's interval, so the phase is the player's own (golden/sensors).
+      if (++c.see_count >= see_interval_steps(c.sensor.width)) {
+        c.see_count = 0;
+        see = true;
+      }
+    } else if (options_.server.synch_mode) {
       see = step_count_ % static_cast<std::uint64_t>(see_interval_steps(c.sensor.width)) == 0;
     } else {
       // Asynchronous see: narrow 75 / normal 150 / wide 300 ms, halved for low quality; one
@@ -811,8 +872,9 @@ void Server::send_sensors(bool think) {
         see = true;
       }
     }
-    if (see) send(c, protocol::to_string(protocol::ServerMessage{make_see(m, *p, c.sensor, sensor_rng_)}));
+    if (see) send(c, protocol::to_string(protocol::ServerMessage{make_see(m, *p, c.sensor, sensor_rng_, arms_)}));
     if (think) send(c, "(think)");
+    flush(c);
   }
   trainer_says_.clear();
   deliver_coach_messages(buf);
@@ -963,7 +1025,11 @@ void Server::step() {
 }
 
 bool Server::all_done() const {
-  if (!std::all_of(clients_.begin(), clients_.end(), [](const auto& c) { return !c->connected || c->done; }))
+  // Only the players sent (think) this cycle are waited for (Stadium::doSendThink takes its list
+  // of players to wait for before sending): one that connects during the wait gets its first
+  // (think) next cycle and would otherwise stall this one for synch_timeout_ms.
+  if (!std::all_of(clients_.begin(), clients_.end(),
+                   [](const auto& c) { return !c->connected || !c->waited || c->done; }))
     return false;
   // The trainer and the online coaches are waited for while their eye is on (they get (think)).
   if (trainer_ && trainer_->eye && trainer_->peer.port != 0 && !trainer_->done) return false;
@@ -974,6 +1040,12 @@ bool Server::all_done() const {
 void Server::run_synch_cycle() {
   const auto start = clock_.now();
   send_sensors(true);
+  finish_synch_cycle(start);
+}
+
+void Server::finish_synch_cycle() { finish_synch_cycle(clock_.now()); }
+
+void Server::finish_synch_cycle(Clock::TimePoint start) {
   const auto deadline = start + std::chrono::milliseconds(options_.mini.synch_timeout_ms);
   bool timed_out = false;
   for (;;) {
@@ -990,7 +1062,7 @@ void Server::run_synch_cycle() {
     if (!c->connected) continue;
     if (c->done) {
       c->misses = 0;
-    } else if (++c->misses >= options_.mini.synch_max_misses) {
+    } else if (c->waited && ++c->misses >= options_.mini.synch_max_misses) {
       // Given up: the player stays on the field but no longer stalls the cycle.
       c->connected = false;
       ++stats_.clients_gone;
@@ -1016,7 +1088,9 @@ void Server::run_synch_cycle() {
       ++stats_.clients_gone;
     }
   execute_queued();
-  if (match_->mode() == PlayMode::BeforeKickOff) {
+  // Stadium::doSendThink sleeps 50 ms per cycle only while time() <= 0 (players still
+  // connecting), not in the before_kick_off of the second half.
+  if (match_->mode() == PlayMode::BeforeKickOff && match_->time() <= 0) {
     const auto min_end = start + std::chrono::milliseconds(options_.mini.before_kick_off_step_ms);
     while (clock_.now() < min_end) {
       poll();

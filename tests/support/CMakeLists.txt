@@ -2,3 +2,7 @@
 # core/protocol so that the tests read the recordings with the parsers the programs use.
 unison_add_library(test_support SOURCES src/fixture_trace.cpp src/golden_scenario.cpp
                    DEPS unison::protocol unison::logio)
+# The recordings replayed against our server in-process (golden replay and sensor tests); a
+# separate library so that the readers above do not depend on the server.
+unison_add_library(test_support_server SOURCES src/server_replay.cpp
+                   DEPS unison::test_support unison::server unison::net)

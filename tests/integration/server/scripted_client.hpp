@@ -6,12 +6,18 @@
 // fullstate_l/_r on), so its commands are a pure function of what the server sent: two runs on
 // the same seed give the same commands.
 
+#include <poll.h>
+#include <sys/socket.h>
+
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -64,21 +70,93 @@ class ScriptedClient {
 
  private:
   void loop() {
+    // Reads the socket's descriptor directly: one poll(2) per wake-up, then every waiting
+    // datagram with non-blocking recv(2) (UdpTransport::receive costs a failed read, a poll and
+    // a read per datagram). Only the latest (fullstate) before a (think) is parsed, and only
+    // for what act() uses: the commands stay a pure function of what the server sent.
+    const int fd = sock_->poll_descriptor();
+    std::vector<char> buf(65536);
+    std::string fullstate;
+    bool fresh = false;
     while (!stop_) {
-      auto d = sock_->receive(std::chrono::milliseconds(20));
-      if (!d) continue;
-      const std::string_view text = d->data.c_str();
-      if (text.starts_with("(fullstate ")) {
-        auto m = protocol::parse_server_message(text, 18);
-        if (m)
-          if (auto* f = std::get_if<protocol::Fullstate>(&*m)) fs_ = std::move(*f);
-      } else if (text.starts_with("(think)")) {
-        ++thinks_;
-        act();
-      } else if (text.find("referee time_over") != std::string_view::npos) {
-        time_over_ = true;
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 20) <= 0) continue;
+      for (;;) {
+        const ssize_t n = ::recv(fd, buf.data(), buf.size() - 1, MSG_DONTWAIT);
+        if (n < 0) break;
+        buf[static_cast<std::size_t>(n)] = '\0';
+        const std::string_view text = buf.data();  // up to the server's trailing NUL
+        if (text.starts_with("(fullstate ")) {
+          fullstate.assign(text);
+          fresh = true;
+        } else if (text.starts_with("(think)")) {
+          if (fresh) {
+            if (auto f = parse_fullstate(fullstate)) fs_ = std::move(*f);
+            fresh = false;
+          }
+          ++thinks_;
+          act();
+        } else if (text.find("referee time_over") != std::string_view::npos) {
+          time_over_ = true;
+        }
       }
     }
+  }
+
+  /// What act() reads of a (fullstate ...): the play mode, the ball's position and every
+  /// player's side, number, position and body direction (the same doubles as
+  /// protocol::parse_server_message gives: both read them with std::from_chars).
+  struct FsPlayer {
+    Side side = Side::Left;
+    Unum unum = 0;
+    double x = 0.0, y = 0.0, body = 0.0;
+  };
+  struct Fs {
+    std::string play_mode;
+    double ball_x = 0.0, ball_y = 0.0;
+    std::vector<FsPlayer> players;
+  };
+  static std::optional<Fs> parse_fullstate(std::string_view t) {
+    Fs f;
+    auto numbers = [&t](std::size_t at, double* out, int n) -> bool {
+      const char* p = t.data() + at;
+      const char* end = t.data() + t.size();
+      for (int i = 0; i < n; ++i) {
+        while (p < end && *p == ' ') ++p;
+        const auto r = std::from_chars(p, end, out[i]);
+        if (r.ec != std::errc{}) return false;
+        p = r.ptr;
+      }
+      return true;
+    };
+    const std::size_t pm = t.find("(pmode ");
+    if (pm == std::string_view::npos) return std::nullopt;
+    const std::size_t pm_end = t.find(')', pm);
+    if (pm_end == std::string_view::npos) return std::nullopt;
+    f.play_mode.assign(t.substr(pm + 7, pm_end - pm - 7));
+    const std::size_t b = t.find("((b) ", pm_end);
+    if (b == std::string_view::npos) return std::nullopt;
+    double ball[2];
+    if (!numbers(b + 5, ball, 2)) return std::nullopt;
+    f.ball_x = ball[0];
+    f.ball_y = ball[1];
+    for (std::size_t at = t.find("((p ", b); at != std::string_view::npos; at = t.find("((p ", at + 4)) {
+      FsPlayer p;
+      p.side = t[at + 4] == 'l' ? Side::Left : Side::Right;
+      int unum = 0;
+      const auto r = std::from_chars(t.data() + at + 6, t.data() + t.size(), unum);
+      if (r.ec != std::errc{}) return std::nullopt;
+      p.unum = static_cast<Unum>(unum);
+      const std::size_t close = t.find(')', at + 4);
+      if (close == std::string_view::npos) return std::nullopt;
+      double v[5];  // x y vx vy body
+      if (!numbers(close + 1, v, 5)) return std::nullopt;
+      p.x = v[0];
+      p.y = v[1];
+      p.body = v[4];
+      f.players.push_back(p);
+    }
+    return f;
   }
 
   void send(std::string cmds) {
@@ -96,7 +174,7 @@ class ScriptedClient {
 
   void act() {
     if (!fs_) return send("");
-    const protocol::Fullstate& f = *fs_;
+    const Fs& f = *fs_;
     const bool set_up = f.play_mode == "before_kick_off" || f.play_mode.starts_with("goal_l") ||
                         f.play_mode.starts_with("goal_r");
     if (set_up) {
@@ -110,12 +188,12 @@ class ScriptedClient {
       return send("");
     }
     moved_ = false;
-    const protocol::FullstatePlayer* me = nullptr;
+    const FsPlayer* me = nullptr;
     for (const auto& p : f.players)
       if (p.side == side_ && p.unum == unum_) me = &p;
     if (!me) return send("");
     const double bx = f.ball_x, by = f.ball_y;
-    auto dist_to_ball = [&](const protocol::FullstatePlayer& p) { return std::hypot(bx - p.x, by - p.y); };
+    auto dist_to_ball = [&](const FsPlayer& p) { return std::hypot(bx - p.x, by - p.y); };
     int closer = 0;
     for (const auto& p : f.players)
       if (p.side == side_ && (p.unum != unum_) && dist_to_ball(p) < dist_to_ball(*me)) ++closer;
@@ -141,7 +219,7 @@ class ScriptedClient {
   std::optional<net::UdpTransport> sock_;
   Side side_ = Side::Left;
   Unum unum_ = 0;
-  std::optional<protocol::Fullstate> fs_;
+  std::optional<Fs> fs_;
   bool moved_ = false;
   std::atomic<bool> stop_{false};
   std::atomic<int> thinks_{0};

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <unordered_set>
@@ -172,4 +173,39 @@ TEST(WaitAny, WakesForAnyOfManySocketsAndTimesOut) {
   ASSERT_TRUE(got.has_value());
   EXPECT_EQ(got->data, "(done)");
   EXPECT_FALSE(unison::net::wait_any(all, 0us));
+}
+
+// ReadySet: the epoll set says which sockets are readable, keeps working from wait to wait, and is
+// rebuilt when the list changes.
+TEST(ReadySet, FlagsOnlyTheReadableSockets) {
+  std::vector<UdpTransport> sockets;
+  for (int k = 0; k < 6; ++k) sockets.push_back(open_or_die());
+  auto client = open_or_die();
+  std::vector<unison::net::Transport*> list;
+  for (int k = 0; k < 5; ++k) list.push_back(&sockets[static_cast<std::size_t>(k)]);
+  unison::net::ReadySet set;
+  auto none = set.wait(list, 2ms);
+  EXPECT_TRUE(set.selective());
+  EXPECT_EQ(std::count(none.begin(), none.end(), 1), 0);
+  ASSERT_TRUE(client.send(sockets[1].local_endpoint(), "(done)"));
+  ASSERT_TRUE(client.send(sockets[4].local_endpoint(), "(done)"));
+  for (int tries = 0; tries < 100; ++tries) {  // both datagrams may not be there at the first wake
+    auto r = set.wait(list, 1s);
+    if (r[1] && r[4]) break;
+  }
+  const auto flags = [&](std::chrono::microseconds timeout) {
+    const auto f = set.wait(list, timeout);
+    return std::vector<std::uint8_t>(f.begin(), f.end());
+  };
+  EXPECT_EQ(flags(0us), (std::vector<std::uint8_t>{0, 1, 0, 0, 1}));
+  EXPECT_TRUE(sockets[1].try_receive().has_value());
+  EXPECT_TRUE(sockets[4].try_receive().has_value());
+  EXPECT_EQ(flags(0us), (std::vector<std::uint8_t>(5, 0)));
+  // A longer list (a client connected): rebuilt, and the new socket is watched too.
+  list.push_back(&sockets[5]);
+  ASSERT_TRUE(client.send(sockets[5].local_endpoint(), "(init X)"));
+  auto grown = set.wait(list, 1s);
+  ASSERT_EQ(grown.size(), 6u);
+  EXPECT_EQ(grown[5], 1);
+  EXPECT_EQ(grown[0], 0);
 }

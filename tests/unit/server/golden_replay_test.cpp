@@ -2,10 +2,10 @@
 // Server in-process (core/net MemoryNetwork, synch mode), with the recorded trainer and player
 // datagrams, and compared with what the real rcssserver 19 sent.
 //
-// The replay follows the harness's lockstep (golden/physics/README.txt): every client datagram of
-// the trace is sent in trace order; a trainer (done) closes a cycle, which is then run with
-// Server::run_synch_cycle (sensors, wait for every (done), the queued player commands in player
-// order after the trainer's placements, one step). Compared, per player, from the setup cycle
+// The replay (test_support::replay_on_server) follows the harness's lockstep
+// (golden/physics/README.txt): every client datagram of the trace is sent in trace order; a
+// trainer (done) closes a cycle: the (done)s are taken, the queued player commands run in player
+// order after the trainer's placements, one step, then the next cycle's sensors. Compared, per player, from the setup cycle
 // ("# BEGIN scenario") on:
 //  - every (fullstate ...) in order: time, play mode, score, ball and every player's position,
 //    velocity, body, neck, stamina, effort, recovery, capacity, the k/t markers and the receiver's
@@ -25,12 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "unison/net/memory_transport.hpp"
-#include "unison/protocol/sexpr.hpp"
 #include "unison/protocol/server_messages.hpp"
-#include "unison/server/options.hpp"
-#include "unison/server/server.hpp"
 #include "unison/test_support/fixture_trace.hpp"
+#include "unison/test_support/server_replay.hpp"
 
 namespace unison::server {
 namespace {
@@ -43,37 +40,6 @@ const std::map<std::string, std::string> kKnown = {
      "before kick-off the real referee moves players in the wrong half to a random spot (drand)"},
     {"kickoff_start", "the same random placement of a player in the opponent half before the kick-off"},
 };
-
-std::string unescape_nl(std::string s) {
-  for (std::size_t p = s.find("\\n"); p != std::string::npos; p = s.find("\\n", p + 1)) s.replace(p, 2, "\n");
-  return s;
-}
-
-Options options_of(const std::string& cmd) {
-  std::vector<std::string> words;
-  std::string w;
-  for (char c : cmd) {
-    if (c == ' ') {
-      if (!w.empty()) words.push_back(w);
-      w.clear();
-    } else if (c != '\'') {
-      w += c;
-    }
-  }
-  if (!w.empty()) words.push_back(w);
-  std::vector<std::string_view> args;
-  for (std::size_t i = 1; i < words.size(); ++i)
-    if (words[i].find("log") == std::string::npos) args.push_back(words[i]);
-  auto o = parse_command_line(std::span<const std::string_view>(args));
-  EXPECT_TRUE(o) << cmd << ": " << (o ? "" : o.error().message);
-  Options opt = o ? *o : Options{};
-  opt.server.game_logging = false;
-  opt.server.text_logging = false;
-  opt.mini.seed = 1;
-  opt.mini.synch_timeout_ms = 20;  // only the connection preamble ever waits
-  opt.mini.before_kick_off_step_ms = 0;
-  return opt;
-}
 
 struct Counts {
   int fullstates = 0, values = 0, hears = 0, cycles = 0;
@@ -162,9 +128,7 @@ Scenario replay(const std::string& path) {
   const auto is_begin = [](const TraceLine& l) {
     return l.kind == TraceLine::Kind::Comment && l.text.starts_with("BEGIN scenario");
   };
-  std::string cmd;
-  for (const TraceLine& l : *trace)
-    if (l.kind == TraceLine::Kind::Comment && l.text.starts_with("SERVER_CMD ")) cmd = l.text.substr(11);
+  const std::string cmd = test_support::trace_server_cmd(*trace);
   if (cmd.empty()) {
     sc.error = "no SERVER_CMD";
     return sc;
@@ -182,65 +146,29 @@ Scenario replay(const std::string& path) {
       want_hear[who].push_back(msg);
   }
 
-  net::MemoryNetwork net;
-  SteadyClock clock;
-  const Options opt = options_of(cmd);
-  auto bind = [&](std::uint16_t port) {
-    auto t = net.open("127.0.0.1", port);
-    EXPECT_TRUE(t);
-    return std::move(*t);
-  };
-  Server server(opt, bind(6000), [&]() -> Expected<std::unique_ptr<net::Transport>> { return std::unique_ptr<net::Transport>(bind(0)); }, clock);
-  server.set_trainer_port(bind(6001));
+  auto opt = test_support::golden_server_options(cmd);
+  if (!opt) {
+    sc.error = cmd + ": " + opt.error().to_string();
+    return sc;
+  }
+  const test_support::ServerReplay run = test_support::replay_on_server(*trace, *opt);
+  sc.counts.cycles = run.cycles;
   struct Peer {
-    std::unique_ptr<net::MemoryTransport> socket;
-    std::optional<net::Endpoint> server_port;  ///< its dedicated port once answered
     std::vector<std::string> got_fs, got_hear;
   };
   std::map<std::string, Peer> peers;
-  bool collecting = false;
-  bool begin_seen = false;
-  auto drain = [&] {
-    for (auto& [who, p] : peers)
-      while (auto d = p.socket->try_receive()) {
-        if (!p.server_port && d->from.port != 6000 && d->from.port != 6001) p.server_port = d->from;
-        std::string msg(protocol::truncate_at_nul(d->data));
-        if (collecting && msg.starts_with("(fullstate ")) p.got_fs.push_back(msg);
-        if (begin_seen && msg.starts_with("(hear ") && msg.find("referee") != std::string::npos && msg.find('"') == std::string::npos)
-          p.got_hear.push_back(msg);
-      }
-  };
-  int groups_after_begin = 0;
-  for (const TraceLine& l : *trace) {
-    if (is_begin(l)) begin_seen = true;
-    if (l.kind != TraceLine::Kind::FromClient) continue;
-    const std::string& who = l.client;
-    const std::string datagram = unescape_nl(l.text);
+  for (const auto& [who, msgs] : run.received) {
     Peer& p = peers[who];
-    if (!p.socket) p.socket = bind(0);
-    drain();
-    const bool init = datagram.starts_with("(init");
-    net::Endpoint to = p.server_port.value_or(net::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(who == "t" ? 6001 : 6000)});
-    if (init && !p.server_port) to = net::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(who == "t" ? 6001 : 6000)};
-    (void)p.socket->send(to, datagram + std::string(1, '\0'));
-    // Only an init is handled at once (its reply names the client's dedicated port); the rest
-    // waits for the cycle, so that the sensors of the cycle go out before its commands act.
-    if (init) {
-      server.poll();
-      drain();
-    }
-    if (who == "t" && datagram.find("(done)") != std::string::npos && datagram.starts_with("(done)")) {
-      // The trainer's (done) is the last datagram of a harness cycle: run the cycle.
-      if (begin_seen && ++groups_after_begin == 2) collecting = true;
-      if (collecting) drain();
-      server.run_synch_cycle();
-      ++sc.counts.cycles;
-      drain();
+    for (const test_support::ReplayedMessage& m : msgs) {
+      const std::string& msg = m.text;
+      // The fullstates sent after the setup cycle's step (the first recorded after BEGIN), and
+      // the referee hears from BEGIN on.
+      if (m.cycles_after_begin >= 1 && msg.starts_with("(fullstate ")) p.got_fs.push_back(msg);
+      if (m.after_begin && msg.starts_with("(hear ") && msg.find("referee") != std::string::npos &&
+          msg.find('"') == std::string::npos)
+        p.got_hear.push_back(msg);
     }
   }
-  collecting = true;
-  server.send_sensors(true);
-  drain();
   const bool known = kKnown.count(sc.name) != 0;
   (void)known;
   for (auto& [who, p] : peers) {

@@ -43,7 +43,7 @@ namespace unison::server {
   X(double, comm_drop, 0.0, "probability that each player say is lost (0..1)")                    \
   X(int, max_datagram, 8192, "[bytes] longer datagrams are dropped and counted (rcssserver buffer: 8192)") \
   X(int, before_kick_off_step_ms, 50,                                                            \
-    "[ms] synch mode: shortest wall time of a step before kick-off (rcssserver sleeps 50 ms)")
+    "[ms] synch mode: shortest wall time of a step before the first kick-off (rcssserver sleeps 50 ms while time is 0)")
 
 /// Our own options (mini::NAME).
 struct MiniParams {

@@ -7,6 +7,7 @@
 // observer's head (body + neck) in degrees, rounded to integers (rcssserver Rad2IDegRound).
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "unison/base/ids.hpp"
@@ -50,12 +51,22 @@ double quantize_dist(double d, double qstep);
 /// (sense_body T ...) for player `p` (all v18/v19 fields; v13+ capacity, v14+ foul, v18+ focus).
 protocol::SenseBody make_sense_body(const Match& m, const PlayerState& p, const SensorState& s);
 
-/// (see T ...): flags, goals, lines, ball and players as `p` sees them with view state `s`.
-/// `rng` draws the identity-by-distance coin flips and the v19 Gaussian noise.
-protocol::See make_see(const Match& m, const PlayerState& p, const SensorState& s, Rng& rng);
+/// A player whose arm points (pointto, for point_to_duration cycles): its target [global].
+struct PointingArm {
+  PlayerId who{};
+  Vec2 target{};
+};
 
-/// (fullstate T ...) (always global coordinates, also for right-side players; SPEC §0.1).
-protocol::Fullstate make_fullstate(const Match& m, const PlayerState& p, const SensorState& s);
+/// (see T ...): flags, goals, lines, ball and players as `p` sees them with view state `s`.
+/// `rng` draws the identity-by-distance coin flips, the v19 Gaussian noise and the noise of the
+/// seen arm directions of the players in `arms`.
+protocol::See make_see(const Match& m, const PlayerState& p, const SensorState& s, Rng& rng,
+                       std::span<const PointingArm> arms = {});
+
+/// (fullstate T ...) (always global coordinates, also for right-side players; SPEC §0.1), with
+/// the arm target (distance, direction [rad] relative to the head) of the players in `arms`.
+protocol::Fullstate make_fullstate(const Match& m, const PlayerState& p, const SensorState& s,
+                                   std::span<const PointingArm> arms = {});
 
 /// Direction [deg, int] of `from_pos` as heard by a listener at `listener` (relative to head).
 double hear_direction(const PlayerState& listener, Vec2 from_pos);

@@ -95,8 +95,13 @@ class Server {
   /// Synch mode: sensors + (think), wait for every connected player's (done) (at most
   /// mini::synch_timeout_ms; a client that misses mini::synch_max_misses cycles in a row is
   /// given up), then step. Before kick-off a cycle lasts at least
-  /// mini::before_kick_off_step_ms (rcssserver sleeps 50 ms).
+  /// mini::before_kick_off_step_ms while time is 0 (rcssserver sleeps 50 ms).
   void run_synch_cycle();
+  /// The second half of run_synch_cycle (wait for the (done)s, then step), for a driver that
+  /// sends the sensors itself right after each step, as rcssserver's loop does (step, sensors,
+  /// think, wait): the golden replays, where a client connecting within a cycle must not get
+  /// that cycle's sensors.
+  void finish_synch_cycle();
   /// Real-time mode: sensors, then receive until simulator_step ms have passed, then step.
   void run_realtime_cycle();
   /// Runs cycles until the match is over or `should_stop()` is true; then closes the logs.
@@ -135,6 +140,7 @@ class Server {
     std::string message;
   };
 
+  void finish_synch_cycle(Clock::TimePoint start);
   void handle_init_port(const net::Datagram& d);
   void handle_client(Client& c, const net::Datagram& d);
   void handle_coach_port(const net::Datagram& d);
@@ -167,6 +173,7 @@ class Server {
   void execute_queued();
   void send(net::Transport& t, const net::Endpoint& to, std::string_view text);
   void send(Client& c, std::string_view text);
+  void flush(Client& c);
   void send_init_params(Client& c);
   void log_recv(const Client& c, std::string_view text);
   void deliver_says(Client& c, std::string& buf);
@@ -186,6 +193,9 @@ class Server {
   std::unique_ptr<net::Transport> coach_port_;
   std::unique_ptr<net::Transport> trainer_port_;
   std::vector<net::Transport*> wait_list_;  ///< every socket, rebuilt by wait_for_datagrams()
+  net::ReadySet ready_set_;                 ///< wait_for_datagrams' epoll set over wait_list_
+  std::vector<std::uint8_t> ready_;         ///< per wait_list_ entry: readable at the last wait
+  bool ready_hint_ = false;                 ///< ready_ is valid for the next poll()
   SocketFactory new_socket_;
   std::uint64_t seed_ = 0;
   SeededRng match_rng_;
@@ -205,6 +215,7 @@ class Server {
   std::vector<Say> says_;            ///< says of the current cycle (heard at the next sensors)
   std::vector<Say> says_to_deliver_; ///< says of the previous cycle, heard at this sensors
   std::vector<RefereeEvent> heard_events_;  ///< referee messages of the last step
+  std::vector<PointingArm> arms_;           ///< send_sensors: the arms pointing this cycle (reused buffer)
   std::vector<PlayMode> pending_modes_;     ///< mode changes not yet in the rcg
   ServerStats stats_;
   std::uint64_t step_count_ = 0;  ///< steps since start (also before kick-off): see timing

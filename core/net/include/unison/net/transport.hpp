@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -59,5 +60,33 @@ class Transport {
 /// are checked first and, when no UDP socket is among them, the wait is at most 100 us (their
 /// datagrams arrive from the caller's own thread or from a test's threads).
 bool wait_any(std::span<Transport* const> transports, std::chrono::microseconds timeout);
+
+/// Waits on many transports with one epoll(7) set that persists between waits (rebuilt only when
+/// the list of descriptors changes), and tells which of them are readable, so that a loop woken
+/// ~22 times a cycle (the server's (done)s) reads only the sockets that have something: with
+/// wait_any every descriptor was registered anew at each wake and every socket read after it.
+/// The transports of a list must stay alive between waits (a closed descriptor leaves the set).
+class ReadySet {
+ public:
+  ReadySet() = default;
+  ReadySet(const ReadySet&) = delete;
+  ReadySet& operator=(const ReadySet&) = delete;
+  ~ReadySet();
+
+  /// Waits until one of `transports` has a datagram, at most `timeout` (rounded up to whole ms),
+  /// and returns one flag per transport: 1 = read it (it may have datagrams), 0 = it has none.
+  /// A transport without a descriptor (in memory) is always 1, and with no descriptor at all the
+  /// wait is at most 100 us, as in wait_any. All 1 when the set cannot be made (descriptor limit:
+  /// then it waits with wait_any) or after an interrupted wait (EINTR), which returns at once.
+  std::span<const std::uint8_t> wait(std::span<Transport* const> transports, std::chrono::microseconds timeout);
+  /// The flags of the last wait came from the epoll set (false: all 1 for one of the reasons above).
+  [[nodiscard]] bool selective() const { return selective_; }
+
+ private:
+  int epoll_fd_ = -1;
+  std::vector<std::pair<int, std::size_t>> registered_, wanted_;  ///< (descriptor, list index)
+  std::vector<std::uint8_t> ready_;
+  bool selective_ = false;
+};
 
 }  // namespace unison::net
