@@ -43,8 +43,80 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     sim.push_back(a.of(mate.unum) ? *a.of(mate.unum) : Entry{mate.unum});
     sim_asg.push_back(std::move(a));
   }
-  // Conflicts on the ball, seen through the simulation.
-  if (d.mine.task == Task::Go2Ball) {
+  const Mate* self = own.mate(me);
+  const bool frozen = self && (self->frozen || self->stuck);
+  if (own.claims_on) {
+    // Communication on: the said intents decide ball conflicts (every claimant compares the same
+    // said numbers), the simulation only shows who would go.
+    std::vector<const Mate*> claimants;
+    for (const auto& m8 : own.mates)
+      if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me && !m8.frozen && !m8.stuck)
+        claimants.push_back(&m8);
+    // (A pass claim is no claim on the ball once the pass is played: the receiver goes.)
+    const bool i_claimed = self && self->claim && self->claim->handling && !self->claim->pass_to;
+    // Both said they handle the ball: the lower said cost (less the cycles since) keeps it, then
+    // the lower number, which both compute alike from the same two messages.
+    const auto beats = [&](const Mate* c) {
+      const double c_now = c->claim->cost - c->claim->age, me_now = self->claim->cost - self->claim->age;
+      return c_now < me_now || (c_now == me_now && c->unum < me);
+    };
+    const bool i_win = i_claimed && std::none_of(claimants.begin(), claimants.end(), beats);
+    if (d.mine.task == Task::Go2Ball) {
+      const double my_cost = d.mine.cost.value_or(1e9);
+      for (const Mate* c : claimants) {
+        bool yield = false;
+        if (i_claimed) {
+          yield = beats(c);
+        } else {
+          // A newcomer: the claimant keeps the ball unless this agent is clearly faster. Then it
+          // challenges: it says its claim now but goes only next cycle, when the claimant has
+          // heard it too and both compare the same two said costs (no cycle with two handlers).
+          const double c_now = c->claim->cost - (c->claim->age + 1);
+          yield = true;
+          // Only in the ball handler's speaking cycles (speaks_now), when the claimant speaks too
+          // and each hears the other.
+          if (my_cost + p.claim_take_margin < c_now && handler_slot(own.time)) d.challenge = my_cost;
+        }
+        if (yield) {
+          const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, me);
+          if (const Entry* x = a.of(me)) d.mine = *x;
+          d.yielded = true;
+          break;
+        }
+      }
+    }
+    if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck && !frozen &&
+        d.mine.task != Task::ReceivePass && i_win) {  // a pass to it comes first
+      // The incumbent: it said it handles the ball and no other claim beats it, so nobody else
+      // goes (the others yield to its claim): it keeps the ball although its own view now prefers
+      // a teammate, until that teammate says it takes it.
+      const auto hs = d.own.ball_handlers();
+      if (!hs.empty() && std::find(hs.begin(), hs.end(), me) == hs.end()) {
+        const TeamAssignment a = assign_team_ball_to(own, m, f, p, me);
+        if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
+          d.mine = *x;
+          d.kept = true;
+        }
+      }
+    }
+    if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck && !frozen &&
+        claimants.empty() && !d.yielded && !i_claimed) {
+      // Nobody said it handles the ball: the handler of the own view (believed so last cycle
+      // too, so that it had the time to say it) does not; the next best takes it.
+      const auto hs = d.own.ball_handlers();
+      if (hs.size() == 1 && hs.front() != me) {
+        const Mate* j = own.mate(hs.front());
+        if (j && is_ball_handling(j->previous) && !(j->claim && j->claim->handling)) {
+          const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, j->unum);
+          if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
+            d.mine = *x;
+            d.took_over = true;
+          }
+        }
+      }
+    }
+  } else if (d.mine.task == Task::Go2Ball) {
+    // Conflicts on the ball, seen through the simulation.
     for (const auto& e : sim) {
       if (is_ball_handling(e.task) && better_claim(e, d.mine)) {
         const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, me);
@@ -54,9 +126,15 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
       }
     }
   }
-  if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck) {
+  if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck && !frozen &&
+      !d.yielded) {
     bool anyone = false;
     for (const auto& e : sim) anyone = anyone || is_ball_handling(e.task);
+    // With the claims, the own view's handler not saying so is handled above.
+    if (own.claims_on && !d.own.ball_handlers().empty()) anyone = true;
+    if (own.claims_on)
+      for (const auto& m8 : own.mates)
+        anyone = anyone || (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me);
     if (!anyone) {
       for (const auto& a : sim_asg) {
         if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
@@ -102,13 +180,30 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
       mem_.stuck[iu] = comm && h && h->say && h->say->stuck && wm.time() - h->time <= 30;
     }
   }
+  // The said intents (key features): the teammates' heard ones, and what this agent said itself.
+  for (Unum u = 1; u <= kMaxPlayers; ++u) {
+    auto& c = mem_.claim[static_cast<std::size_t>(u)];
+    c.reset();
+    if (u == me) {
+      const int age = static_cast<int>(wm.time() - said_time_) - 1;
+      if (comm && said_ && age >= 0 && age <= params_.view.claim_max_age)
+        c = Claim{age, said_->handling, static_cast<double>(said_->cost), said_->pass_to};
+      continue;
+    }
+    const auto& h = wm.heard(u);
+    if (!comm || !h || !h->say || !h->say->intent) continue;
+    const int age = static_cast<int>(wm.time() - h->time);
+    if (age < 0 || age > params_.view.claim_max_age) continue;
+    c = Claim{age, h->say->intent->handling, static_cast<double>(h->say->intent->cost), h->say->intent->pass_to};
+  }
   if (wm.play_mode() != last_mode_) {
     last_mode_ = wm.play_mode();
     mode_start_ = wm.time();
   }
   mem_.setplay_elapsed = static_cast<int>(wm.time() - mode_start_);
   // 2.-4. Views, assignments, own part.
-  const TeamView own = build_own_view(wm, mem_, params_.view);
+  TeamView own = build_own_view(wm, mem_, params_.view);
+  own.claims_on = comm;
   std::vector<TeamView> views;
   views.reserve(own.mates.size());
   for (const auto& m : own.mates)
@@ -125,6 +220,14 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
     if (e.target) mem_.previous_target[static_cast<std::size_t>(e.unum)] = e.target->pos;
   }
   return d;
+}
+
+void Coordinator::note_said(const std::optional<SayIntent>& intent, Cycle time) {
+  // Silence does not withdraw a claim: it stands (like the teammates' heard ones) until it is
+  // claim_max_age old or replaced.
+  if (!intent) return;
+  said_ = intent;
+  said_time_ = time;
 }
 
 void Coordinator::note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body) {

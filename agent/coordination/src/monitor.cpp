@@ -73,9 +73,11 @@ std::vector<Unum> DeadDetector::dead_list() const {
   return out;
 }
 
+bool handler_slot(Cycle time) { return time % 3 != 0; }
+
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball) {
-  if (time % 2 == 0) return i_handle_ball;
-  return static_cast<Unum>((time / 2) % kMaxPlayers) + 1 == me;
+  if (handler_slot(time)) return i_handle_ball;
+  return static_cast<Unum>((time / 3) % kMaxPlayers) + 1 == me;
 }
 
 }  // namespace unison::coordination

@@ -200,11 +200,16 @@ std::vector<Unum> TeamAssignment::ball_handlers() const {
 
 // ------------------------------------------------------------------------------ situation, F
 
-bool has_ball(const TeamView& v, const Mate& r, const CostModel& m) {
+bool has_ball(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p) {
   if (!v.ball_known || r.stuck || r.frozen) return false;
   // The viewer knows exactly; a teammate's position is an estimate (its say is on a 0.2 m grid
   // and a cycle old): a margin so that the others see the holder holding the ball as it does.
-  const double margin = r.unum == v.viewer ? 0.0 : kHolderMargin;
+  double margin = r.unum == v.viewer ? 0.0 : kHolderMargin;
+  // It said last cycle that it is at the ball (cost 0) or passes: all views agree on the holder.
+  // Not once the ball flies (a kicked ball is faster than a held one).
+  if (r.unum != v.viewer && r.claim && r.claim->age == 0 && r.claim->handling &&
+      (r.claim->pass_to || r.claim->cost <= 0.0) && v.ball.vel.length() < p.claim_hold_speed)
+    margin = std::max(margin, p.claim_hold_margin);
   return r.state.pos.dist(v.ball.pos) <= m.type_of(r).kickable_area(m.prm().server.ball_size) + margin;
 }
 
@@ -219,7 +224,7 @@ Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p
   std::vector<std::pair<double, const Mate*>> order;
   for (const auto& r : v.mates) {
     if (r.stuck || r.frozen) continue;
-    if (has_ball(v, r, m)) return Phase::Offense;
+    if (has_ball(v, r, m, p)) return Phase::Offense;
     order.emplace_back(intercept_lower_bound(r, v.ball, m.type_of(r), m.prm().server.ball_decay, p.intercept_horizon) -
                            kBoundMargin,
                        &r);
@@ -250,12 +255,16 @@ Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p
 bool feasible_get_unstuck(const Mate& r) { return r.stuck; }
 
 bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p) {
-  return has_ball(v, r, m) && r.state.pos.dist(opp_goal(v)) < p.shoot_dist;
+  return has_ball(v, r, m, p) && r.state.pos.dist(opp_goal(v)) < p.shoot_dist;
 }
 
 std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p) {
-  if (!has_ball(v, r, m)) return std::nullopt;
+  if (!has_ball(v, r, m, p)) return std::nullopt;
   const Vec2 ball = v.ball.pos;
+  if (r.unum != v.viewer && r.claim && r.claim->pass_to && r.claim->age == 0) {
+    if (const Mate* k = v.mate(*r.claim->pass_to); k && k->unum != r.unum && !k->stuck)
+      return PassChoice{k->unum, k->state.pos, 1e6};
+  }
   const double holder_x = to_own(v, r.state.pos).x;
   const bool pressed = nearest_opp_dist(v, r.state.pos) < p.pressure_dist;
   std::optional<PassChoice> best;
@@ -281,13 +290,15 @@ std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const Cost
     double score = kx - 0.1 * dist + 0.3 * std::min(8.0, nearest_opp_dist(v, k.state.pos));
     // Keep the receiver chosen last cycle (so that the receiver's receive_pass stays valid).
     if (r.previous == Task::Pass2Player && r.previous_partner == k.unum) score += 3.0;
+    // ... and the one it said (the receiver heard it and waits for this pass).
+    if (r.claim && r.claim->pass_to == k.unum) score += 8.0;
     if (!best || score > best->score) best = PassChoice{k.unum, k.state.pos, score};  // ties: lower unum
   }
   return best;
 }
 
 bool feasible_dribble(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p) {
-  if (!has_ball(v, r, m)) return false;
+  if (!has_ball(v, r, m, p)) return false;
   const Angle forward = (opp_goal(v) - r.state.pos).dir();
   for (const auto& o : v.opps) {
     if (o.pos.dist(r.state.pos) < p.dribble_space &&
@@ -408,6 +419,7 @@ struct Evaluator {
   Phase phase;
   std::vector<Slot> slots;
   std::optional<Unum> excluded{};
+  std::optional<Unum> only{};  ///< when set, ball handling is feasible for this mate alone
   // Per-slot results of the robot it went to (filled as the greedy proceeds).
   std::vector<std::optional<Unum>> partner;
   std::vector<std::optional<TargetState>> target;
@@ -427,7 +439,7 @@ struct Evaluator {
       : v(v_), m(m_), f(f_), p(p_), phase(ph), slots(priority_list(v_, ph, m_, p_)) {
     partner.resize(slots.size());
     target.resize(slots.size());
-    for (const auto& r : v.mates) holder.push_back(has_ball(v, r, m) ? 1 : 0);
+    for (const auto& r : v.mates) holder.push_back(has_ball(v, r, m, p) ? 1 : 0);
     icpt.resize(v.mates.size());
     icpt_done.assign(v.mates.size(), 0);
     pass.resize(v.mates.size());
@@ -501,7 +513,10 @@ struct Evaluator {
     for (int b = 0; b < a; ++b)
       if (robot_of_slot[static_cast<std::size_t>(b)] >= 0 && needs_ball(slots[static_cast<std::size_t>(b)].task))
         ball_assigned = true;
-    const bool holds = holder[static_cast<std::size_t>(ri)] != 0 && excluded != r.unum && !ball_assigned;
+    const bool barred = excluded == r.unum || (only && *only != r.unum);
+    const bool holds = holder[static_cast<std::size_t>(ri)] != 0 && !barred && !ball_assigned;
+    // A teammate that said it passes does not shoot, dribble or clear in this view.
+    const bool said_pass = r.unum != v.viewer && r.claim && r.claim->pass_to && r.claim->age == 0;
     const auto at_ball = [&] {
       q_target = stand_at(v.ball.pos, opp_goal(v));
       return std::max(0.0, m.cycles(r, *q_target) - bonus(r, s.task));
@@ -509,7 +524,7 @@ struct Evaluator {
     double c = kInfeasible;
     switch (s.task) {
       case Task::Shoot2Goal:
-        if (holds && feasible_shoot(v, r, m, p)) c = at_ball();
+        if (holds && !said_pass && feasible_shoot(v, r, m, p)) c = at_ball();
         break;
       case Task::Pass2Player:
         if (holds) {
@@ -521,17 +536,17 @@ struct Evaluator {
         }
         break;
       case Task::Dribble:
-        if (holds && feasible_dribble(v, r, m, p)) {
+        if (holds && !said_pass && feasible_dribble(v, r, m, p)) {
           c = at_ball();
           const Vec2 ahead = to_global(v, clamp_field(to_own(v, r.state.pos) + Vec2{p.dribble_step, 0.0}, 2.0));
           q_target = stand_at(ahead, opp_goal(v));
         }
         break;
       case Task::ClearBall:
-        if (holds && feasible_clear(v, r, m)) c = at_ball();
+        if (holds && !said_pass && feasible_clear(v, r, m)) c = at_ball();
         break;
       case Task::Go2Ball: {
-        if (excluded == r.unum) break;
+        if (barred) break;
         const auto& ic = intercept_of(ri);
         if (!ic || !feasible_go2ball(v, r, ball_assigned, phase, ic->point)) break;
         q_target = stand_at(ic->point, opp_goal(v));
@@ -592,7 +607,7 @@ struct Evaluator {
 };
 
 TeamAssignment run(const TeamView& v_in, const CostModel& m, const FormationSet& f, const CoordParams& p,
-                   std::optional<Unum> excluded) {
+                   std::optional<Unum> excluded, std::optional<Unum> only = std::nullopt) {
   // Teammates never observed are believed at their formation home, standing, facing the ball.
   TeamView v = v_in;
   for (auto& r : v.mates) {
@@ -606,10 +621,11 @@ TeamAssignment run(const TeamView& v_in, const CostModel& m, const FormationSet&
   // kicker plays the offense list's ball actions (the restart kick).
   if (phase == Phase::OurSetPlay && v.setplay_elapsed >= p.setplay_wait) {
     for (const auto& r : v.mates)
-      if (has_ball(v, r, m) && (!goal_kick_ours(v) || r.goalie)) phase = Phase::Offense;
+      if (has_ball(v, r, m, p) && (!goal_kick_ours(v) || r.goalie)) phase = Phase::Offense;
   }
   Evaluator ev(v, m, f, p, phase);
   ev.excluded = excluded;
+  ev.only = only;
   const int nr = static_cast<int>(v.mates.size());
   const int ns = static_cast<int>(ev.slots.size());
   TeamAssignment out;
@@ -691,6 +707,11 @@ TeamAssignment assign_team(const TeamView& v, const CostModel& m, const Formatio
 TeamAssignment assign_team_excluding_ball(const TeamView& v, const CostModel& m, const FormationSet& f,
                                           const CoordParams& p, Unum excluded) {
   return run(v, m, f, p, excluded);
+}
+
+TeamAssignment assign_team_ball_to(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p,
+                                   Unum only) {
+  return run(v, m, f, p, std::nullopt, only);
 }
 
 }  // namespace unison::coordination

@@ -47,6 +47,7 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
     m.previous = mem.previous[iu];
     m.previous_partner = mem.previous_partner[iu];
     m.stuck = mem.stuck[iu];
+    if (const auto& c = mem.claim[iu]; c && c->age <= p.claim_max_age) m.claim = c;
     const int t = wm.type_of(u);
     m.type_id = t >= 0 && static_cast<std::size_t>(t) < wm.player_types().size() ? t : 0;
     if (u == wm.unum()) {

@@ -69,7 +69,11 @@ void Brain::play_paper(const WorldModel& wm, Decision& d) {
     team.push_back(std::move(t));
   }
   d.assignment = std::move(team);
+  paper_prev_task_ = paper_task_;
   paper_task_ = td.mine.task;
+  paper_partner_ = td.mine.partner;
+  paper_cost_ = td.mine.cost;
+  paper_challenge_ = td.challenge;
   execute_task(wm, td, d);
   if (!play_on && td.mine.task != Task::Goalie) {
     d.task = "set_play";
@@ -140,6 +144,20 @@ void Brain::execute_task(const WorldModel& wm, const coordination::TeamDecision&
       }
       break;
     case Task::Pass2Player:
+      if (kickable && me.target && paper_prev_task_ != Task::Pass2Player) {
+        // The first cycle of a pass: keep the ball and say the receiver (paper_say), so that the
+        // receiver, hearing it, decides receive_pass in the cycle of the kick; not when pressed.
+        bool pressed = false;
+        for (const auto& p : wm.players())
+          pressed = pressed || (p.side == opposite(us) && p.age <= 2 && p.pos.dist(c.self.pos) < params_.pass_commit_free);
+        if (!pressed) {
+          if (auto k = skills::hold_ball(c, std::nullopt, params_.skills)) {
+            d.body = *k;
+            d.action = "pass_prepare";
+            return;
+          }
+        }
+      }
       if (kickable && me.target && kick(skills::pass(c, me.target->pos, params_.skills), "pass")) {
         d.receiver = me.partner;
         return;
@@ -245,15 +263,40 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // Minimal communication: the key features (own position, the ball when seen this or last
   // cycle, the stuck flag) on the speaking schedule (coordination::speaks_now), so that the one
   // teammate a listener can hear per cycle (hear_max 1) is the one that matters.
-  if (!wm.self().localized) return;
+  // The intent (SayIntent) is said too: handling the ball at which cost, the pass receiver. A
+  // passer speaks whenever it passes (the receiver must hear it before the kick).
+  if (!wm.self().localized) {
+    coord_->note_said(std::nullopt, wm.time());
+    return;
+  }
   const bool handles = paper_task_ && coordination::is_ball_handling(*paper_task_);
-  if (!coordination::speaks_now(wm.time(), wm.unum(), handles)) return;
+  const bool passes = paper_task_ == Task::Pass2Player && paper_partner_;
+  const bool challenges = paper_challenge_.has_value() && !handles;
+  if (!passes && !challenges && !coordination::speaks_now(wm.time(), wm.unum(), handles)) {
+    coord_->note_said(std::nullopt, wm.time());
+    return;
+  }
   const auto& b = wm.ball();
   TeamSay s{wm.self().state.pos, std::nullopt, std::nullopt, coord_->stuck()};
   if (b.known && b.pos_age <= 1 && !b.from_heard) {
     s.ball = b.state.pos;
     s.ball_vel = b.state.vel;
   }
+  SayIntent in;
+  // The ball leaves with a shot or a clearance, and a tackle freezes the player: its claim ends now.
+  const bool leaves = d.action == "shoot" || d.action == "clear" || d.action == "tackle";
+  in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
+  if (challenges && wm.play_mode() == PlayMode::PlayOn) {
+    in.handling = true;
+    in.cost = static_cast<int>(std::lround(std::clamp(*paper_challenge_, 0.0, static_cast<double>(kSayIntentMaxCost))));
+  } else if (in.handling) {
+    const bool holding = paper_task_ != Task::Go2Ball;
+    in.cost = holding ? 0 : static_cast<int>(std::lround(std::clamp(paper_cost_.value_or(kSayIntentMaxCost), 0.0,
+                                                                      static_cast<double>(kSayIntentMaxCost))));
+    if (passes) in.pass_to = paper_partner_;
+  }
+  s.intent = in;
+  coord_->note_said(in, wm.time());
   d.say = encode_say(s);
 }
 

@@ -46,26 +46,55 @@ std::optional<std::uint64_t> from_base(std::string_view s) {
 std::uint64_t pack_pos(const Vec2& p) { return quant(p.x, kXMin, kPosStep, kNx) * kNy + quant(p.y, kYMin, kPosStep, kNy); }
 Vec2 unpack_pos(std::uint64_t k) { return {dequant(k / kNy, kXMin, kPosStep), dequant(k % kNy, kYMin, kPosStep)}; }
 
+char intent_char(const SayIntent& i) {
+  std::uint64_t k = 70;
+  if (i.pass_to && *i.pass_to >= 1 && *i.pass_to <= 11) {
+    k = 58 + static_cast<std::uint64_t>(*i.pass_to);
+  } else if (i.handling) {
+    k = static_cast<std::uint64_t>(std::clamp(i.cost, 0, kSayIntentMaxCost));
+  }
+  return kAlphabet[k];
+}
+std::optional<SayIntent> intent_of(char c) {
+  const auto k = kAlphabet.find(c);
+  if (k == std::string_view::npos) return std::nullopt;
+  SayIntent i;
+  if (k <= static_cast<std::size_t>(kSayIntentMaxCost)) {
+    i.handling = true;
+    i.cost = static_cast<int>(k);
+  } else if (k < 70) {
+    i.handling = true;
+    i.pass_to = static_cast<Unum>(k - 58);
+  }
+  return i;
+}
+
 }  // namespace
 
 std::string encode_say(const TeamSay& say) {
   const std::uint64_t self = pack_pos(say.sender_pos);
-  if (!say.ball) return (say.stuck ? "V" : "v") + to_base(self, 3);
+  const std::string tail = say.intent ? std::string(1, intent_char(*say.intent)) : std::string();
+  if (!say.ball) return (say.stuck ? "V" : "v") + to_base(self, 3) + tail;
   const Vec2 v = say.ball_vel.value_or(Vec2{});
   const std::uint64_t vel = quant(v.x, kVMin, kVelStep, kNv) * kNv + quant(v.y, kVMin, kVelStep, kNv);
   // ball (577*393) * vel (61*61) * self (577*393) = 1.9e14 < 71^8 = 6.5e14.
   const std::uint64_t n = (pack_pos(*say.ball) * (kNv * kNv) + vel) * (kNx * kNy) + self;
-  return (say.stuck ? "U" : "u") + to_base(n, 8);
+  return (say.stuck ? "U" : "u") + to_base(n, 8) + tail;
 }
 
 std::optional<TeamSay> decode_say(std::string_view text) {
-  if (text.size() == 4 && (text[0] == 'v' || text[0] == 'V')) {
-    const auto n = from_base(text.substr(1));
+  if ((text.size() == 4 || text.size() == 5) && (text[0] == 'v' || text[0] == 'V')) {
+    const auto n = from_base(text.substr(1, 3));
     if (!n || *n >= kNx * kNy) return std::nullopt;
-    return TeamSay{unpack_pos(*n), std::nullopt, std::nullopt, text[0] == 'V'};
+    TeamSay s{unpack_pos(*n), std::nullopt, std::nullopt, text[0] == 'V'};
+    if (text.size() == 5) {
+      s.intent = intent_of(text[4]);
+      if (!s.intent) return std::nullopt;
+    }
+    return s;
   }
-  if (text.size() == 9 && (text[0] == 'u' || text[0] == 'U')) {
-    const auto n = from_base(text.substr(1));
+  if ((text.size() == 9 || text.size() == 10) && (text[0] == 'u' || text[0] == 'U')) {
+    const auto n = from_base(text.substr(1, 8));
     if (!n) return std::nullopt;
     const std::uint64_t self = *n % (kNx * kNy);
     const std::uint64_t rest = *n / (kNx * kNy);
@@ -77,6 +106,10 @@ std::optional<TeamSay> decode_say(std::string_view text) {
     s.ball = unpack_pos(ball);
     s.ball_vel = Vec2{dequant(vel / kNv, kVMin, kVelStep), dequant(vel % kNv, kVMin, kVelStep)};
     s.stuck = text[0] == 'U';
+    if (text.size() == 10) {
+      s.intent = intent_of(text[9]);
+      if (!s.intent) return std::nullopt;
+    }
     return s;
   }
   return std::nullopt;

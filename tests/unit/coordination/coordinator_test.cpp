@@ -112,3 +112,124 @@ TEST(MentalSimulation, WithoutKeyFeaturesTheOwnEstimateIsUsed) {
 
 }  // namespace
 }  // namespace unison::coordination
+
+// ------------------------------------------------------------------ said intents (claims on the ball)
+namespace unison::coordination {
+namespace {
+
+using test::mate;
+using test::view;
+
+Claim claim(int age, double cost, std::optional<Unum> pass_to = std::nullopt) {
+  return Claim{age, true, cost, pass_to};
+}
+
+/// Two field players about equally far from a loose ball (4 a little nearer), the goalie far.
+std::vector<Mate> two_chasers() {
+  return {mate(1, {-49, 0}, 0, true), mate(4, {0, -5}, 90.0), mate(9, {0, 5.5}, -90.0)};
+}
+
+TeamDecision decide_for(Unum me, std::vector<Mate> t, const test::Env& env, const CostModel& m, Vec2 ball = {0, 0},
+                        Vec2 vel = {}) {
+  (void)env;
+  auto own = view(me, std::move(t), ball, vel);
+  own.claims_on = true;
+  own.time = 101;  // a handler speaking cycle (handler_slot)
+  return simulate_team(own, {}, m, test::formations(), CoordParams{});
+}
+
+TEST(Claims, BothClaimantsOfOneCycleAgreeOnOneHandler) {
+  // Both said "I go to the ball" last cycle: each compares the same two said costs, so exactly
+  // one keeps it, whichever agent computes it, for every pair of costs (ties: lower number).
+  test::Env env;
+  const auto m = env.model();
+  int pairs = 0;
+  for (double c4 : {3.0, 5.0, 8.0})
+    for (double c9 : {3.0, 5.0, 8.0}) {
+      auto t = two_chasers();
+      t[1].claim = claim(0, c4);
+      t[2].claim = claim(0, c9);
+      const auto d4 = decide_for(4, t, env, m);
+      const auto d9 = decide_for(9, t, env, m);
+      const bool h4 = is_ball_handling(d4.mine.task), h9 = is_ball_handling(d9.mine.task);
+      EXPECT_NE(h4, h9) << c4 << " " << c9;
+      EXPECT_EQ(h4, c4 < c9 || (c4 == c9));  // 4 < 9 keeps a tie
+      ++pairs;
+    }
+  std::printf("%d pairs of said costs: exactly one of the two claimants handles the ball in each\n", pairs);
+}
+
+TEST(Claims, NewcomerYieldsToClaimantUnlessClearlyFasterThenChallenges) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 is nearer in its own view, but 9 said it goes at cost 6: 4 is not faster by the margin.
+  auto t = two_chasers();
+  t[2].claim = claim(0, 6.0);
+  const auto d = decide_for(4, t, env, m);
+  EXPECT_TRUE(d.yielded);
+  EXPECT_FALSE(is_ball_handling(d.mine.task));
+  EXPECT_FALSE(d.challenge);
+  // 9 said cost 30 (e.g. it ran the wrong way): 4 challenges (says its claim) and goes next cycle.
+  t[2].claim = claim(0, 30.0);
+  const auto d2 = decide_for(4, t, env, m);
+  EXPECT_TRUE(d2.yielded);
+  ASSERT_TRUE(d2.challenge.has_value());
+  EXPECT_LT(*d2.challenge + CoordParams{}.claim_take_margin, 30.0 - 1.0);
+  // Next cycle both claims are one cycle old: the challenger's lower cost wins on both sides.
+  auto t2 = two_chasers();
+  t2[1].claim = claim(0, *d2.challenge);
+  t2[2].claim = claim(0, 30.0);
+  EXPECT_EQ(decide_for(4, t2, env, m).mine.task, Task::Go2Ball);
+  EXPECT_FALSE(is_ball_handling(decide_for(9, t2, env, m).mine.task));
+}
+
+TEST(Claims, IncumbentKeepsTheBallWhileNobodyElseClaims) {
+  test::Env env;
+  const auto m = env.model();
+  // 9 said it goes; its own view now prefers 4, who has not said anything: 9 keeps it (4, hearing
+  // 9, yields), so that the ball is never left to nobody.
+  auto t = two_chasers();
+  t[2].claim = claim(0, 7.0);
+  const auto d9 = decide_for(9, t, env, m);
+  EXPECT_TRUE(d9.kept);
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+  const auto d4 = decide_for(4, t, env, m);
+  EXPECT_FALSE(is_ball_handling(d4.mine.task));
+  // Without communication the own view decides alone: 4 goes, 9 does not.
+  auto own4 = view(4, t, {0, 0});
+  const auto off = simulate_team(own4, {}, m, test::formations(), CoordParams{});
+  EXPECT_EQ(off.mine.task, Task::Go2Ball);
+}
+
+TEST(Claims, SaidPassPartnerIsTheReceiverInEveryView) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 holds the ball; two receivers ahead. In 4's own view it may prefer either; having said
+  // "pass to 10", every other agent's view gives 10 receive_pass for 4.
+  std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(4, {0, 0}, 0.0), mate(9, {12, -8}, 180.0),
+                      mate(10, {12, 8}, 180.0)};
+  t[1].claim = claim(0, 0.0, Unum{10});
+  int views = 0;
+  for (Unum agent : {Unum{1}, Unum{9}, Unum{10}}) {
+    auto own = view(agent, t, {0.4, 0.0});
+    own.claims_on = true;
+    const auto a = assign_team(own, m, test::formations(), CoordParams{});
+    EXPECT_EQ(test::entry(a, 4).task, Task::Pass2Player) << agent;
+    EXPECT_EQ(test::entry(a, 4).partner, Unum{10}) << agent;
+    EXPECT_EQ(test::entry(a, 10).task, Task::ReceivePass) << agent;
+    EXPECT_EQ(test::entry(a, 10).partner, Unum{4}) << agent;
+    ++views;
+  }
+  // A pass claim does not make its receiver yield the ball once the pass flies.
+  auto t2 = t;
+  auto own10 = view(10, t2, {6.0, 4.0}, {1.5, 1.0});
+  own10.claims_on = true;
+  own10.time = 101;
+  const auto d10 = simulate_team(own10, {}, m, test::formations(), CoordParams{});
+  EXPECT_FALSE(d10.yielded);
+  EXPECT_EQ(d10.mine.task, Task::Go2Ball);
+  std::printf("%d views agree on the said receiver\n", views);
+}
+
+}  // namespace
+}  // namespace unison::coordination

@@ -82,21 +82,21 @@ TEST(DeadDetector, StillAndSilentIsDeadMovingAgainIsAlive) {
   EXPECT_FALSE(d.dead(5));
 }
 
-TEST(SpeakSchedule, OneRoundRobinSpeakerOnOddCyclesTheBallHandlerOnEven) {
+TEST(SpeakSchedule, TheBallHandlerTwoCyclesOfThreeOneRoundRobinSpeakerOnTheThird) {
   int checked = 0;
   for (Cycle t = 1; t < 200; ++t) {
     int speakers = 0;
     for (Unum u = 1; u <= kMaxPlayers; ++u) speakers += speaks_now(t, u, u == 7);
     EXPECT_EQ(speakers, 1) << t;
-    if (t % 2 == 0) {
+    if (t % 3 != 0) {
       EXPECT_TRUE(speaks_now(t, 7, true));
     }
     ++checked;
   }
-  // Everybody gets its turn within 22 cycles.
+  // Everybody gets its turn within 33 cycles.
   for (Unum u = 1; u <= kMaxPlayers; ++u) {
     bool spoke = false;
-    for (Cycle t = 100; t < 122; ++t) spoke = spoke || speaks_now(t, u, false);
+    for (Cycle t = 100; t < 133; ++t) spoke = spoke || speaks_now(t, u, false);
     EXPECT_TRUE(spoke) << u;
   }
   std::printf("%d cycles: exactly one speaker each\n", checked);
@@ -123,3 +123,51 @@ TEST(SayCodec, StuckFlagRoundTripsWithinTenCharacters) {
 
 }  // namespace
 }  // namespace unison::coordination
+
+namespace unison {
+namespace {
+
+TEST(SayCodec, IntentRoundTripsInTheTenthCharacter) {
+  int checked = 0;
+  for (bool ball : {false, true}) {
+    for (int kind = 0; kind < 4; ++kind) {
+      TeamSay s{{-20.4, 13.2}, std::nullopt, std::nullopt, kind == 3};
+      if (ball) {
+        s.ball = Vec2{5.0, -6.2};
+        s.ball_vel = Vec2{1.2, -0.4};
+      }
+      SayIntent in;
+      if (kind == 1) {
+        in.handling = true;
+        in.cost = 17;
+      } else if (kind == 2) {
+        in.handling = true;
+        in.pass_to = Unum{11};
+      }
+      s.intent = in;
+      const std::string text = encode_say(s);
+      EXPECT_LE(text.size(), 10u);
+      const auto d = decode_say(text);
+      ASSERT_TRUE(d) << text;
+      EXPECT_LT(d->sender_pos.dist(s.sender_pos), 0.11) << text;
+      EXPECT_EQ(d->ball.has_value(), ball);
+      if (ball) {
+        EXPECT_LT(d->ball->dist(*s.ball), 0.11);
+        EXPECT_LT(d->ball_vel->dist(*s.ball_vel), 0.051);
+      }
+      EXPECT_EQ(d->stuck, s.stuck);
+      EXPECT_EQ(d->intent, s.intent) << text;
+      ++checked;
+    }
+  }
+  // Costs are capped; messages without the intent still decode (intent nullopt).
+  TeamSay big{{0, 0}, std::nullopt, std::nullopt, false, SayIntent{true, 500, std::nullopt}};
+  EXPECT_EQ(decode_say(encode_say(big))->intent->cost, kSayIntentMaxCost);
+  TeamSay none{{1, 2}, Vec2{3, 4}, Vec2{0, 0}, false};
+  EXPECT_FALSE(decode_say(encode_say(none))->intent);
+  EXPECT_FALSE(decode_say("v000("));
+  std::printf("%d messages with intents round-tripped\n", checked);
+}
+
+}  // namespace
+}  // namespace unison

@@ -11,6 +11,15 @@
 //      better claim wins (the lower cost each claimant has in its own view, ties: lower number),
 //      which both sides compute alike from their simulations; when nobody would handle a loose
 //      ball but a teammate's view assigns it to this agent, it takes it.
+//      With communication on, the teammates' said intents (SayIntent, key features heard last
+//      cycle) decide instead: an agent going to the ball yields to a teammate that said it handles
+//      the ball, unless it is faster by claim_take_margin (a newcomer: then it says its claim,
+//      TeamDecision::challenge, and goes next cycle, when both decide by the same rule) or, when both said so in
+//      the same cycle, its said cost is lower (then the lower number), which both compute from the
+//      same two messages; when nobody said it handles the ball although the own view's handler
+//      was believed to for two cycles, the next best of the own view takes it; an agent that said
+//      it handles the ball while nobody else did keeps it (the others yield to its claim) until
+//      another says it takes it.
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 
@@ -33,6 +42,9 @@ struct TeamDecision {
   Entry mine{};              ///< what this agent executes
   bool yielded = false;      ///< a teammate's better claim on the ball took it from this agent
   bool took_over = false;    ///< a teammate's view gave this agent the ball nobody else handles
+  bool kept = false;         ///< it said it handles the ball, nobody else did: it keeps it
+  std::optional<double> challenge{};  ///< [cycles] it is clearly faster than the claimant: say a claim
+                                      ///  with this cost now (it goes next cycle, the claimant yields then)
   int views_computed = 0;    ///< teammate views whose assignment had to be recomputed
 };
 
@@ -51,6 +63,10 @@ class Coordinator {
   TeamDecision decide(const WorldModel& wm, bool comm);
   /// After sending: the body command of this cycle (Δ's input for next cycle's stuck check).
   void note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body);
+  /// What this agent said at `time` (nullopt: it said nothing then; the last said intent stands
+  /// until claim_max_age): its own claim, compared with the claims it hears. A pass claim never
+  /// makes its receiver yield (the ball comes to it).
+  void note_said(const std::optional<SayIntent>& intent, Cycle time);
 
   [[nodiscard]] bool stuck() const { return stuck_.stuck(); }
   [[nodiscard]] std::vector<Unum> dead() const { return dead_.dead_list(); }
@@ -70,6 +86,8 @@ class Coordinator {
   double sent_effort_ = 1.0;
   std::optional<BodyCommand> sent_body_{};
   Cycle sent_time_ = -1;
+  std::optional<SayIntent> said_{};
+  Cycle said_time_ = -10;
   PlayMode last_mode_ = PlayMode::Null;
   Cycle mode_start_ = 0;
 };

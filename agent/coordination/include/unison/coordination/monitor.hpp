@@ -82,9 +82,12 @@ class DeadDetector {
   std::array<Cycle, kMaxPlayers + 1> heard_time_{};
 };
 
-/// The speaking schedule: even cycles belong to the teammate handling the ball (its key features
-/// matter most for who goes to the ball), odd cycles go round-robin over the uniform numbers, so
-/// that at most one teammate (two when beliefs about the ball handler differ) speaks per cycle.
+/// The speaking schedule: two cycles of three (time % 3 != 0) belong to the teammate handling the
+/// ball (its key features and its claim matter most for who goes to the ball), the third goes
+/// round-robin over the uniform numbers, so that at most one teammate (two when beliefs about the
+/// ball handler differ) speaks per cycle.
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball);
+/// The cycles that belong to the ball handler (time % 3 != 0).
+bool handler_slot(Cycle time);
 
 }  // namespace unison::coordination

@@ -52,6 +52,11 @@ struct CoordParams {
   double home_stability_bonus = 0.5;///< [cycles] the same for offer/mark/block/gohome
   int control_margin = 1;          ///< [cycles] we control the ball when our reach <= theirs + this
   int setplay_wait = 15;           ///< [cycles] our set-play kicker waits this long before kicking
+  double claim_hold_margin = 1.0;  ///< [m] a teammate that said it is at the ball / passes holds it
+                                   ///  in every view while the ball is this close beyond its kickable area
+  double claim_hold_speed = 0.8;   ///< [m/cycle] ... and slower than this (a held ball, not a kicked one)
+  double claim_take_margin = 3.0;  ///< [cycles] a newcomer takes the ball from a teammate that said it
+                                   ///  handles it only when it is faster by more than this
   Method method = Method::Greedy;
 };
 
@@ -134,14 +139,17 @@ double move_lower_bound(const Mate& r, const Vec2& target, const PlayerType& typ
 /// fastest P-intercept is not later than the opponents' closed-form reach + control_margin.
 Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p);
 /// The mate controls the ball in this view (the viewer: exact kickable area; others: within the
-/// kickable area of their type by their believed distance).
-bool has_ball(const TeamView& v, const Mate& r, const CostModel& m);
+/// kickable area of their type by their believed distance, or within claim_hold_margin more when
+/// it said last cycle that it is at the ball or passes).
+bool has_ball(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p = {});
 /// F(r, get_unstuck): only a stuck robot; F(r, a) = false for every other a when r is stuck.
 bool feasible_get_unstuck(const Mate& r);
 /// F(r, shoot2goal): controls the ball and the opponent goal is within shoot_dist.
 bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
 /// F(r, pass2player(k)) for the k best_pass() chooses: controls the ball and some teammate is in
-/// range with a clear lane, free of opponents, and the pass gains ground (or r is pressed).
+/// range with a clear lane, free of opponents, and the pass gains ground (or r is pressed). A
+/// teammate other than the viewer that said last cycle it passes to k passes to k (its choice was
+/// made in its own view; the others take it as evidence rather than recompute it).
 std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
 /// F(r, dribble): controls the ball, play-on, and no opponent close in the cone to the goal.
 bool feasible_dribble(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
@@ -173,5 +181,8 @@ TeamAssignment assign_team(const TeamView& v, const CostModel& m, const Formatio
 /// the mental simulation: that mate yields the ball to a teammate with a better claim).
 TeamAssignment assign_team_excluding_ball(const TeamView& v, const CostModel& m, const FormationSet& f,
                                           const CoordParams& p, Unum excluded);
+/// The same with ball handling feasible for `only` alone (the claimant keeping the ball).
+TeamAssignment assign_team_ball_to(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p,
+                                   Unum only);
 
 }  // namespace unison::coordination

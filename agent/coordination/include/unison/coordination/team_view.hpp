@@ -20,6 +20,16 @@
 
 namespace unison::coordination {
 
+/// A teammate's said intent (its key feature, say_codec's SayIntent) as a listener holds it:
+/// evidence of what it is doing, used as such in every view (coordinator.hpp: claims on the ball,
+/// the pass partner). Only fresh ones (age <= ViewParams::claim_max_age) are kept.
+struct Claim {
+  int age = 0;                   ///< [cycles] 0 = said in the previous cycle (heard now)
+  bool handling = false;         ///< it executes a ball-handling task
+  double cost = 0.0;             ///< [cycles] its own predicted cost then (0: at / with the ball)
+  std::optional<Unum> pass_to{}; ///< it passes to this teammate
+};
+
 struct Mate {
   Unum unum = 0;
   bool goalie = false;
@@ -31,6 +41,7 @@ struct Mate {
   bool frozen = false;       ///< after a tackle (rcssserver tackle_cycles): no action is feasible
   Task previous = Task::NoOperation;      ///< the task it executed last cycle (stability bonus)
   std::optional<Unum> previous_partner{};
+  std::optional<Claim> claim{};           ///< what it said it does (fresh only; the viewer: what it said itself)
 };
 
 struct Opponent {
@@ -50,6 +61,8 @@ struct TeamView {
   double ball_sigma = 100.0;       ///< [m]
   std::vector<Mate> mates;         ///< alive teammates (the viewer included), sorted by unum
   std::vector<Opponent> opps;      ///< opponents believed (tracks of the other side)
+  bool claims_on = false;          ///< teammates' said intents are heard (communication on): the
+                                   ///  coordinator resolves ball conflicts by them (coordinator.hpp)
 
   [[nodiscard]] const Mate* mate(Unum u) const;
   [[nodiscard]] int index_of(Unum u) const;  ///< -1 when not in the view
@@ -62,6 +75,7 @@ struct ViewMemory {
   std::array<std::optional<Vec2>, kMaxPlayers + 1> previous_target{};  ///< [m] where each was going
   std::array<bool, kMaxPlayers + 1> dead{};                      ///< left out of the assignment
   std::array<bool, kMaxPlayers + 1> stuck{};                     ///< announced (say) or own detection
+  std::array<std::optional<Claim>, kMaxPlayers + 1> claim{};     ///< fresh said intents (the own: last said)
   int setplay_elapsed = 0;
 };
 
@@ -76,6 +90,8 @@ struct ViewParams {
                                        ///  the team assignment: "all sequences of chosen actions are
                                        ///  locally known")
   double home_speed = 0.5;             ///< [m/cycle] the same for gohome / set_play
+  int claim_max_age = 1;               ///< [cycles] said intents older than this are not used (the
+                                       ///  ball handler speaks 2 cycles of 3: speaks_now)
 };
 
 /// The viewer's own view, from its world model.

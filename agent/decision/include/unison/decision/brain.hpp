@@ -94,6 +94,9 @@ struct DecisionParams {
   double setplay_clearance = 9.65;  ///< [m] keep this far from the ball in opponent set plays (9.15 + margin)
   int setplay_wait = 15;            ///< [cycles] our set-play kicker waits this long for the others
   double low_stamina = 3500.0;      ///< [stamina] below this, return to formation at reduced power
+  double pass_commit_free = 3.0;    ///< [m] paper: a passer with no opponent this close holds the ball
+                                    ///  one cycle and says its receiver before the kick (the receiver
+                                    ///  decides receive_pass in the kick cycle)
   double opp_control_margin = 2.0;  ///< [cycles] a side controls the ball when its reach is this much better
   double say_ball_dist = 20.0;      ///< [m] say the ball only when it was seen this cycle closer than this
   int say_position_period = 4;      ///< [cycles] otherwise say the own position this often
@@ -140,6 +143,10 @@ class Brain {
   std::unique_ptr<coordination::Coordinator> coord_;
   bool comm_ = true;
   std::optional<coordination::Task> paper_task_{};  ///< this cycle's own task (for the say schedule)
+  std::optional<coordination::Task> paper_prev_task_{};  ///< last cycle's own task (pass commitment)
+  std::optional<Unum> paper_partner_{};             ///< this cycle's own partner (said with pass2player)
+  std::optional<double> paper_cost_{};              ///< [cycles] this cycle's own cost (said with the claim)
+  std::optional<double> paper_challenge_{};         ///< [cycles] this cycle's challenge on the ball (said)
   PlayMode last_mode_ = PlayMode::Null;
   Cycle mode_start_ = 0;
 };

@@ -8,15 +8,29 @@
 //   'v' + 3 chars: sender position only (the sender does not know where the ball is)
 //   'U' / 'V': the same two layouts from a sender that believes itself stuck (coordination: the
 //   paper's stuck robot "is posted among the robots"; Δ-based detection in agent/coordination)
+//   optionally one more character (10 at most, say_msg_size): the sender's intent, a key feature
+//   of the paper's coordination (SayIntent): value 0..58 = handling the ball (go2ball or with the
+//   ball) at that many predicted cycles (capped at 58), 59..69 = passing to teammate value - 58,
+//   70 = not handling the ball. Messages without it decode with intent = nullopt.
 // Frame: global (rcssserver's left-team frame), so both sides decode the same numbers.
 
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "unison/base/ids.hpp"
 #include "unison/geom/vec2.hpp"
 
 namespace unison {
+
+/// What the sender is doing with the ball (agent/coordination: claims on the ball, the pass partner).
+struct SayIntent {
+  bool handling = false;        ///< executes a ball-handling task (go2ball, pass2player, dribble, ...)
+  int cost = 0;                 ///< [cycles, 0..58] its predicted cost c(r, a) for it (0 when holding the ball)
+  std::optional<Unum> pass_to{};///< pass2player: the receiver it chose (implies handling, cost 0)
+  friend bool operator==(const SayIntent&, const SayIntent&) = default;
+};
+inline constexpr int kSayIntentMaxCost = 58;
 
 /// The key features a teammate broadcasts (the coordination issue reads them as evidence).
 struct TeamSay {
@@ -24,10 +38,11 @@ struct TeamSay {
   std::optional<Vec2> ball{};   ///< [m, global]
   std::optional<Vec2> ball_vel{};  ///< [m/cycle, global]; only together with ball
   bool stuck = false;           ///< the sender believes itself stuck (header letter upper case)
+  std::optional<SayIntent> intent{};  ///< the trailing intent character, when sent
   friend bool operator==(const TeamSay&, const TeamSay&) = default;
 };
 
-/// At most 9 characters. Out-of-range values are clamped to the grid (pitch + 5 m margin, |v| <= 3).
+/// At most 9 characters, 10 with an intent. Out-of-range values are clamped to the grid (pitch + 5 m margin, |v| <= 3).
 std::string encode_say(const TeamSay& say);
 /// nullopt for anything that is not one of our messages (other teams' say, garbage).
 std::optional<TeamSay> decode_say(std::string_view text);
