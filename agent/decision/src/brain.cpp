@@ -458,7 +458,8 @@ void Brain::neck_and_view(const WorldModel& wm, Decision& d) {
   // (move) does not turn; a move mode step does not move the player either.
   const Angle body_next = skills::body_after(c, d.body);
   const auto& ball = wm.ball();
-  if (ball.known && ball.pos_age <= 4) {
+  // info_age: a ball a teammate just told us about is looked at as if we had seen it.
+  if (ball.known && ball.info_age() <= 4) {
     d.neck = skills::neck_to_point(c, body_next, ball.state.pos + ball.state.vel);
   } else {
     d.neck = skills::neck_scan(c, body_next, wm.time());
@@ -466,7 +467,7 @@ void Brain::neck_and_view(const WorldModel& wm, Decision& d) {
   if (d.neck && std::fabs(d.neck->moment) < 0.5) d.neck.reset();
   std::optional<double> dist;
   if (ball.known) dist = ball.state.pos.dist(c.self.pos);
-  const ViewWidth w = skills::choose_view_width(dist, ball.known ? ball.pos_age : 1000);
+  const ViewWidth w = skills::choose_view_width(dist, ball.known ? ball.info_age() : 1000);
   if (w != wm.self().view_width) d.view = w;
 }
 

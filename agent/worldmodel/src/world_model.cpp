@@ -10,6 +10,8 @@
 #include "unison/model/pitch.hpp"
 #include "unison/sim/physics.hpp"
 
+#include <Eigen/Dense>
+
 namespace unison {
 namespace {
 
@@ -25,58 +27,109 @@ double view_half_angle(ViewWidth w) {
   return 60.0;
 }
 
-// The ball filter: a constant-velocity Kalman filter with rcssserver's decay, the same isotropic
-// 2x2 covariance (position, velocity) for both axes. The mean is moved by core/sim; these keep
-// the covariance and fold the measurements in.
-void ball_sync(BallEstimate& b) {
-  b.pos_sigma = std::sqrt(std::max(0.0, b.cov_pp));
-  b.vel_sigma = std::sqrt(std::max(0.0, b.cov_vv));
+// The ball filter: a Kalman filter on (px, py, vx, vy) with rcssserver's ball model
+// (pos += vel + n, vel = decay * (vel + n), n the ball_rand noise), the full 4x4 covariance.
+// The mean is moved by core/sim (the server's physics); these keep the covariance and fold the
+// measurements in. Measurement noise is anisotropic: a seen distance is quantised (about +-5 %
+// of it, log steps) while a direction is rounded to whole degrees (+-0.5 deg), so the radial
+// error is ~6x the tangential one; successive sightings from other directions pin it down.
+using Mat4 = Eigen::Matrix4d;
+using Mat2 = Eigen::Matrix2d;
+
+Mat4 cov_of(const BallEstimate& b) { return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(b.cov.data()); }
+void set_cov(BallEstimate& b, Mat4 c) {
+  c = 0.5 * (c + c.transpose());  // keep it symmetric against rounding
+  for (int i = 0; i < 4; ++i) c(i, i) = std::clamp(c(i, i), 1e-8, i < 2 ? 1e4 : 100.0);
+  Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(b.cov.data()) = c;
+  b.cov_pp = 0.5 * (c(0, 0) + c(1, 1));
+  b.cov_pv = 0.5 * (c(0, 2) + c(1, 3));
+  b.cov_vv = 0.5 * (c(2, 2) + c(3, 3));
+  b.pos_sigma = std::sqrt(b.cov_pp);
+  b.vel_sigma = std::sqrt(b.cov_vv);
 }
-void ball_predict_cov(BallEstimate& b, double decay, double q_p, double q_v) {
-  const double pp = b.cov_pp + 2.0 * b.cov_pv + b.cov_vv + q_p;
-  const double pv = decay * (b.cov_pv + b.cov_vv);
-  const double vv = decay * decay * b.cov_vv + q_v;
-  b.cov_pp = std::min(pp, 1e4);
-  b.cov_pv = pv;
-  b.cov_vv = std::min(vv, 100.0);
-  ball_sync(b);
+/// Covariance of a noise with 1-sigma `radial` along unit direction `e` and `tangential` across it.
+Mat2 polar_cov(const Vec2& e, double radial, double tangential) {
+  Mat2 r;
+  const double rr = radial * radial, tt = tangential * tangential;
+  r << rr * e.x * e.x + tt * e.y * e.y, (rr - tt) * e.x * e.y, (rr - tt) * e.x * e.y, rr * e.y * e.y + tt * e.x * e.x;
+  return r;
 }
-/// Position measurement z with variance r; false (nothing changed) when beyond the gate.
-bool ball_update_pos(BallEstimate& b, const Vec2& z, double r, double gate_sigmas) {
-  const double s = b.cov_pp + r;
-  const Vec2 innov = z - b.state.pos;
-  if (innov.length() > gate_sigmas * std::sqrt(s) + 0.3) return false;
-  const double kp = b.cov_pp / s, kv = b.cov_pv / s;
-  b.state.pos += innov * kp;
-  b.state.vel += innov * kv;
-  const double pp = b.cov_pp - b.cov_pp * b.cov_pp / s;
-  const double pv = b.cov_pv - b.cov_pp * b.cov_pv / s;
-  const double vv = b.cov_vv - b.cov_pv * b.cov_pv / s;
-  b.cov_pp = pp, b.cov_pv = pv, b.cov_vv = vv;
-  ball_sync(b);
-  return true;
+void ball_predict_cov(BallEstimate& b, double decay, double q_rand, double q_p, double q_v) {
+  Mat4 f = Mat4::Identity();
+  f(0, 2) = f(1, 3) = 1.0;
+  f(2, 2) = f(3, 3) = decay;
+  Mat4 q = Mat4::Zero();
+  // ball_rand: the same noise n moves the position by n and the velocity by decay * n.
+  for (int i = 0; i < 2; ++i) {
+    q(i, i) = q_rand + q_p;
+    q(i, i + 2) = q(i + 2, i) = decay * q_rand;
+    q(i + 2, i + 2) = decay * decay * q_rand + q_v;
+  }
+  set_cov(b, f * cov_of(b) * f.transpose() + q);
 }
-/// Velocity measurement zv with variance rv; false when beyond the gate.
-bool ball_update_vel(BallEstimate& b, const Vec2& zv, double rv, double gate_sigmas) {
-  const double s = b.cov_vv + rv;
-  const Vec2 innov = zv - b.state.vel;
-  if (innov.length() > gate_sigmas * std::sqrt(s) + 0.1) return false;
-  const double kp = b.cov_pv / s, kv = b.cov_vv / s;
-  b.state.pos += innov * kp;
-  b.state.vel += innov * kv;
-  const double pp = b.cov_pp - b.cov_pv * b.cov_pv / s;
-  const double pv = b.cov_pv - b.cov_pv * b.cov_vv / s;
-  const double vv = b.cov_vv - b.cov_vv * b.cov_vv / s;
-  b.cov_pp = pp, b.cov_pv = pv, b.cov_vv = vv;
-  ball_sync(b);
-  return true;
+/// Squared Mahalanobis distance of measurement z (covariance r) of the block `off` (0 position,
+/// 2 velocity) against the estimate.
+double ball_mahalanobis(const BallEstimate& b, int off, const Vec2& z, const Mat2& r) {
+  const Vec2 x = off == 0 ? b.state.pos : b.state.vel;
+  const Eigen::Vector2d nu(z.x - x.x, z.y - x.y);
+  const Mat2 s = cov_of(b).block<2, 2>(off, off) + r;
+  return nu.dot(s.ldlt().solve(nu));
 }
-void ball_reset(BallEstimate& b, const Vec2& z, double r, const Vec2& v, double rv) {
+/// Kalman update with a measurement of the position (off 0) or velocity (off 2) block.
+void ball_update(BallEstimate& b, int off, const Vec2& z, const Mat2& r) {
+  const Mat4 p = cov_of(b);
+  const Eigen::Vector2d nu(z.x - (off == 0 ? b.state.pos.x : b.state.vel.x), z.y - (off == 0 ? b.state.pos.y : b.state.vel.y));
+  const Mat2 s = p.block<2, 2>(off, off) + r;
+  const Eigen::Matrix<double, 4, 2> k = p.block<4, 2>(0, off) * s.inverse();
+  const Eigen::Vector4d dx = k * nu;
+  b.state.pos += Vec2{dx(0), dx(1)};
+  b.state.vel += Vec2{dx(2), dx(3)};
+  // Joseph form: stays positive definite with the large ratios of radial/tangential noise.
+  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+  h(0, off) = h(1, off + 1) = 1.0;
+  const Mat4 ikh = Mat4::Identity() - k * h;
+  set_cov(b, ikh * p * ikh.transpose() + k * r * k.transpose());
+}
+void ball_reset(BallEstimate& b, const Vec2& z, const Mat2& r, const Vec2& v, const Mat2& rv) {
   b.state.pos = z;
   b.state.vel = v;
   b.state.accel = {};
-  b.cov_pp = r, b.cov_pv = 0.0, b.cov_vv = rv;
-  ball_sync(b);
+  Mat4 c = Mat4::Zero();
+  c.block<2, 2>(0, 0) = r;
+  c.block<2, 2>(2, 2) = rv;
+  set_cov(b, c);
+}
+Mat2 iso(double sigma) { return Mat2::Identity() * (sigma * sigma); }
+
+/// The interval of true distances that rcssserver's quantisation (focus at the head, f == d:
+/// observed = Quantize(exp(Quantize(log(d + EPS), q)), 0.1)) maps to the observed value `obs`.
+std::optional<std::pair<double, double>> quantized_interval(double obs, double q) {
+  if (obs <= 0.0 || q <= 0.0) return std::nullopt;
+  constexpr double kEps = 1e-10;  // rcssserver's EPS
+  const auto n0 = static_cast<long>(std::lround(std::log(obs) / q));
+  std::optional<std::pair<double, double>> out;
+  for (long n = n0 - 2; n <= n0 + 2; ++n) {
+    const double dq = std::exp(static_cast<double>(n) * q);
+    if (std::fabs(std::rint(dq / 0.1) * 0.1 - obs) > 1e-6) continue;
+    const double lo = std::exp((static_cast<double>(n) - 0.5) * q) - kEps;
+    const double hi = std::exp((static_cast<double>(n) + 0.5) * q) - kEps;
+    out = out ? std::pair{std::min(out->first, lo), std::max(out->second, hi)} : std::pair{lo, hi};
+  }
+  return out;
+}
+double normal_pdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * 3.14159265358979323846); }
+double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+/// Mean and variance of N(mu, var) restricted to [lo, hi]; nullopt when (almost) no mass is there.
+std::optional<std::pair<double, double>> truncated_normal(double mu, double var, double lo, double hi) {
+  const double sd = std::sqrt(var);
+  const double a = (lo - mu) / sd, b = (hi - mu) / sd;
+  const double z = normal_cdf(b) - normal_cdf(a);
+  if (z < 1e-6) return std::nullopt;
+  const double pa = normal_pdf(a), pb = normal_pdf(b);
+  const double m = mu + sd * (pa - pb) / z;
+  const double aa = std::isfinite(a) ? a * pa : 0.0, bb = std::isfinite(b) ? b * pb : 0.0;
+  const double v = var * (1.0 + (aa - bb) / z - ((pa - pb) / z) * ((pa - pb) / z));
+  return std::pair{m, std::max(v, 1e-10)};
 }
 
 }  // namespace
@@ -85,6 +138,9 @@ WorldModel::WorldModel(WorldModelConfig config) : config_(std::move(config)) {
   types_.push_back(PlayerType::default_type(server_));
   self_.state.stamina = server_.stamina_max;
   self_.state.capacity = server_.stamina_capacity;
+  Mat4 c = Mat4::Zero();
+  c.diagonal() << 1e4, 1e4, 100.0, 100.0;
+  set_cov(ball_, c);
 }
 
 void WorldModel::set_identity(Side side, Unum unum, bool goalie) {
@@ -187,10 +243,14 @@ void WorldModel::predict_step() {
   me.goalie = goalie_;
   if (static_cast<std::size_t>(me.type_id) >= types_.size()) me.type_id = 0;
   w.players.push_back(me);
+  Vec2 own_kick{};  // velocity our own kick (or tackle) gave the ball, as core/sim models it
   if (last_body_) {
     // A kick of a ball we do not know acts on nothing: keep the estimate apart from it.
     if (!ball_.known) w.ball.pos = Vec2{1e6, 1e6};
+    const Vec2 v_before = w.ball.vel;
     sim::apply_command(w, 0, *last_body_, prm, rng);
+    if (std::holds_alternative<Kick>(*last_body_) || std::holds_alternative<Tackle>(*last_body_))
+      own_kick = w.ball.vel + w.ball.accel - v_before;
   }
   if (last_neck_) sim::apply_command(w, 0, *last_neck_, prm);
   sim::advance(w, prm, rng);
@@ -212,17 +272,19 @@ void WorldModel::predict_step() {
     ball_.state = w.ball;
     ++ball_.pos_age;
     ++ball_.vel_age;
-    // Process noise: rcssserver's ball_rand moves it by up to ball_rand*|v| in any direction
-    // (variance (r|v|)^2/2 per axis for a uniform radius), plus unmodelled kicks of others.
-    const double rv = server_.ball_rand * ball_.state.vel.length();
+    ++ball_.heard_age;
+    // Process noise: rcssserver's ball_rand adds U(-r|v|, r|v|) per axis to the velocity before
+    // the move (variance (r|v|)^2/3); plus a little for what the model misses (collisions).
+    const double rv = server_.ball_rand * ball_.state.vel.length() / server_.ball_decay;
     const double gp = config_.ball_pos_sigma_growth, gv = config_.ball_vel_sigma_growth;
     // A ball within reach of a tracked player (not us: our own kicks are simulated) may have
     // been kicked: its velocity is much less certain then.
     double q_kick = 0.0;
     for (const auto& p : players_)
       if (p.age <= 3 && p.pos.dist(ball_.state.pos) < config_.kick_reach) q_kick = config_.kick_vel_sigma;
-    ball_predict_cov(ball_, server_.ball_decay, gp * gp + rv * rv / 2.0,
-                     gv * gv + rv * rv / 2.0 + q_kick * q_kick);
+    // Our own kick: kick_rand and the error of our relative ball position make its effect uncertain.
+    const double own = own_kick.length() > 0.0 ? config_.own_kick_sigma_rate * own_kick.length() + 0.03 : 0.0;
+    ball_predict_cov(ball_, server_.ball_decay, rv * rv / 3.0, gp * gp, gv * gv + q_kick * q_kick + own * own);
     if (ball_.pos_age > config_.ball_forget_cycles) ball_.known = false;
   }
   const bool frozen = mode_ == PlayMode::BeforeKickOff;
@@ -359,71 +421,138 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
       const Vec2 rel = ball_.state.pos - self_.state.pos;
       const double ang = std::fabs((rel.dir() - self_.head()).deg());
       if (rel.length() < 30.0 && ang < view_half_angle(self_.view_width) - 5.0 && ball_.pos_age > 0) {
-        ball_.cov_pp = std::max(ball_.cov_pp, 25.0);
-        ball_sync(ball_);
+        Mat4 c = cov_of(ball_);
+        c(0, 0) = std::max(c(0, 0), 25.0);
+        c(1, 1) = std::max(c(1, 1), 25.0);
+        set_cov(ball_, c);
         if (ball_.pos_age > 3) ball_.known = false;
       }
     }
     return;
   }
   const double d = *seen->dist;
-  const Vec2 meas = seen_to_global(d, seen->dir);
-  const double head_err = self_.head_sigma * kDeg * d;
-  // Distance quantization (about +-5 % of the distance in log steps of 0.1, halved by the v18
-  // focus model) and rounding of the direction to whole degrees, plus our own pose error.
-  const double dist_noise = 0.03 * d + 0.03;
-  const double meas_sigma =
-      std::sqrt(dist_noise * dist_noise + (0.005 * d) * (0.005 * d) + self_.pos_sigma * self_.pos_sigma +
-                head_err * head_err);
-  std::optional<Vec2> vel_meas;
-  double vel_sigma = 1.0;
-  if (seen->dist_chg && seen->dir_chg) {
-    // Relative motion in polar form: radial dist_chg [m/cycle], tangential dist*dir_chg [rad].
-    const Angle a = self_.head() + Angle::deg(seen->dir);
-    const Vec2 rel = Vec2::polar(*seen->dist_chg, a) + Vec2::polar(d * *seen->dir_chg * kDeg, a + Angle::deg(90.0));
-    vel_meas = rel + self_.state.vel;
-    vel_sigma = 0.006 * d + 0.02;
-  } else if (d < 20.0 && ball_.known && ball_.seen_time >= 0 && see.time - ball_.seen_time >= 1 && see.time - ball_.seen_time <= 3 &&
-             !ball_.from_heard && ball_.pos_age == see.time - ball_.seen_time) {
-    // No velocity in the view (far ball): from two sightings k cycles apart and the decay model.
-    const int k = see.time - ball_.seen_time;
-    const double dec = server_.ball_decay;
-    const double sum = (1.0 - std::pow(dec, k)) / (1.0 - dec);
-    // The predicted position already includes the old velocity; the innovation adds to it.
-    const Vec2 innov = meas - ball_.state.pos;
-    vel_meas = ball_.state.vel + innov * (std::pow(dec, k) / sum);
-    vel_sigma = 1.4 * meas_sigma / sum;
+  const Angle dir_g = self_.head() + Angle::deg(seen->dir);
+  const Vec2 e = Vec2::polar(1.0, dir_g);
+  const Vec2 meas = self_.state.pos + e * d;
+  const double head_rad = self_.head_sigma * kDeg;
+  // Radial noise of the seen distance (SPEC §1.3). Quantisation (protocol >= 18): the distance d
+  // and the focus distance f (focus point -> ball) are each log-quantised (error ~U(+-5 %)), the
+  // observation is d minus the mean of both errors, then rounded to 0.1 m. With the focus at the
+  // head (f == d) both errors are the same one. Gaussian (v19 gaussian_see): sigma = d*r + f*rf.
+  // Before v18 the focus is the head. The direction is rounded to whole degrees (+-0.5 deg).
+  const bool gaussian = config_.protocol_version >= 19 && config_.gaussian_see;
+  double radial = 0.0;
+  {
+    const Vec2 fp = self_.state.pos +
+                    Vec2::polar(self_.focus_dist.value_or(0.0), self_.head() + Angle::deg(self_.focus_dir));
+    const double f = config_.protocol_version >= 18 ? fp.dist(meas) : d;
+    if (gaussian) {
+      radial = d * my_type().dist_noise_rate + f * my_type().focus_dist_noise_rate;
+    } else {
+      const double q = server_.quantize_step;  // log step: relative error U(-q/2, q/2)
+      const double var = std::fabs(f - d) < 0.05 * d ? q * q * d * d / 12.0 : q * q * (d * d + f * f) / 48.0;
+      radial = std::sqrt(var + 0.01 / 12.0);
+    }
   }
-  // A measured velocity far from the prediction means a kick: restart from this sighting.
-  const bool kicked = ball_.known && vel_meas &&
-                      vel_meas->dist(ball_.state.vel) > 3.0 * std::sqrt(ball_.cov_vv + vel_sigma * vel_sigma) + 0.1;
-  const bool fused = ball_.known && !kicked && ball_update_pos(ball_, meas, meas_sigma * meas_sigma, 3.0);
-  if (!fused) {
-    // Someone kicked it (or we lost it): restart from this sighting. Without a measured
-    // velocity, a ball that moved since an earlier sighting gets the velocity of that move.
-    if (!vel_meas && ball_.known && ball_.pos_age <= 3) {
-      const int k = std::max(1, ball_.pos_age);
-      const double dec = server_.ball_decay;
-      const Vec2 start = ball_.state.pos - ball_.state.vel * ((1.0 - std::pow(dec, k)) / (1.0 - dec) / std::pow(dec, k));
-      const Vec2 v = (meas - start) * (std::pow(dec, k) * (1.0 - dec) / (1.0 - std::pow(dec, k)));
-      if (v.length() <= server_.ball_speed_max * dec) {  // else it was placed, not kicked
-        vel_meas = v;
-        vel_sigma = 1.0;
+  const double tangential = std::hypot(d * kDeg / std::sqrt(12.0), d * head_rad);
+  Mat2 r_pos = polar_cov(e, radial, tangential) + iso(self_.pos_sigma);
+  // With the focus at the head the quantised distance says exactly which interval of true
+  // distances it came from: the position update then uses that interval (a truncated normal),
+  // which pins the distance down when the prediction straddles a quantisation boundary.
+  std::optional<std::pair<double, double>> interval;
+  if (!gaussian && (config_.protocol_version < 18 || self_.focus_dist.value_or(0.0) < 1e-6))
+    interval = quantized_interval(d, server_.quantize_step);
+  const auto position_update = [&] {
+    if (interval) {
+      const Vec2 rel = ball_.state.pos - self_.state.pos;
+      const double mu = rel.dot(e);
+      const Eigen::Vector2d ev(e.x, e.y);
+      const double s_r = ev.dot(cov_of(ball_).block<2, 2>(0, 0) * ev) + self_.pos_sigma * self_.pos_sigma;
+      const double lo = interval->first - self_.pos_sigma, hi = interval->second + self_.pos_sigma;
+      if (const auto t = truncated_normal(mu, s_r, lo, hi); t && t->second < 0.999 * s_r) {
+        // The equivalent Gaussian measurement: gives the truncated mean and variance.
+        const double r_eff = 1.0 / (1.0 / t->second - 1.0 / s_r);
+        const double z_eff = mu + (t->first - mu) * (s_r + r_eff) / s_r;
+        ball_update(ball_, 0, self_.state.pos + e * z_eff, polar_cov(e, std::sqrt(r_eff), tangential) + iso(self_.pos_sigma));
+        return;
+      }
+      if (const auto t = truncated_normal(mu, s_r, lo, hi); t) {
+        // The interval says nothing the prediction does not: only the direction informs.
+        ball_update(ball_, 0, self_.state.pos + e * mu, polar_cov(e, 1e3, tangential) + iso(self_.pos_sigma));
+        return;
       }
     }
-    ball_reset(ball_, meas, meas_sigma * meas_sigma, vel_meas.value_or(Vec2{}),
-               vel_meas ? vel_sigma * vel_sigma : 1.0);
-  } else if (vel_meas && !ball_update_vel(ball_, *vel_meas, vel_sigma * vel_sigma, 3.0)) {
-    // The velocity changed beyond the noise (a kick): take the measured one.
-    ball_.state.vel = *vel_meas;
-    ball_.cov_pv = 0.0;
-    ball_.cov_vv = vel_sigma * vel_sigma;
-    ball_sync(ball_);
+    ball_update(ball_, 0, meas, r_pos);
+  };
+  std::optional<Vec2> vel_meas;
+  Mat2 r_vel = iso(1.0);
+  if (seen->dist_chg && seen->dir_chg) {
+    // Relative motion in polar form: radial dist_chg [m/cycle], tangential dist*dir_chg [rad].
+    // dist_chg = noisy_d * Quantize(chg/d, 0.02) (Gaussian: Quantize(chg*noisy_d/d, 0.01)),
+    // dir_chg in 0.1 deg steps; both scaled by the distance error, plus our own speed's error.
+    const Vec2 rel = e * *seen->dist_chg + Vec2{-e.y, e.x} * (d * *seen->dir_chg * kDeg);
+    vel_meas = rel + self_.state.vel;
+    const double rel_d = radial / std::max(d, 0.1);  // relative distance error
+    const double r_rad = std::hypot(gaussian ? 0.01 / std::sqrt(12.0) : d * 0.02 / std::sqrt(12.0), *seen->dist_chg * rel_d);
+    const double r_tan = std::hypot(d * 0.1 * kDeg / std::sqrt(12.0), rel.length() * (rel_d + head_rad));
+    const double own = std::hypot(0.01, self_.state.vel.length() * (head_rad + 0.5 * kDeg));
+    r_vel = polar_cov(e, r_rad, r_tan) + iso(own);
+  }
+  const int k = ball_.pos_age;  // cycles predicted since the last sighting (0: several sees a cycle)
+  bool consistent = ball_.known;
+  // A player seen next to the ball with the kick (or tackle) marker kicked it in the last step:
+  // treat the sighting like an inconsistent one (the velocity changed by an unknown amount).
+  bool seen_kick = false;
+  for (const auto& o : see.objects)
+    if (o.name.kind == protocol::ObjectKind::Player && o.dist && (o.kick || o.tackle) &&
+        seen_to_global(*o.dist, o.dir).dist(meas) < 2.5 + 0.05 * d)
+      seen_kick = true;
+  if (seen_kick && k >= 1) consistent = false;
+  if (consistent) {
+    // A sighting far from the prediction means a kick, a collision or a wrong estimate.
+    const double m_pos = ball_mahalanobis(ball_, 0, meas, r_pos);
+    const double m_vel = vel_meas ? ball_mahalanobis(ball_, 2, *vel_meas, r_vel) : 0.0;
+    consistent = m_pos < config_.ball_gate_chi2 && m_vel < config_.ball_gate_chi2;
+  }
+  if (consistent) {
+    position_update();
+    if (vel_meas) ball_update(ball_, 2, *vel_meas, r_vel);
+  } else {
+    if (ball_.known) ++ball_.resets;
+    // Kicked (or bounced) since the last sighting k cycles ago. Taken as kicked right after
+    // it: an unknown velocity change n entered the move of the first predicted step, which
+    // moved the ball by sum_k * n since and left decay^k * n in its velocity. Adding that to the
+    // covariance and updating keeps what the earlier sightings say about where it started, so
+    // the velocity comes out of the displacement with its proper weight (and correlation).
+    // (With a kick marker seen the kick was in the last step: kick_steps 1.)
+    const int kick_steps = seen_kick ? 1 : k;
+    const double dec = server_.ball_decay;
+    const double sum = kick_steps >= 1 ? (1.0 - std::pow(dec, kick_steps)) / (1.0 - dec) : 0.0;
+    const double sum_all = k >= 1 ? (1.0 - std::pow(dec, k)) / (1.0 - dec) : 0.0;
+    const bool soft = ball_.known && !ball_.from_heard && k >= 1 && k <= 3 &&
+                      meas.dist(ball_.state.pos) <= server_.ball_speed_max * sum_all + 3.0 * std::sqrt(r_pos.trace());
+    if (soft) {
+      const double kv = config_.kick_reset_sigma * config_.kick_reset_sigma;
+      const double dk = std::pow(dec, kick_steps);
+      Mat4 c = cov_of(ball_);
+      for (int i = 0; i < 2; ++i) {
+        c(i, i) += kv * sum * sum;
+        c(i, i + 2) += kv * sum * dk;
+        c(i + 2, i) += kv * sum * dk;
+        c(i + 2, i + 2) += kv * dk * dk;
+      }
+      set_cov(ball_, c);
+      position_update();
+      if (vel_meas) ball_update(ball_, 2, *vel_meas, r_vel);
+    } else {
+      // Lost, or placed elsewhere: restart from this sighting.
+      ball_reset(ball_, meas, r_pos, vel_meas.value_or(Vec2{}), vel_meas ? r_vel : iso(1.0));
+    }
   }
   ball_.state.accel = {};
   ball_.known = true;
   ball_.pos_age = 0;
-  if (seen->dist_chg && seen->dir_chg) ball_.vel_age = 0;
+  if (vel_meas && seen->dist_chg) ball_.vel_age = 0;
   ball_.seen_time = see.time;
   ball_.seen_dist = d;
   ball_.from_heard = false;
@@ -567,24 +696,21 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
         const double d = h.say->sender_pos.dist(*h.say->ball);
         const double sig = 0.03 * d + 0.1;
         const double vsig = 0.006 * d + 0.06;
+        // Weaker evidence than our own sighting: fused when consistent; it replaces our
+        // estimate only when that is less certain (the speaker saw a kick we did not).
         const bool better = !ball_.known || ball_.pos_sigma > sig;
-        if (!ball_.known || !ball_update_pos(ball_, b.pos, sig * sig, 3.0)) {
-          if (better) {
-            ball_reset(ball_, b.pos, sig * sig, b.vel, vsig * vsig);
-            ball_.known = true;
-            ball_.pos_age = std::min(ball_.pos_age, 1);
-            ball_.from_heard = true;
-          }
-        } else {
-          if (!ball_update_vel(ball_, b.vel, vsig * vsig, 3.0) && better) {
-            // The speaker saw it kicked (its velocity is far from ours): take its velocity.
-            ball_.state.vel = b.vel;
-            ball_.cov_pv = 0.0;
-            ball_.cov_vv = vsig * vsig;
-            ball_sync(ball_);
-          }
-          if (better) ball_.pos_age = std::min(ball_.pos_age, 1);
+        const bool consistent = ball_.known && ball_mahalanobis(ball_, 0, b.pos, iso(sig)) < config_.ball_gate_chi2 &&
+                                ball_mahalanobis(ball_, 2, b.vel, iso(vsig)) < config_.ball_gate_chi2;
+        if (consistent) {
+          ball_update(ball_, 0, b.pos, iso(sig));
+          ball_update(ball_, 2, b.vel, iso(vsig));
+        } else if (better) {
+          ball_reset(ball_, b.pos, iso(sig), b.vel, iso(vsig));
+          ball_.known = true;
+          ball_.from_heard = true;
         }
+        // The speaker saw it one cycle ago; pos_age stays the age of our own sighting.
+        if (consistent || better) ball_.heard_age = std::min(ball_.heard_age, 1);
       }
       // The speaker's own position updates its track when ours is older.
       PlayerEstimate* track = nullptr;

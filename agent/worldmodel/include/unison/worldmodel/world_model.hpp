@@ -40,10 +40,13 @@ struct WorldModelConfig {
   bool gaussian_see = false;          ///< the client sent (gaussian_see): Gaussian landmark noise
   double self_pos_sigma_growth = 0.05;///< [m/cycle] dead-reckoning uncertainty added per step
   double self_head_sigma_growth = 2.0;///< [deg/cycle] body uncertainty added per step (turn noise)
-  double ball_vel_sigma_growth = 0.02;///< [m/cycle per cycle] ball velocity uncertainty added per step
-  double ball_pos_sigma_growth = 0.05;///< [m/cycle] ball position uncertainty added per predicted step
+  double ball_vel_sigma_growth = 0.01;///< [m/cycle per cycle] ball velocity uncertainty added per step
+  double ball_pos_sigma_growth = 0.02;///< [m/cycle] ball position uncertainty added per predicted step
   double kick_reach = 1.3;            ///< [m] a tracked player this close to the ball may kick it
   double kick_vel_sigma = 0.5;        ///< [m/cycle] velocity uncertainty added per step then
+  double ball_gate_chi2 = 16.0;       ///< Mahalanobis^2 beyond which a sighting means the ball was kicked
+  double kick_reset_sigma = 2.0;      ///< [m/cycle] 1-sigma of the unseen kick once a sighting shows one
+  double own_kick_sigma_rate = 0.15;  ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
   int ball_forget_cycles = 60;        ///< [cycles] the ball estimate is dropped after this long unseen
   int player_forget_cycles = 40;      ///< [cycles] a tracked player unseen this long is dropped
   double player_gate = 2.5;           ///< [m] association gate (+1.1 m per cycle of age)
@@ -73,16 +76,21 @@ struct SelfEstimate {
 struct BallEstimate {
   BallState state{};          ///< [m, m/cycle, global]
   bool known = false;
-  int pos_age = 1000;         ///< [cycles] since the ball was last seen
-  int vel_age = 1000;         ///< [cycles] since its velocity was last measured
-  double pos_sigma = 100.0;   ///< [m] 1-sigma (sqrt of cov_pp)
-  double vel_sigma = 10.0;    ///< [m/cycle] 1-sigma (sqrt of cov_vv)
-  /// Kalman covariance of (position, velocity) along each axis (the same for x and y):
-  /// [m^2], [m^2/cycle], [m^2/cycle^2].
+  int pos_age = 1000;         ///< [cycles] since the ball was last SEEN (a heard ball does not reset it)
+  int vel_age = 1000;         ///< [cycles] since its velocity was last measured (seen dist_chg/dir_chg)
+  int heard_age = 1000;       ///< [cycles] since a teammate's say last updated the estimate
+  double pos_sigma = 100.0;   ///< [m] 1-sigma: sqrt of the mean of the position variances
+  double vel_sigma = 10.0;    ///< [m/cycle] 1-sigma: sqrt of the mean of the velocity variances
+  /// Full Kalman covariance of the state (px, py, vx, vy), row-major 4x4:
+  /// [m^2], [m^2/cycle], [m^2/cycle^2]. The scalar cov_* below are its per-axis means.
+  std::array<double, 16> cov{};
   double cov_pp = 1e4, cov_pv = 0.0, cov_vv = 100.0;
   Cycle seen_time = -1;
   std::optional<double> seen_dist{};  ///< [m] distance at the last sighting
   bool from_heard = false;    ///< the last update came from a teammate's say
+  int resets = 0;             ///< sightings inconsistent with the prediction (kicks, collisions)
+  /// min(pos_age, heard_age): cycles since any fresh information (seen or heard).
+  [[nodiscard]] int info_age() const { return pos_age < heard_age ? pos_age : heard_age; }
 };
 
 struct PlayerEstimate {
