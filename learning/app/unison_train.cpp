@@ -11,10 +11,10 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <optional>
 #include <chrono>
 #include <ctime>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,7 +32,9 @@ using namespace unison;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 /// CPU time of the process so far [s] (all threads): the wall time depends on what else runs.
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -75,8 +77,8 @@ std::optional<TrainResult> train_reporting(const DatasetSplit& split, const Opti
   cfg.feature_set = std::string(feature_set);
   auto res = train_mlp(split.train, split.validation, cfg, [&](const EpochRecord& r) {
     if (o.report_every > 0 && r.epoch % o.report_every == 0) {
-      fmt::print("  epoch {:5d}  train loss {:.6f}  validation MAE {:.4f}  ({:.0f} s)\n", r.epoch, r.train_loss,
-                 r.validation_mae, seconds_since(t1));
+      fmt::print("  epoch {:5d}  train loss {:.6f}  validation MAE {:.4f}  ({:.0f} s)\n", r.epoch,
+                 r.train_loss, r.validation_mae, seconds_since(t1));
       std::fflush(stdout);
     }
   });
@@ -104,8 +106,8 @@ int train_projector(const Options& o) {
 
   const auto t0 = Clock::now();
   ParallelGenerationStats gs;
-  const Dataset all = generate_patterns(
-      [&] { return std::make_unique<ProjectorEpisodeGenerator>(sp, type); }, o.patterns, o.seed, o.threads, &gs);
+  const Dataset all = generate_patterns([&] { return std::make_unique<ProjectorEpisodeGenerator>(sp, type); },
+                                        o.patterns, o.seed, o.threads, &gs);
   const double t_gen = seconds_since(t0);
   SeededRng split_rng(o.seed ^ 0x5EEDULL);
   const DatasetSplit split = split_by_episode(all, 0.7, 0.15, split_rng);
@@ -124,10 +126,12 @@ int train_projector(const Options& o) {
   const double const_mae = (split.test.y.array() - med).abs().mean();
   fmt::print("network: {} -> {} -> 1, tanh hidden, linear output; {} epochs, best {}\n",
              predictor::kProjectorNumFeatures, o.hidden, res->epochs_run, res->best_epoch);
-  fmt::print("MAE [cycles]: train {:.3f}  validation {:.3f}  test {:.3f}   (constant predictor {:.0f}: test {:.3f})\n",
-             res->train_mae, res->validation_mae, test_mae, med, const_mae);
-  fmt::print("time: data {:.1f} s, training {:.1f} s, total {:.1f} s wall on {} threads ({:.1f} s CPU)\n", t_gen,
-             t_train, seconds_since(t0), o.threads, cpu_seconds());
+  fmt::print(
+      "MAE [cycles]: train {:.3f}  validation {:.3f}  test {:.3f}   (constant predictor {:.0f}: test "
+      "{:.3f})\n",
+      res->train_mae, res->validation_mae, test_mae, med, const_mae);
+  fmt::print("time: data {:.1f} s, training {:.1f} s, total {:.1f} s wall on {} threads ({:.1f} s CPU)\n",
+             t_gen, t_train, seconds_since(t0), o.threads, cpu_seconds());
   return save_reporting(res->model, o.out);
 }
 
@@ -140,18 +144,20 @@ Eigen::VectorXd per_output_mae(const MlpModel& m, const Dataset& d) {
 int train_dynamics(const Options& o) {
   const ServerParams sp;
   const PlayerType type = PlayerType::default_type(sp);
-  fmt::print("dynamics: feature set {}, {} features -> {} outputs, player type 0, server noise player_rand {}\n",
-             predictor::kDynamicsFeatureSet, predictor::kDynamicsNumFeatures, predictor::kDynamicsNumOutputs,
-             sp.player_rand);
+  fmt::print(
+      "dynamics: feature set {}, {} features -> {} outputs, player type 0, server noise player_rand {}\n",
+      predictor::kDynamicsFeatureSet, predictor::kDynamicsNumFeatures, predictor::kDynamicsNumOutputs,
+      sp.player_rand);
   const auto t0 = Clock::now();
   ParallelGenerationStats gs;
-  const Dataset all = generate_patterns(
-      [&] { return std::make_unique<DynamicsEpisodeGenerator>(sp, type); }, o.patterns, o.seed, o.threads, &gs);
+  const Dataset all = generate_patterns([&] { return std::make_unique<DynamicsEpisodeGenerator>(sp, type); },
+                                        o.patterns, o.seed, o.threads, &gs);
   const double t_gen = seconds_since(t0);
   SeededRng split_rng(o.seed ^ 0x5EEDULL);
   const DatasetSplit split = split_by_episode(all, 0.7, 0.15, split_rng);
-  fmt::print("data: {} transitions from {} episodes, {:.1f} s; split by episode: train {}, validation {}, test {}\n",
-             all.size(), gs.episodes, t_gen, split.train.size(), split.validation.size(), split.test.size());
+  fmt::print(
+      "data: {} transitions from {} episodes, {:.1f} s; split by episode: train {}, validation {}, test {}\n",
+      all.size(), gs.episodes, t_gen, split.train.size(), split.validation.size(), split.test.size());
   const auto t1 = Clock::now();
   auto res = train_reporting(split, o, predictor::kDynamicsKind, predictor::kDynamicsFeatureSet, t1);
   if (!res) return 1;
@@ -168,8 +174,8 @@ int train_dynamics(const Options& o) {
   }
   fmt::print("MAE (mean over outputs): train {:.4f}  validation {:.4f}  test {:.4f}\n", res->train_mae,
              res->validation_mae, mean_absolute_error(res->model, split.test));
-  fmt::print("time: data {:.1f} s, training {:.1f} s, total {:.1f} s wall on {} threads ({:.1f} s CPU)\n", t_gen,
-             t_train, seconds_since(t0), o.threads, cpu_seconds());
+  fmt::print("time: data {:.1f} s, training {:.1f} s, total {:.1f} s wall on {} threads ({:.1f} s CPU)\n",
+             t_gen, t_train, seconds_since(t0), o.threads, cpu_seconds());
   return save_reporting(res->model, o.out);
 }
 
@@ -179,21 +185,24 @@ int main(int argc, char** argv) {
   Options o;
   std::string what;
   po::options_description desc("unison-train <projector|dynamics> [options]");
-  desc.add_options()("help,h", "this help")
-      ("what", po::value(&what), "what to train: projector (P) or dynamics (Δ)")
-      ("patterns", po::value(&o.patterns)->default_value(o.patterns), "at least this many patterns")
-      ("seed", po::value(&o.seed)->default_value(o.seed), "seed of the data, the split and the initial weights")
-      ("out", po::value(&o.out), "weight file (default learning/models/<what>.nn)")
-      ("threads", po::value(&o.threads)->default_value(o.threads), "threads for data generation and training")
-      ("hidden", po::value(&o.hidden)->default_value(o.hidden), "hidden layer sizes, comma separated")
-      ("max-epochs", po::value(&o.max_epochs)->default_value(o.max_epochs), "iRprop+ epochs at most")
-      ("patience", po::value(&o.patience)->default_value(o.patience), "early stopping patience [epochs]")
-      ("report-every", po::value(&o.report_every)->default_value(o.report_every), "print every N epochs (0: never)");
+  desc.add_options()("help,h", "this help")("what", po::value(&what),
+                                            "what to train: projector (P) or dynamics (Δ)")(
+      "patterns", po::value(&o.patterns)->default_value(o.patterns), "at least this many patterns")(
+      "seed", po::value(&o.seed)->default_value(o.seed),
+      "seed of the data, the split and the initial weights")(
+      "out", po::value(&o.out), "weight file (default learning/models/<what>.nn)")(
+      "threads", po::value(&o.threads)->default_value(o.threads), "threads for data generation and training")(
+      "hidden", po::value(&o.hidden)->default_value(o.hidden), "hidden layer sizes, comma separated")(
+      "max-epochs", po::value(&o.max_epochs)->default_value(o.max_epochs), "iRprop+ epochs at most")(
+      "patience", po::value(&o.patience)->default_value(o.patience), "early stopping patience [epochs]")(
+      "report-every", po::value(&o.report_every)->default_value(o.report_every),
+      "print every N epochs (0: never)");
   po::positional_options_description pos;
   pos.add("what", 1);
   po::variables_map vm;
   if (auto status = cli::parse(
-          {.program = "unison-train", .visible = &desc, .positional = &pos, .positional_name = "what"}, argc, argv, vm))
+          {.program = "unison-train", .visible = &desc, .positional = &pos, .positional_name = "what"}, argc,
+          argv, vm))
     return *status;
   if (o.out.empty()) o.out = "learning/models/" + what + ".nn";
   if (what == "projector") return train_projector(o);

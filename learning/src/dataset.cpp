@@ -10,8 +10,9 @@ namespace unison {
 
 Expected<void> Dataset::validate() const {
   if (y.rows() != x.rows() || static_cast<Eigen::Index>(episode.size()) != x.rows()) {
-    return unexpected("dataset has " + std::to_string(x.rows()) + " inputs rows, " + std::to_string(y.rows()) +
-                      " output rows and " + std::to_string(episode.size()) + " episode ids");
+    return unexpected("dataset has " + std::to_string(x.rows()) + " inputs rows, " +
+                      std::to_string(y.rows()) + " output rows and " + std::to_string(episode.size()) +
+                      " episode ids");
   }
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
     if (!x.row(i).allFinite() || !y.row(i).allFinite()) {
@@ -61,7 +62,8 @@ Dataset generate_dataset(EpisodeGenerator& gen, std::int64_t episodes, Rng& rng,
 }
 
 DatasetSplit split_by_episode(const Dataset& d, double train_fraction, double validation_fraction, Rng& rng) {
-  assert(train_fraction >= 0 && validation_fraction >= 0 && train_fraction + validation_fraction <= 1.0 + 1e-12);
+  assert(train_fraction >= 0 && validation_fraction >= 0 &&
+         train_fraction + validation_fraction <= 1.0 + 1e-12);
   // Distinct ids in order of first appearance, so the result does not depend on hashing.
   std::vector<std::int64_t> ids;
   std::unordered_map<std::int64_t, int> set_of;
@@ -75,10 +77,12 @@ DatasetSplit split_by_episode(const Dataset& d, double train_fraction, double va
   }
   const auto n = static_cast<double>(ids.size());
   const auto n_train = static_cast<std::size_t>(std::llround(train_fraction * n));
-  const auto n_val = std::min(ids.size() - n_train, static_cast<std::size_t>(std::llround(validation_fraction * n)));
+  const auto n_val =
+      std::min(ids.size() - n_train, static_cast<std::size_t>(std::llround(validation_fraction * n)));
   for (std::size_t i = 0; i < ids.size(); ++i) set_of[ids[i]] = i < n_train ? 0 : i < n_train + n_val ? 1 : 2;
   std::vector<Eigen::Index> rows[3];
-  for (std::size_t i = 0; i < d.episode.size(); ++i) rows[set_of[d.episode[i]]].push_back(static_cast<Eigen::Index>(i));
+  for (std::size_t i = 0; i < d.episode.size(); ++i)
+    rows[set_of[d.episode[i]]].push_back(static_cast<Eigen::Index>(i));
   return {d.rows(rows[0]), d.rows(rows[1]), d.rows(rows[2])};
 }
 

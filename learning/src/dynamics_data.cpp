@@ -13,12 +13,15 @@ std::optional<BodyCommand> DynamicsEpisodeGenerator::random_command(Rng& rng) co
   if (u < cfg_.dash_share) {
     // Forward dashes dominate play; other directions on a 45 degree grid or anywhere.
     const double k = rng.uniform(0.0, 1.0);
-    const double dir = k < 0.5 ? 0.0 : k < 0.8 ? 45.0 * static_cast<double>(rng.uniform_int(-4, 4))
-                                               : rng.uniform(-180.0, 180.0);
-    const double power = rng.uniform(0.0, 1.0) < 0.4 ? sp_.max_dash_power : rng.uniform(0.0, sp_.max_dash_power);
+    const double dir = k < 0.5   ? 0.0
+                       : k < 0.8 ? 45.0 * static_cast<double>(rng.uniform_int(-4, 4))
+                                 : rng.uniform(-180.0, 180.0);
+    const double power =
+        rng.uniform(0.0, 1.0) < 0.4 ? sp_.max_dash_power : rng.uniform(0.0, sp_.max_dash_power);
     return BodyCommand{Dash{power, dir}};
   }
-  if (u < cfg_.dash_share + cfg_.turn_share) return BodyCommand{Turn{rng.uniform(sp_.minmoment, sp_.maxmoment)}};
+  if (u < cfg_.dash_share + cfg_.turn_share)
+    return BodyCommand{Turn{rng.uniform(sp_.minmoment, sp_.maxmoment)}};
   return std::nullopt;
 }
 

@@ -9,9 +9,9 @@
 
 namespace unison {
 
-ProjectorEpisode run_projector_episode(const ServerParams& sp, const PlayerType& type, const PlayerState& start,
-                                       const predictor::TargetState& target, Rng& rng,
-                                       const ProjectorEpisodeConfig& cfg) {
+ProjectorEpisode run_projector_episode(const ServerParams& sp, const PlayerType& type,
+                                       const PlayerState& start, const predictor::TargetState& target,
+                                       Rng& rng, const ProjectorEpisodeConfig& cfg) {
   const std::span<const PlayerType> types(&type, 1);
   const sim::SimParams prm{sp, types};
   sim::WorldState w;
@@ -91,8 +91,8 @@ void ProjectorEpisodeGenerator::generate_episode(std::int64_t id, Rng& rng, Data
     const int total = ep.cycles();
     for (int k = 0; k < total; ++k) {
       if (k > 0 && rng.uniform(0.0, 1.0) >= cfg_.intermediate_share) continue;
-      const auto f = predictor::projector_features(predictor::MotionState::of(ep.states[static_cast<std::size_t>(k)]),
-                                                   target, type_, sp_);
+      const auto f = predictor::projector_features(
+          predictor::MotionState::of(ep.states[static_cast<std::size_t>(k)]), target, type_, sp_);
       const double y = static_cast<double>(total - k);
       out.add(id, f, std::span<const double>(&y, 1));
     }
@@ -110,8 +110,9 @@ std::uint64_t episode_seed(std::uint64_t seed, std::int64_t id) {
   return z ^ (z >> 31);
 }
 
-Dataset generate_patterns(const std::function<std::unique_ptr<EpisodeGenerator>()>& make, std::int64_t min_patterns,
-                          std::uint64_t seed, int threads, ParallelGenerationStats* stats) {
+Dataset generate_patterns(const std::function<std::unique_ptr<EpisodeGenerator>()>& make,
+                          std::int64_t min_patterns, std::uint64_t seed, int threads,
+                          ParallelGenerationStats* stats) {
   threads = std::max(1, threads);
   std::vector<std::unique_ptr<EpisodeGenerator>> gens;
   for (int t = 0; t < threads; ++t) gens.push_back(make());

@@ -28,7 +28,8 @@ void IRpropPlus::step(Eigen::VectorXd& w, const Eigen::VectorXd& grad, double er
   // same sign or previous gradient zero: move against the gradient by the step size.
   const Eigen::ArrayXd move = -sign * delta_.array();
   // sign change: backtrack the previous move if the error rose, else stay.
-  const Eigen::ArrayXd back = error_rose ? Eigen::ArrayXd(-last_move_.array()) : Eigen::ArrayXd::Zero(w.size());
+  const Eigen::ArrayXd back =
+      error_rose ? Eigen::ArrayXd(-last_move_.array()) : Eigen::ArrayXd::Zero(w.size());
   const Eigen::ArrayXd dw = flip.select(back, move);
   w += dw.matrix();
   // The move remembered for a later backtrack: the one just made (the undo counts as none).

@@ -9,7 +9,8 @@ namespace unison {
 namespace {
 
 // Column-per-pattern matrices (what Mlp's batch passes take), normalised.
-Eigen::MatrixXd normalised_t(const Eigen::MatrixXd& rows, const Eigen::VectorXd& mean, const Eigen::VectorXd& scale) {
+Eigen::MatrixXd normalised_t(const Eigen::MatrixXd& rows, const Eigen::VectorXd& mean,
+                             const Eigen::VectorXd& scale) {
   return ((rows.transpose().colwise() - mean).array().colwise() * scale.array()).matrix();
 }
 
@@ -21,7 +22,8 @@ class ParallelGradient {
   ParallelGradient(const Mlp& mlp, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, int threads,
                    Eigen::Index chunk) {
     const Eigen::Index n = x.cols();
-    const auto parts = static_cast<Eigen::Index>(std::clamp<Eigen::Index>(threads, 1, std::max<Eigen::Index>(1, n)));
+    const auto parts =
+        static_cast<Eigen::Index>(std::clamp<Eigen::Index>(threads, 1, std::max<Eigen::Index>(1, n)));
     for (Eigen::Index p = 0; p < parts; ++p) {
       const Eigen::Index b = n * p / parts, e = n * (p + 1) / parts;
       Part part;
@@ -40,7 +42,8 @@ class ParallelGradient {
     }
     std::vector<std::thread> pool;
     for (std::size_t i = 1; i < parts_.size(); ++i) {
-      pool.emplace_back([&mlp, &p = parts_[i]] { p.loss = mlp.loss_and_gradient(p.x, p.y, p.grad, p.scratch); });
+      pool.emplace_back(
+          [&mlp, &p = parts_[i]] { p.loss = mlp.loss_and_gradient(p.x, p.y, p.grad, p.scratch); });
     }
     Part& first = parts_.front();
     first.loss = mlp.loss_and_gradient(first.x, first.y, first.grad, first.scratch);
@@ -92,11 +95,13 @@ Expected<TrainResult> train_mlp(const Dataset& train, const Dataset& validation,
                                 const std::function<void(const EpochRecord&)>& on_epoch) {
   if (auto ok = train.validate(); !ok) return unexpected("training set: " + ok.error().message);
   if (auto ok = validation.validate(); !ok) return unexpected("validation set: " + ok.error().message);
-  if (train.size() == 0 || validation.size() == 0) return unexpected("training and validation sets must not be empty");
+  if (train.size() == 0 || validation.size() == 0)
+    return unexpected("training and validation sets must not be empty");
   if (validation.num_inputs() != train.num_inputs() || validation.num_outputs() != train.num_outputs()) {
     return unexpected("validation set width differs from the training set");
   }
-  if (config.chunk <= 0 || config.max_epochs < 0 || config.patience <= 0 || config.threads <= 0) return unexpected("bad trainer config");
+  if (config.chunk <= 0 || config.max_epochs < 0 || config.patience <= 0 || config.threads <= 0)
+    return unexpected("bad trainer config");
 
   std::vector<int> sizes{static_cast<int>(train.num_inputs())};
   sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
@@ -144,7 +149,8 @@ Expected<TrainResult> train_mlp(const Dataset& train, const Dataset& validation,
       best = mlp.parameters();
       result.best_epoch = epoch;
     }
-    if (epoch - result.best_epoch >= config.patience || epoch == config.max_epochs || !std::isfinite(loss)) break;
+    if (epoch - result.best_epoch >= config.patience || epoch == config.max_epochs || !std::isfinite(loss))
+      break;
     rprop.step(mlp.parameters(), grad, loss);
   }
   mlp.parameters() = best;

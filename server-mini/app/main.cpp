@@ -96,11 +96,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   unison::SteadyClock clock;
-  unison::server::Server server(o, std::move(*player_port), [&o] { return open_udp(o, 0); }, clock);
-  if (auto coach = open_udp(o, o.server.olcoach_port)) server.set_coach_port(std::move(*coach));
-  else std::fprintf(stderr, "unison-server: online coach port: %s\n", coach.error().message.c_str());
-  if (auto trainer = open_udp(o, o.server.coach_port)) server.set_trainer_port(std::move(*trainer));
-  else std::fprintf(stderr, "unison-server: trainer port: %s\n", trainer.error().message.c_str());
+  unison::server::Server server(
+      o, std::move(*player_port), [&o] { return open_udp(o, 0); }, clock);
+  if (auto coach = open_udp(o, o.server.olcoach_port))
+    server.set_coach_port(std::move(*coach));
+  else
+    std::fprintf(stderr, "unison-server: online coach port: %s\n", coach.error().message.c_str());
+  if (auto trainer = open_udp(o, o.server.coach_port))
+    server.set_trainer_port(std::move(*trainer));
+  else
+    std::fprintf(stderr, "unison-server: trainer port: %s\n", trainer.error().message.c_str());
 
   if (auto r = server.open_logs(std::chrono::system_clock::now()); !r) {
     std::fprintf(stderr, "unison-server: %s\n", r.error().message.c_str());
@@ -108,7 +113,8 @@ int main(int argc, char** argv) {
   }
 
   pid_t team_l = -1, team_r = -1;
-  if (o.server.auto_mode && !o.server.team_l_start.empty()) team_l = start_team(o.server.team_l_start, stop_signals);
+  if (o.server.auto_mode && !o.server.team_l_start.empty())
+    team_l = start_team(o.server.team_l_start, stop_signals);
   bool right_started = false;
   bool stop_requested = false;
 
@@ -136,14 +142,15 @@ int main(int argc, char** argv) {
   }
   const auto& st = server.stats();
   const auto& m = server.match();
-  std::fprintf(stderr,
-               "unison-server: %s at cycle %d, %s %d - %d %s, %.1f s wall; log %s; datagrams %llu, dropped "
-               "oversized %llu binary %llu, bad commands %llu, synch timeouts %llu, clients gone %llu\n",
-               stop_requested ? "stopped" : "match over", m.time(), m.team(unison::Side::Left).name.c_str(),
-               m.team(unison::Side::Left).score, m.team(unison::Side::Right).score,
-               m.team(unison::Side::Right).name.c_str(), wall, result->c_str(),
-               static_cast<unsigned long long>(st.datagrams), static_cast<unsigned long long>(st.dropped_oversized),
-               static_cast<unsigned long long>(st.dropped_binary), static_cast<unsigned long long>(st.bad_commands),
-               static_cast<unsigned long long>(st.synch_timeouts), static_cast<unsigned long long>(st.clients_gone));
+  std::fprintf(
+      stderr,
+      "unison-server: %s at cycle %d, %s %d - %d %s, %.1f s wall; log %s; datagrams %llu, dropped "
+      "oversized %llu binary %llu, bad commands %llu, synch timeouts %llu, clients gone %llu\n",
+      stop_requested ? "stopped" : "match over", m.time(), m.team(unison::Side::Left).name.c_str(),
+      m.team(unison::Side::Left).score, m.team(unison::Side::Right).score,
+      m.team(unison::Side::Right).name.c_str(), wall, result->c_str(),
+      static_cast<unsigned long long>(st.datagrams), static_cast<unsigned long long>(st.dropped_oversized),
+      static_cast<unsigned long long>(st.dropped_binary), static_cast<unsigned long long>(st.bad_commands),
+      static_cast<unsigned long long>(st.synch_timeouts), static_cast<unsigned long long>(st.clients_gone));
   return 0;
 }

@@ -83,9 +83,7 @@ void Match::announce(std::string message) {
   events_.push_back(RefereeEvent{event_time(), event_stoppage(), std::move(message), std::nullopt, true});
 }
 
-void Match::place_ball(Vec2 p) {
-  sim::place_ball(world_, p, Vec2{});
-}
+void Match::place_ball(Vec2 p) { sim::place_ball(world_, p, Vec2{}); }
 
 void Match::award_goal(Side side) {
   auto& t = team(side);
@@ -123,7 +121,8 @@ void Match::clear_players_from_ball(Side side, double radius, bool indirect) {
       const double out = r + 1.0e-5;
       d = len < 1e-9 ? Vec2{-static_cast<double>(side_sign(p.id.side)), 0.0} : d * (1.0 / len);
       Vec2 q = ball + d * out;
-      if (ball_at_corner && std::fabs(q.x) > Pitch::kHalfLength && std::fabs(q.y) > Pitch::kHalfWidth) q = mirror(q);
+      if (ball_at_corner && std::fabs(q.x) > Pitch::kHalfLength && std::fabs(q.y) > Pitch::kHalfWidth)
+        q = mirror(q);
       if (indirect && std::fabs(q.x) > Pitch::kHalfLength) {
         // Projected along the push direction onto the goal line.
         const double tangent = (q.y - ball.y) / (q.x - ball.x);
@@ -238,12 +237,16 @@ sim::CommandOutcome Match::apply_command(PlayerId id, const BodyCommand& cmd) {
   const sim::CommandOutcome out = sim::apply_command(world_, *idx, cmd, sim_params(), rng_);
   const PlayerState p = world_.players[*idx];  // a copy: the rules may move the player
   if (out.kick) {
-    if (out.kick->kicked) kick_taken(p, out.kick->accel.length());
-    else if (out.kick->taken && sim::ball_kicks_allowed(world_.mode)) kick_failed(p);  // not kickable
+    if (out.kick->kicked)
+      kick_taken(p, out.kick->accel.length());
+    else if (out.kick->taken && sim::ball_kicks_allowed(world_.mode))
+      kick_failed(p);  // not kickable
   }
   if (out.tackle) {
-    if (out.tackle->ball_pushed) kick_taken(p, out.tackle->accel.length());
-    else if (out.tackle->taken && !out.tackle->success) kick_failed(p);
+    if (out.tackle->ball_pushed)
+      kick_taken(p, out.tackle->accel.length());
+    else if (out.tackle->taken && !out.tackle->success)
+      kick_failed(p);
   }
   if (out.catch_ && out.catch_->caught) ball_caught(p);
   if (out.catch_ && out.catch_->punched) ball_punched(p);

@@ -98,10 +98,14 @@ std::string show(const std::string& v) { return fmt::format("'{}'", v); }
 
 template <typename T>
 constexpr std::string_view type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "bool";
-  else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) return "int";
-  else if constexpr (std::is_same_v<T, double>) return "real";
-  else return "string";
+  if constexpr (std::is_same_v<T, bool>)
+    return "bool";
+  else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>)
+    return "int";
+  else if constexpr (std::is_same_v<T, double>)
+    return "real";
+  else
+    return "string";
 }
 
 /// Visits the field named `name` of the group `group` ("server", "player", "mini").
@@ -114,9 +118,12 @@ bool visit_option(Options& o, std::string_view group, std::string_view name, F&&
       f(field);
     }
   };
-  if (group == "server") o.server.for_each(pick);
-  else if (group == "player") o.player.for_each(pick);
-  else if (group == "mini") o.mini.for_each(pick);
+  if (group == "server")
+    o.server.for_each(pick);
+  else if (group == "player")
+    o.player.for_each(pick);
+  else if (group == "mini")
+    o.mini.for_each(pick);
   return found;
 }
 
@@ -240,7 +247,8 @@ Expected<void> validate(const Options& o) {
   const auto& s = o.server;
   auto port_ok = [](int p) { return p > 0 && p < 65536; };
   if (!port_ok(s.port)) return unexpected(fmt::format("server::port {} is not a UDP port", s.port));
-  if (!port_ok(s.coach_port)) return unexpected(fmt::format("server::coach_port {} is not a UDP port", s.coach_port));
+  if (!port_ok(s.coach_port))
+    return unexpected(fmt::format("server::coach_port {} is not a UDP port", s.coach_port));
   if (!port_ok(s.olcoach_port))
     return unexpected(fmt::format("server::olcoach_port {} is not a UDP port", s.olcoach_port));
   if (s.port == s.coach_port || s.port == s.olcoach_port || s.coach_port == s.olcoach_port)
@@ -251,7 +259,8 @@ Expected<void> validate(const Options& o) {
   if (s.half_time_cycles() <= 0) return unexpected("server::half_time must give at least one cycle");
   if (s.nr_normal_halfs < 0 || s.nr_extra_halfs < 0) return unexpected("number of halves must be >= 0");
   if (s.game_log_version != 5 && s.game_log_version != 6)
-    return unexpected(fmt::format("server::game_log_version {}: only 5 and 6 (text) are written", s.game_log_version));
+    return unexpected(
+        fmt::format("server::game_log_version {}: only 5 and 6 (text) are written", s.game_log_version));
   if (s.game_log_compression < 0 || s.game_log_compression > 9)
     return unexpected("server::game_log_compression must be 0..9");
   if (s.text_log_compression < 0 || s.text_log_compression > 9)
@@ -262,7 +271,8 @@ Expected<void> validate(const Options& o) {
   if (m.synch_max_misses <= 0) return unexpected("mini::synch_max_misses must be > 0");
   if (m.comm_breakdown_every < 0.0 || m.comm_breakdown_max < 0.0)
     return unexpected("mini::comm_breakdown_every/max must be >= 0 [s]");
-  if (m.comm_drop < 0.0 || m.comm_drop > 1.0) return unexpected("mini::comm_drop must be a probability in [0,1]");
+  if (m.comm_drop < 0.0 || m.comm_drop > 1.0)
+    return unexpected("mini::comm_drop must be a probability in [0,1]");
   if (m.max_datagram < 16) return unexpected("mini::max_datagram must be >= 16 bytes");
   if (o.player.player_types < 1) return unexpected("player::player_types must be >= 1");
   return {};
@@ -277,7 +287,7 @@ std::string help_text() {
       "Our own options:\n";
   const Options defaults;
   {
-#define UNISON_MINI_HELP(type, name, def, doc)                                                \
+#define UNISON_MINI_HELP(type, name, def, doc)                                              \
   out += fmt::format("  mini::{}=<{}>  (default {})\n      {}\n", #name, type_name<type>(), \
                      show(defaults.mini.name), doc);
     UNISON_MINI_PARAMS(UNISON_MINI_HELP)
@@ -285,13 +295,13 @@ std::string help_text() {
   }
   out += "\nrcssserver server parameters:\n";
   defaults.server.for_each([&](std::string_view n, const auto& f) {
-    out += fmt::format("  server::{}=<{}>  (default {})\n",
-                       n, type_name<std::decay_t<decltype(f)>>(), show(f));
+    out +=
+        fmt::format("  server::{}=<{}>  (default {})\n", n, type_name<std::decay_t<decltype(f)>>(), show(f));
   });
   out += "\nrcssserver heterogeneous player parameters:\n";
   defaults.player.for_each([&](std::string_view n, const auto& f) {
-    out += fmt::format("  player::{}=<{}>  (default {})\n",
-                       n, type_name<std::decay_t<decltype(f)>>(), show(f));
+    out +=
+        fmt::format("  player::{}=<{}>  (default {})\n", n, type_name<std::decay_t<decltype(f)>>(), show(f));
   });
   return out;
 }

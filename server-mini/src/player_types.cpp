@@ -47,7 +47,8 @@ PlayerType random_player_type(const ServerParams& sp, const PlayerParams& pp, in
   return t;
 }
 
-std::vector<PlayerType> generate_player_types(const ServerParams& sp, const PlayerParams& pp, std::uint64_t seed) {
+std::vector<PlayerType> generate_player_types(const ServerParams& sp, const PlayerParams& pp,
+                                              std::uint64_t seed) {
   std::vector<PlayerType> types;
   types.push_back(PlayerType::default_type(sp));
   SeededRng rng(seed);

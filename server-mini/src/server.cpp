@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <thread>
 
+#include "server_internal.hpp"
 #include "unison/protocol/monitor.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/player_types.hpp"
-#include "server_internal.hpp"
 
 namespace unison::server {
 
@@ -27,11 +27,19 @@ bool say_char_ok(char c) {
   const auto u = static_cast<unsigned char>(c);
   if (std::isalnum(u)) return true;
   switch (c) {
-    case '-': case ' ': case '(': case ')': case '.': case '+': case '*': case '/': case '?': case '<': case '>':
-    case '_':
-      return true;
-    default:
-      return false;
+    case '-':
+    case ' ':
+    case '(':
+    case ')':
+    case '.':
+    case '+':
+    case '*':
+    case '/':
+    case '?':
+    case '<':
+    case '>':
+    case '_': return true;
+    default: return false;
   }
 }
 
@@ -143,8 +151,8 @@ Server::Server(const Options& options, std::unique_ptr<net::Transport> player_po
   // (nothing reacts to goals, the ball leaving the field, time ...): the trainer runs the game.
   if (!options_.server.coach || options_.server.coach_w_referee) match_->add_default_rules();
   if (options_.mini.comm_breakdown_every > 0.0)
-    next_breakdown_ = static_cast<Cycle>(std::lround(options_.mini.comm_breakdown_every * 1000.0 /
-                                                     options_.server.simulator_step));
+    next_breakdown_ = static_cast<Cycle>(
+        std::lround(options_.mini.comm_breakdown_every * 1000.0 / options_.server.simulator_step));
 }
 
 Server::~Server() { (void)close_logs(); }
@@ -153,7 +161,8 @@ void Server::set_coach_port(std::unique_ptr<net::Transport> port) { coach_port_ 
 void Server::set_trainer_port(std::unique_ptr<net::Transport> port) { trainer_port_ = std::move(port); }
 
 int Server::connected_players() const {
-  return static_cast<int>(std::count_if(clients_.begin(), clients_.end(), [](const auto& c) { return c->connected; }));
+  return static_cast<int>(
+      std::count_if(clients_.begin(), clients_.end(), [](const auto& c) { return c->connected; }));
 }
 
 const SensorState* Server::sensor_state(PlayerId id) const {
@@ -236,8 +245,8 @@ Expected<void> Server::open_logs(std::chrono::system_clock::time_point start) {
     std::filesystem::create_directories(rcl_dir_, ec);
     log_suffix_rcl_ = sp.text_log_compression > 0 ? ".rcl.gz" : ".rcl";
     rcl_tmp_path_ = (std::filesystem::path(rcl_dir_) / ("incomplete" + log_suffix_rcl_)).string();
-    auto w = logio::RclWriter::open(rcl_tmp_path_,
-                                    sp.text_log_compression > 0 ? logio::Compression::Gzip : logio::Compression::None);
+    auto w = logio::RclWriter::open(
+        rcl_tmp_path_, sp.text_log_compression > 0 ? logio::Compression::Gzip : logio::Compression::None);
     if (!w) return unexpected(w.error());
     rcl_.emplace(std::move(*w));
   }
@@ -250,7 +259,8 @@ Expected<std::string> Server::close_logs() {
   std::string final_rcg;
   const Match& m = *match_;
   if (rcg_) {
-    const std::string result = fmt::format("(result {} {})", date_prefix("%Y%m%d%H%M", start_time_), teams_stem(m));
+    const std::string result =
+        fmt::format("(result {} {})", date_prefix("%Y%m%d%H%M", start_time_), teams_stem(m));
     auto r = rcg_->write_msg(protocol::MsgRecord{m.time(), 1, result});
     protocol::TeamRecord tr;
     tr.time = m.time();
@@ -263,21 +273,25 @@ Expected<std::string> Server::close_logs() {
     rcg_.reset();
     if (!r) return unexpected(r.error());
     if (!c) return unexpected(c.error());
-    final_rcg = (std::filesystem::path(rcg_dir_) / (log_stem(options_.server, start_time_, m, false) + log_suffix_rcg_))
+    final_rcg = (std::filesystem::path(rcg_dir_) /
+                 (log_stem(options_.server, start_time_, m, false) + log_suffix_rcg_))
                     .string();
     std::error_code ec;
     std::filesystem::rename(rcg_tmp_path_, final_rcg, ec);
-    if (ec) return unexpected(fmt::format("cannot rename {} to {}: {}", rcg_tmp_path_, final_rcg, ec.message()));
+    if (ec)
+      return unexpected(fmt::format("cannot rename {} to {}: {}", rcg_tmp_path_, final_rcg, ec.message()));
   }
   if (rcl_) {
     auto c = rcl_->close();
     rcl_.reset();
     if (!c) return unexpected(c.error());
-    const std::string final_rcl =
-        (std::filesystem::path(rcl_dir_) / (log_stem(options_.server, start_time_, m, true) + log_suffix_rcl_)).string();
+    const std::string final_rcl = (std::filesystem::path(rcl_dir_) /
+                                   (log_stem(options_.server, start_time_, m, true) + log_suffix_rcl_))
+                                      .string();
     std::error_code ec;
     std::filesystem::rename(rcl_tmp_path_, final_rcl, ec);
-    if (ec) return unexpected(fmt::format("cannot rename {} to {}: {}", rcl_tmp_path_, final_rcl, ec.message()));
+    if (ec)
+      return unexpected(fmt::format("cannot rename {} to {}: {}", rcl_tmp_path_, final_rcl, ec.message()));
   }
   return final_rcg;
 }
@@ -352,7 +366,8 @@ protocol::ShowRecord Server::build_show() const {
       if (c->id == p->id) s = &c->sensor;
     SensorState none;
     if (!s) s = &none;
-    if (s->point_target && s->arm_expires > 0) sp.point = protocol::ShowPoint{s->point_target->x, s->point_target->y};
+    if (s->point_target && s->arm_expires > 0)
+      sp.point = protocol::ShowPoint{s->point_target->x, s->point_target->y};
     sp.high_quality = s->quality == ViewQuality::High;
     sp.view_width = view_width_deg(*s);
     sp.focus_point = protocol::ShowFocusPoint{s->focus_dist, s->focus_dir};
@@ -437,8 +452,8 @@ int Server::poll() {
 }
 
 void Server::wait_for_datagrams(Clock::TimePoint until) {
-  // The server wakes as soon as a client speaks and spends no system time while it waits. At most 20 ms, so that
-  // a clock that does not advance (tests) or a signal never blocks the loop for long.
+  // The server wakes as soon as a client speaks and spends no system time while it waits. At most 20 ms, so
+  // that a clock that does not advance (tests) or a signal never blocks the loop for long.
   wait_list_.clear();
   wait_list_.push_back(init_port_.get());
   for (const auto& c : clients_) wait_list_.push_back(c->socket.get());
@@ -473,7 +488,8 @@ void Server::handle_init_port(const net::Datagram& d) {
     return;
   }
   auto error = [&](std::string_view token) {
-    send(*init_port_, d.from, protocol::to_string(protocol::ServerMessage{protocol::ErrorMsg{std::string(token)}}));
+    send(*init_port_, d.from,
+         protocol::to_string(protocol::ServerMessage{protocol::ErrorMsg{std::string(token)}}));
   };
   if (text.starts_with("(dispinit")) {
     // A monitor (rcssserver parseMonitorInit): no init reply; the parameters, then a show every
@@ -491,7 +507,8 @@ void Server::handle_init_port(const net::Datagram& d) {
     mon->socket = std::move(*sock);
     send(*mon->socket, mon->peer, protocol::serialize(options_.server, kParamsForMonitor));
     send(*mon->socket, mon->peer, protocol::serialize(options_.player));
-    for (const PlayerType& t : types_) send(*mon->socket, mon->peer, protocol::serialize(t, kParamsForMonitor));
+    for (const PlayerType& t : types_)
+      send(*mon->socket, mon->peer, protocol::serialize(t, kParamsForMonitor));
     monitors_.push_back(std::move(mon));
     return;
   }
@@ -565,8 +582,10 @@ void Server::handle_init_port(const net::Datagram& d) {
   if (ref.sensor.version >= 7) {
     for (const PlayerState& q : match_->players()) {
       if (q.id == ref.id || !type_book(q.id.side).substituted(q.id.unum)) continue;
-      if (q.id.side == ref.id.side) send(ref, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
-      else send(ref, fmt::format("(change_player_type {})", q.id.unum));
+      if (q.id.side == ref.id.side)
+        send(ref, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
+      else
+        send(ref, fmt::format("(change_player_type {})", q.id.unum));
     }
   }
   if (ref.sensor.version >= 18) {
@@ -624,8 +643,10 @@ void Server::handle_client(Client& c, const net::Datagram& d) {
 void Server::dispatch(Client& c, const protocol::PlayerCommand& cmd) {
   // In synch mode the cycle's commands wait for the end of the cycle; (done) counts at once.
   if (options_.server.synch_mode) {
-    if (std::holds_alternative<protocol::Done>(cmd)) c.done = true;
-    else c.queued.push_back(cmd);
+    if (std::holds_alternative<protocol::Done>(cmd))
+      c.done = true;
+    else
+      c.queued.push_back(cmd);
     return;
   }
   execute(c, cmd);
@@ -698,11 +719,16 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
           }
           Side side = Side::Neutral;
           const std::string& t = *x.team;
-          if (t == "our") side = c.id.side;
-          else if (t == "opp") side = opposite(c.id.side);
-          else if (t == "l") side = Side::Left;
-          else if (t == "r") side = Side::Right;
-          else if (auto sd = registry_.side_of(t)) side = *sd;
+          if (t == "our")
+            side = c.id.side;
+          else if (t == "opp")
+            side = opposite(c.id.side);
+          else if (t == "l")
+            side = Side::Left;
+          else if (t == "r")
+            side = Side::Right;
+          else if (auto sd = registry_.side_of(t))
+            side = *sd;
           if (side == Side::Neutral) return;  // unknown team: ignored without a reply
           const PlayerId target{side, x.unum};
           if (target == c.id || !m.player(target)) return;  // no such player: ignored
@@ -765,13 +791,16 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
         } else if constexpr (std::is_same_v<T, protocol::Compression>) {
           // No compression of replies here: level 0 is acknowledged, 1..9 refused, >9 ignored
           // silently as rcssserver (errors.txt E1.105).
-          if (x.level == 0) send(c, "(ok compression 0)");
-          else if (x.level >= 1 && x.level <= 9) send(c, "(warning compression_unsupported)");
+          if (x.level == 0)
+            send(c, "(ok compression 0)");
+          else if (x.level >= 1 && x.level <= 9)
+            send(c, "(warning compression_unsupported)");
         } else if constexpr (std::is_same_v<T, protocol::Bye>) {
           c.connected = false;
           registry_.leave(c.id);
           m.disable_player(c.id);
-        } else if constexpr (std::is_same_v<T, protocol::PlayerInit> || std::is_same_v<T, protocol::Reconnect>) {
+        } else if constexpr (std::is_same_v<T, protocol::PlayerInit> ||
+                             std::is_same_v<T, protocol::Reconnect>) {
           ++stats_.bad_commands;
           send(c, "(error illegal_command_form)");
         }
@@ -828,7 +857,8 @@ void Server::send_sensors(bool think) {
   // the others in (see) and (fullstate).
   arms_.clear();
   for (const auto& cp : clients_)
-    if (cp->sensor.point_target && cp->sensor.arm_expires > 0) arms_.push_back(PointingArm{cp->id, *cp->sensor.point_target});
+    if (cp->sensor.point_target && cp->sensor.arm_expires > 0)
+      arms_.push_back(PointingArm{cp->id, *cp->sensor.point_target});
   for (auto& cp : clients_) {
     Client& c = *cp;
     c.waited = false;
@@ -846,8 +876,10 @@ void Server::send_sensors(bool think) {
       send(c, fmt::format("(hear {} referee {})", e.time, e.message));
     }
     send(c, protocol::to_string(protocol::ServerMessage{make_sense_body(m, *p, c.sensor)}));
-    const bool fullstate = c.id.side == Side::Left ? options_.server.fullstate_l : options_.server.fullstate_r;
-    if (fullstate) send(c, protocol::to_string(protocol::ServerMessage{make_fullstate(m, *p, c.sensor, arms_)}));
+    const bool fullstate =
+        c.id.side == Side::Left ? options_.server.fullstate_l : options_.server.fullstate_r;
+    if (fullstate)
+      send(c, protocol::to_string(protocol::ServerMessage{make_fullstate(m, *p, c.sensor, arms_)}));
     deliver_says(c, buf);
     for (const std::string& h : trainer_says_) send(c, fmt::format("(hear {} coach {})", m.time(), h));
     bool see = false;
@@ -864,7 +896,9 @@ void Server::send_sensors(bool think) {
     } else {
       // Asynchronous see: narrow 75 / normal 150 / wide 300 ms, halved for low quality; one
       // see at most per cycle here (rcssserver may send two inside one 100 ms cycle).
-      double interval = c.sensor.width == ViewWidth::Narrow ? 75.0 : c.sensor.width == ViewWidth::Normal ? 150.0 : 300.0;
+      double interval = c.sensor.width == ViewWidth::Narrow   ? 75.0
+                        : c.sensor.width == ViewWidth::Normal ? 150.0
+                                                              : 300.0;
       if (c.sensor.quality == ViewQuality::Low) interval /= 2.0;
       c.see_acc_ms += options_.server.simulator_step;
       if (c.see_acc_ms >= interval) {
@@ -872,7 +906,8 @@ void Server::send_sensors(bool think) {
         see = true;
       }
     }
-    if (see) send(c, protocol::to_string(protocol::ServerMessage{make_see(m, *p, c.sensor, sensor_rng_, arms_)}));
+    if (see)
+      send(c, protocol::to_string(protocol::ServerMessage{make_see(m, *p, c.sensor, sensor_rng_, arms_)}));
     if (think) send(c, "(think)");
     flush(c);
   }
@@ -941,7 +976,8 @@ void Server::publish_events(bool immediate) {
 void Server::assign_types_at_kick_off() {
   // Stadium::kickOff at time 0 runs Team::assignPlayerTypes once.
   const PlayMode md = match_->mode();
-  if (types_assigned_ || match_->time() != 0 || (md != PlayMode::KickOffLeft && md != PlayMode::KickOffRight)) return;
+  if (types_assigned_ || match_->time() != 0 || (md != PlayMode::KickOffLeft && md != PlayMode::KickOffRight))
+    return;
   types_assigned_ = true;
   for (Side side : {Side::Left, Side::Right}) {
     std::optional<Unum> goalie;
@@ -974,13 +1010,17 @@ void Server::substitute(PlayerId id, int type) {
   for (auto& c : clients_) {
     if (c->id == id) c->hear_cap_our = c->hear_cap_opp = options_.server.hear_max;
     if (!c->connected || c->sensor.version < 7) continue;
-    if (c->id.side == id.side) send(*c, fmt::format("(change_player_type {} {})", id.unum, type));
-    else send(*c, fmt::format("(change_player_type {})", id.unum));
+    if (c->id.side == id.side)
+      send(*c, fmt::format("(change_player_type {} {})", id.unum, type));
+    else
+      send(*c, fmt::format("(change_player_type {})", id.unum));
   }
   for (auto& co : coaches_) {
     if (!co->connected || co->version < 7.0) continue;
-    if (co->side == id.side) send_coach(*co, fmt::format("(change_player_type {} {})", id.unum, type));
-    else send_coach(*co, fmt::format("(change_player_type {})", id.unum));
+    if (co->side == id.side)
+      send_coach(*co, fmt::format("(change_player_type {} {})", id.unum, type));
+    else
+      send_coach(*co, fmt::format("(change_player_type {})", id.unum));
   }
 }
 
@@ -1072,8 +1112,10 @@ void Server::finish_synch_cycle(Clock::TimePoint start) {
   // A trainer or coach that stays silent is given up the same way (no longer waited for).
   auto account = [&](bool waited, bool& done, int& misses) {
     if (waited) {
-      if (done) misses = 0;
-      else ++misses;
+      if (done)
+        misses = 0;
+      else
+        ++misses;
     }
     done = false;
     return misses >= options_.mini.synch_max_misses;
@@ -1113,8 +1155,10 @@ void Server::run_realtime_cycle() {
 
 Expected<std::string> Server::run(const std::function<bool()>& should_stop) {
   while (!match_->finished() && !should_stop()) {
-    if (options_.server.synch_mode) run_synch_cycle();
-    else run_realtime_cycle();
+    if (options_.server.synch_mode)
+      run_synch_cycle();
+    else
+      run_realtime_cycle();
   }
   // Let clients see time_over before the logs close (sense_body + referee hear).
   send_sensors(options_.server.synch_mode);

@@ -29,8 +29,8 @@ struct Server::Client {
   bool ear_our = true, ear_opp = true;
   bool partial_our = false, partial_opp = false;  ///< (ear (on ... partial)): short forms only
   int hear_cap_our = 1, hear_cap_opp = 1;         ///< hear capacity per team (hear_max)
-  double see_acc_ms = 0.0;  ///< real-time mode without synch_see: time towards the next see
-  int see_count = 0;        ///< synch_see: cycles since the last see (rcssserver M_sendcnt)
+  double see_acc_ms = 0.0;           ///< real-time mode without synch_see: time towards the next see
+  int see_count = 0;                 ///< synch_see: cycles since the last see (rcssserver M_sendcnt)
   bool hold = false;                 ///< send_sensors: messages go to the outbox until flush()
   std::vector<std::string> outbox;   ///< NUL-terminated messages held (buffers reused)
   std::size_t outbox_n = 0;          ///< how many of outbox are held

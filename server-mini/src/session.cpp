@@ -69,9 +69,12 @@ std::optional<ReconnectRequest> parse_reconnect(std::string_view datagram) {
 Expected<TeamRegistry::Joined> TeamRegistry::join(const InitRequest& req) {
   std::optional<Side> side = side_of(req.team);
   if (!side) {
-    if (names_[0].empty()) side = Side::Left;
-    else if (names_[1].empty()) side = Side::Right;
-    else return unexpected("no_more_team");
+    if (names_[0].empty())
+      side = Side::Left;
+    else if (names_[1].empty())
+      side = Side::Right;
+    else
+      return unexpected("no_more_team");
     names_[index(*side)] = req.team;  // registered even if the rest fails (E4)
   }
   const char* full = "no_more_player_or_goalie_or_illegal_client_version";
@@ -91,7 +94,8 @@ Expected<TeamRegistry::Joined> TeamRegistry::join(const InitRequest& req) {
 Expected<PlayerId> TeamRegistry::reconnect(const ReconnectRequest& req, PlayMode mode) const {
   if (mode == PlayMode::PlayOn) return unexpected("cannot_reconnect_while_playon");
   const auto side = side_of(req.team);
-  if (!side || !req.unum || *req.unum < 1 || *req.unum > kMaxPlayers) return unexpected("no_such_team_or_player");
+  if (!side || !req.unum || *req.unum < 1 || *req.unum > kMaxPlayers)
+    return unexpected("no_such_team_or_player");
   const PlayerId id{*side, *req.unum};
   if (!used(id)) return unexpected("no_such_team_or_player");
   return id;

@@ -19,7 +19,8 @@ using namespace unison;
 /// The transcript's server datagrams grouped into cycles, each ending with (think).
 std::vector<std::vector<std::string>> cycles() {
   std::vector<std::vector<std::string>> out(1);
-  auto r = logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/player.txt.gz");
+  auto r =
+      logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/player.txt.gz");
   if (!r) return {};
   while (auto l = r->next()) {
     if (l->rfind("S> ", 0) != 0) continue;

@@ -64,10 +64,12 @@ void BM_GreedyAssignment(benchmark::State& state) {
   long calls = 0;
   for (auto _ : state) {
     const CostModel m(f.proj, sim::SimParams{f.sp, f.types});
-    benchmark::DoNotOptimize(assign_team(f.situations[i++ % f.situations.size()], m, f.formations, CoordParams{}));
+    benchmark::DoNotOptimize(
+        assign_team(f.situations[i++ % f.situations.size()], m, f.formations, CoordParams{}));
     calls += m.projector_calls();
   }
-  state.counters["P_calls"] = benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kAvgIterations);
+  state.counters["P_calls"] =
+      benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_GreedyAssignment)->Unit(benchmark::kMicrosecond);
 
@@ -110,8 +112,10 @@ void BM_TeamDecisionWithMentalSimulation(benchmark::State& state) {
     calls += m.projector_calls();
     views += d.views_computed;
   }
-  state.counters["P_calls"] = benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kAvgIterations);
-  state.counters["views"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kAvgIterations);
+  state.counters["P_calls"] =
+      benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kAvgIterations);
+  state.counters["views"] =
+      benchmark::Counter(static_cast<double>(views), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_TeamDecisionWithMentalSimulation)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

@@ -17,11 +17,13 @@ Projector load_projector(const ServerParams& sp, const PlayerType& type) {
   if (auto p = Projector::load(std::string(UNISON_SOURCE_DIR) + "/learning/models/projector.nn", sp, type)) {
     return std::move(*p);
   }
-  auto net = Mlp::create({kProjectorNumFeatures, 32, 32, 1}, {Activation::Tanh, Activation::Tanh, Activation::Linear});
+  auto net = Mlp::create({kProjectorNumFeatures, 32, 32, 1},
+                         {Activation::Tanh, Activation::Tanh, Activation::Linear});
   SeededRng rng(1);
   net->init_random(rng);
   return std::move(*Projector::from_model(
-      MlpModel::identity(std::string(kProjectorKind), std::string(kProjectorFeatureSet), std::move(*net)), sp, type));
+      MlpModel::identity(std::string(kProjectorKind), std::string(kProjectorFeatureSet), std::move(*net)), sp,
+      type));
 }
 
 void BM_ProjectorCyclesToReach(benchmark::State& state) {
@@ -75,7 +77,8 @@ void BM_ProjectorEpisodeGeneration(benchmark::State& state) {
     gen.generate_episode(id++, rng, b);
     patterns += b.size();
   }
-  state.counters["patterns/s"] = benchmark::Counter(static_cast<double>(patterns), benchmark::Counter::kIsRate);
+  state.counters["patterns/s"] =
+      benchmark::Counter(static_cast<double>(patterns), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ProjectorEpisodeGeneration);
 

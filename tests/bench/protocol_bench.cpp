@@ -33,7 +33,8 @@ std::string find_datagram(const char* head, bool longest) {
     if (!longest && !best.empty()) return;
     if (line.rfind("S> ", 0) != 0) return;
     const std::size_t at = line.find("] (");
-    if (at == std::string::npos || line.compare(at + 2, std::char_traits<char>::length(head), head) != 0) return;
+    if (at == std::string::npos || line.compare(at + 2, std::char_traits<char>::length(head), head) != 0)
+      return;
     if (!longest || line.size() - (at + 2) > best.size()) best = line.substr(at + 2);
   });
   return best;
@@ -56,7 +57,8 @@ void BM_ParseSee(benchmark::State& state) {
     auto m = parse_see(text);
     benchmark::DoNotOptimize(m);
   }
-  state.SetLabel(std::to_string(text.size()) + " bytes, " + std::to_string(parse_see(text)->objects.size()) + " objects");
+  state.SetLabel(std::to_string(text.size()) + " bytes, " + std::to_string(parse_see(text)->objects.size()) +
+                 " objects");
 }
 BENCHMARK(BM_ParseSee);
 
@@ -66,7 +68,8 @@ void BM_ParseSeeTypical(benchmark::State& state) {
     auto m = parse_see(text);
     benchmark::DoNotOptimize(m);
   }
-  state.SetLabel(std::to_string(text.size()) + " bytes, " + std::to_string(parse_see(text)->objects.size()) + " objects");
+  state.SetLabel(std::to_string(text.size()) + " bytes, " + std::to_string(parse_see(text)->objects.size()) +
+                 " objects");
 }
 BENCHMARK(BM_ParseSeeTypical);
 
@@ -117,7 +120,8 @@ void BM_ParseShow(benchmark::State& state) {
     auto s = parse_show(text);
     benchmark::DoNotOptimize(s);
   }
-  state.SetLabel(std::to_string(text.size()) + " bytes, " + std::to_string(parse_show(text)->players.size()) + " players");
+  state.SetLabel(std::to_string(text.size()) + " bytes, " + std::to_string(parse_show(text)->players.size()) +
+                 " players");
 }
 BENCHMARK(BM_ParseShow);
 

@@ -52,7 +52,8 @@ struct Bench {
     // Players spread over the pitch, ball in play.
     int k = 0;
     for (auto& p : srv->match().players()) {
-      p.pos = Vec2{-45.0 + 4.0 * (k % 11) + (p.id.side == Side::Right ? 2.0 : 0.0), -25.0 + 5.0 * (k / 2 % 11)};
+      p.pos =
+          Vec2{-45.0 + 4.0 * (k % 11) + (p.id.side == Side::Right ? 2.0 : 0.0), -25.0 + 5.0 * (k / 2 % 11)};
       ++k;
     }
     srv->match().change_mode(PlayMode::PlayOn);
@@ -60,7 +61,8 @@ struct Bench {
 
   void cycle(int t) {
     for (std::size_t i = 0; i < clients.size(); ++i) {
-      std::string cmd = (t + static_cast<int>(i)) % 3 == 0 ? "(turn 20)(turn_neck 5)" : "(dash 60)(turn_neck -5)";
+      std::string cmd =
+          (t + static_cast<int>(i)) % 3 == 0 ? "(turn 20)(turn_neck 5)" : "(dash 60)(turn_neck -5)";
       if (i % 11 == 3 && t % 2 == 0) cmd += "(say \"abc\")";
       cmd.push_back('\0');
       (void)clients[i]->send(own[i], cmd);

@@ -25,7 +25,9 @@ void run(benchmark::State& state, bool seeded) {
     in.flags = fr.flags;
     in.lines = fr.lines;
     in.neck = unison::Angle::deg(fr.neck_deg);
-    if (seeded) in.seed = unison::PoseSeed{fr.true_pos + unison::Vec2{0.5, -0.3}, unison::Angle::deg(fr.true_body_deg + fr.true_neck_deg + 3), 1.0, 10.0};
+    if (seeded)
+      in.seed = unison::PoseSeed{fr.true_pos + unison::Vec2{0.5, -0.3},
+                                 unison::Angle::deg(fr.true_body_deg + fr.true_neck_deg + 3), 1.0, 10.0};
     auto r = unison::localize(in);
     benchmark::DoNotOptimize(r);
     flags += fr.flags.size();

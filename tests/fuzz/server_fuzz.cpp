@@ -29,7 +29,8 @@ std::unique_ptr<net::MemoryTransport> open_at(net::MemoryNetwork& n, std::uint16
 }
 
 /// Sends `text` and returns the port the server answered from (0 if none).
-std::uint16_t handshake(server::Server& s, net::MemoryTransport& c, std::uint16_t to, const std::string& text) {
+std::uint16_t handshake(server::Server& s, net::MemoryTransport& c, std::uint16_t to,
+                        const std::string& text) {
   (void)c.send(net::Endpoint{"127.0.0.1", to}, text + std::string(1, '\0'));
   s.poll();
   std::uint16_t from = 0;
@@ -48,11 +49,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.server.game_logging = false;
   o.server.text_logging = false;
   o.mini.seed = 7;
-  server::Server s(o, open_at(net, 6000),
-                   [&net]() -> Expected<std::unique_ptr<net::Transport>> {
-                     return std::unique_ptr<net::Transport>(open_at(net));
-                   },
-                   clock);
+  server::Server s(
+      o, open_at(net, 6000),
+      [&net]() -> Expected<std::unique_ptr<net::Transport>> {
+        return std::unique_ptr<net::Transport>(open_at(net));
+      },
+      clock);
   s.set_trainer_port(open_at(net, 6001));
   s.set_coach_port(open_at(net, 6002));
   auto player_l = open_at(net), player_r = open_at(net), trainer = open_at(net), coach = open_at(net),
@@ -79,7 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (chunk.empty()) continue;
     const auto sel = static_cast<unsigned char>(chunk[0]);
     const int target = sel & 7;
-    if (ports[target] != 0) (void)senders[target]->send(net::Endpoint{"127.0.0.1", ports[target]}, chunk.substr(1));
+    if (ports[target] != 0)
+      (void)senders[target]->send(net::Endpoint{"127.0.0.1", ports[target]}, chunk.substr(1));
     s.poll();
     if ((sel & 8) != 0 && cycles < 200) {
       s.send_sensors(false);
@@ -87,7 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       ++cycles;
     }
     // Keep the client queues short.
-    for (auto* c : {player_l.get(), player_r.get(), trainer.get(), coach.get(), monitor.get(), stranger.get()})
+    for (auto* c :
+         {player_l.get(), player_r.get(), trainer.get(), coach.get(), monitor.get(), stranger.get()})
       while (c->try_receive()) {
       }
   }

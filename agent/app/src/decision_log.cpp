@@ -16,7 +16,8 @@ Expected<DecisionLog> DecisionLog::open(const std::string& dir, const std::strin
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return unexpected("cannot create decision log folder: " + ec.message(), dir);
-  const std::string path = (std::filesystem::path(dir) / (team + "-" + std::to_string(unum) + ".jsonl")).string();
+  const std::string path =
+      (std::filesystem::path(dir) / (team + "-" + std::to_string(unum) + ".jsonl")).string();
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return unexpected("cannot open for writing", path);
   // Unbuffered: the log buffers whole lines itself (pending_), so that a player killed at any
@@ -109,8 +110,10 @@ void DecisionLog::append_record(std::string& out, const WorldModel& wm, const De
       j.begin_object();
       j.field("unum", e.unum).field("task", e.task).field("partner", e.partner);
       j.key("cost");
-      if (e.cost) j.value(r3(*e.cost));
-      else j.null();
+      if (e.cost)
+        j.value(r3(*e.cost));
+      else
+        j.null();
       xy("target", e.target);
       j.end_object();
     }

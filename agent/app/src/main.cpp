@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
     ("log-level", po::value(&log_level)->default_value(log_level), "debug | info | warn | error");
   // clang-format on
   po::variables_map vm;
-  if (auto status = cli::parse({.program = "unison-player", .visible = &desc, .config_option = "config"}, argc, argv, vm))
+  if (auto status = cli::parse({.program = "unison-player", .visible = &desc, .config_option = "config"},
+                               argc, argv, vm))
     return *status;
   if (o.version != 18 && o.version != 19) {
     std::fprintf(stderr, "unison-player: --version %d is not supported (18 or 19)\n", o.version);
@@ -135,13 +136,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   const RunSummary s = client.run(&g_stop);
-  std::fprintf(stderr,
-               "unison-player %s %c%d: exit: %s; %s mode, %d cycles decided, %d datagrams received (%d dropped as "
-               "garbage, %d server errors), %d sent\n",
-               o.team.c_str(), side_char(client.world().side()), client.world().unum(), s.exit_reason.c_str(),
-               s.synch ? "synch" : "real-time", s.decisions, s.datagrams, s.garbage, s.server_errors, s.sent);
+  std::fprintf(
+      stderr,
+      "unison-player %s %c%d: exit: %s; %s mode, %d cycles decided, %d datagrams received (%d dropped as "
+      "garbage, %d server errors), %d sent\n",
+      o.team.c_str(), side_char(client.world().side()), client.world().unum(), s.exit_reason.c_str(),
+      s.synch ? "synch" : "real-time", s.decisions, s.datagrams, s.garbage, s.server_errors, s.sent);
   const auto& ws = client.world().stats();
-  std::fprintf(stderr, "  world model: %d sees (%d localized, %d failed), %d sense_bodies, %d hears (%d team says)\n",
+  std::fprintf(stderr,
+               "  world model: %d sees (%d localized, %d failed), %d sense_bodies, %d hears (%d team says)\n",
                ws.sees, ws.localizations, ws.localization_failures, ws.sense_bodies, ws.hears, ws.heard_says);
   return 0;
 }

@@ -39,7 +39,8 @@ PlayerClient::PlayerClient(net::Transport& transport, net::Endpoint server, Play
       else
         log_.warn("client", "paper strategy unavailable ({}); playing default", c.error().to_string());
     }
-    if (coordinator && !coordinator->has_dynamics()) log_.warn("client", "no dynamics model: stuck detection off");
+    if (coordinator && !coordinator->has_dynamics())
+      log_.warn("client", "no dynamics model: stuck detection off");
     brain_.set_coordinator(std::move(coordinator));
   }
   brain_.set_comm(options_.comm);
@@ -69,7 +70,8 @@ Expected<void> PlayerClient::connect(const std::atomic<bool>* stop) {
     while (Clock::now() < deadline) {
       if (stop && stop->load()) return unexpected("stopped by a signal while connecting");
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-      auto dg = transport_.receive(std::clamp(left, std::chrono::milliseconds(1), std::chrono::milliseconds(100)));
+      auto dg =
+          transport_.receive(std::clamp(left, std::chrono::milliseconds(1), std::chrono::milliseconds(100)));
       if (!dg) continue;
       ++summary_.datagrams;
       const std::string_view text(dg->data.data(), strnlen(dg->data.data(), dg->data.size()));
@@ -80,13 +82,14 @@ Expected<void> PlayerClient::connect(const std::atomic<bool>* stop) {
       }
       if (const auto* e = std::get_if<protocol::ErrorMsg>(&*msg))
         return unexpected("server refused " + hello + ": (error " + e->text + ")");
-      if (std::holds_alternative<protocol::InitReply>(*msg) || std::holds_alternative<protocol::ReconnectReply>(*msg)) {
+      if (std::holds_alternative<protocol::InitReply>(*msg) ||
+          std::holds_alternative<protocol::ReconnectReply>(*msg)) {
         server_ = dg->from;  // the player's own port from now on
         wm_.update(*msg);
         if (options_.unum) wm_.set_identity(wm_.side(), *options_.unum, options_.goalie);
         connected_ = true;
-        log_.info("client", "{} {} connected as {} {} (server port {})", options_.team, options_.goalie ? "goalie" : "player",
-                  side_char(wm_.side()), wm_.unum(), server_.port);
+        log_.info("client", "{} {} connected as {} {} (server port {})", options_.team,
+                  options_.goalie ? "goalie" : "player", side_char(wm_.side()), wm_.unum(), server_.port);
         if (options_.gaussian_see) send("(gaussian_see)");
         if (!options_.ready_file.empty() && !std::ofstream(options_.ready_file))
           log_.warn("client", "cannot create the ready file {}", options_.ready_file);
@@ -196,8 +199,8 @@ RunSummary PlayerClient::run(const std::atomic<bool>* stop) {
     }
     if (!synch_ && decide_by_ && Clock::now() >= *decide_by_ && decided_sense_ != sense_count_) act();
     if (Clock::now() - last_heard > std::chrono::milliseconds(options_.server_timeout_ms)) {
-      summary_.exit_reason = "the server went away (no message for " + std::to_string(options_.server_timeout_ms) +
-                             " ms)";
+      summary_.exit_reason =
+          "the server went away (no message for " + std::to_string(options_.server_timeout_ms) + " ms)";
       break;
     }
   }

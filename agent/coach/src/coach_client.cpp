@@ -20,7 +20,11 @@ using Clock = std::chrono::steady_clock;
 
 CoachClient::CoachClient(net::Transport& transport, net::Endpoint server, CoachOptions options,
                          std::array<RoleDemand, kMaxPlayers> roles, Logger& log)
-    : transport_(transport), server_(std::move(server)), options_(std::move(options)), roles_(std::move(roles)), log_(log) {
+    : transport_(transport),
+      server_(std::move(server)),
+      options_(std::move(options)),
+      roles_(std::move(roles)),
+      log_(log) {
   // Until (player_param ...) says otherwise: rcssserver's default 18 types.
   types_.resize(static_cast<std::size_t>(pp_.player_types));
   type_seen_.assign(types_.size(), false);
@@ -54,7 +58,8 @@ Expected<void> CoachClient::connect(const std::atomic<bool>* stop) {
       }
       if (stop && stop->load()) return unexpected("stopped by a signal while connecting");
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-      auto dg = transport_.receive(std::clamp(left, std::chrono::milliseconds(1), std::chrono::milliseconds(100)));
+      auto dg =
+          transport_.receive(std::clamp(left, std::chrono::milliseconds(1), std::chrono::milliseconds(100)));
       if (!dg) continue;
       ++summary_.datagrams;
       const std::string_view text(dg->data.data(), strnlen(dg->data.data(), dg->data.size()));
@@ -89,7 +94,8 @@ Expected<void> CoachClient::connect(const std::atomic<bool>* stop) {
 }
 
 bool CoachClient::types_complete() const {
-  return have_pp_ && !type_seen_.empty() && std::all_of(type_seen_.begin(), type_seen_.end(), [](bool b) { return b; });
+  return have_pp_ && !type_seen_.empty() &&
+         std::all_of(type_seen_.begin(), type_seen_.end(), [](bool b) { return b; });
 }
 
 bool CoachClient::handle_datagram(std::string_view data) {
@@ -202,7 +208,8 @@ void CoachClient::maybe_substitute() {
     if (i < 0 || i >= kMaxPlayers) continue;
     if (requested_[i]) team.substituted[i] = true;  // in flight or done: not planned again
     // The goalie too when the server would otherwise hand it a type at kick-off.
-    if (team.present[i] && !team.substituted[i] && (r.need != RoleNeed::KeepDefault || !pp_.allow_mult_default_type))
+    if (team.present[i] && !team.substituted[i] &&
+        (r.need != RoleNeed::KeepDefault || !pp_.allow_mult_default_type))
       pending = true;
   }
   if (!pending) return;
@@ -221,8 +228,8 @@ void CoachClient::maybe_substitute() {
   for (const auto& c : a.changes) {
     send("(change_player_type " + std::to_string(c.unum) + " " + std::to_string(c.type) + ")");
     ++summary_.changes_sent;
-    log_.info("coach", "player {} ({}) -> type {} (score {:.3f}, +{:.3f})", c.unum, roles_[c.unum - 1].name, c.type,
-              c.score, c.gain);
+    log_.info("coach", "player {} ({}) -> type {} (score {:.3f}, +{:.3f})", c.unum, roles_[c.unum - 1].name,
+              c.type, c.score, c.gain);
   }
   if (assignment_) {  // keep the earlier changes in the record
     std::vector<TypeChange> all = assignment_->changes;
@@ -230,8 +237,8 @@ void CoachClient::maybe_substitute() {
     a.changes = std::move(all);
   }
   assignment_ = std::move(a);
-  log_.info("coach", "assigned {} player types at cycle 0 ({} teammates seen, {} views)", assignment_->changes.size(),
-            present, views_at_zero_);
+  log_.info("coach", "assigned {} player types at cycle 0 ({} teammates seen, {} views)",
+            assignment_->changes.size(), present, views_at_zero_);
   write_log();
 }
 
@@ -293,7 +300,8 @@ CoachSummary CoachClient::run(const std::atomic<bool>* stop) {
       handle_datagram(dg->data);
       while (auto more = transport_.try_receive()) handle_datagram(more->data);
     }
-    if (summary_.see_globals == 0 && summary_.thinks == 0 && !assignment_ && Clock::now() - start > blind_wait) {
+    if (summary_.see_globals == 0 && summary_.thinks == 0 && !assignment_ &&
+        Clock::now() - start > blind_wait) {
       views_at_zero_ = std::max(views_at_zero_, options_.wait_cycles);
       maybe_substitute();
     }

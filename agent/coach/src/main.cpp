@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
     ("log-level", po::value(&log_level)->default_value(log_level), "debug | info | warn | error");
   // clang-format on
   po::variables_map vm;
-  if (auto status = cli::parse({.program = "unison-coach", .visible = &desc, .config_option = "config"}, argc, argv, vm))
+  if (auto status = cli::parse({.program = "unison-coach", .visible = &desc, .config_option = "config"}, argc,
+                               argv, vm))
     return *status;
   if (o.version < 5 || o.version > 19) {
     std::fprintf(stderr, "unison-coach: --version %d is not supported (5..19)\n", o.version);
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
   if (auto f = load_formation(std::filesystem::path(formations) / "normal.conf")) {
     roles = role_demands(*f);
   } else {
-    std::fprintf(stderr, "unison-coach: %s; using helios-base's 4-3-3 role table\n", f.error().to_string().c_str());
+    std::fprintf(stderr, "unison-coach: %s; using helios-base's 4-3-3 role table\n",
+                 f.error().to_string().c_str());
   }
   auto addr = net::resolve_host(host);
   if (!addr) {
@@ -93,11 +95,12 @@ int main(int argc, char** argv) {
   const CoachSummary s = client.run(&g_stop);
   std::string types;
   for (int i = 0; i < kMaxPlayers; ++i) types += (i ? " " : "") + std::to_string(client.team().type[i]);
-  std::fprintf(stderr,
-               "unison-coach %s %c: exit: %s; %s mode, %d see_global, %d thinks, %d datagrams received (%d dropped "
-               "as garbage, %d errors, %d warnings), %d sent; %d type changes sent, %d confirmed; types by unum: %s\n",
-               o.team.c_str(), side_char(client.side()), s.exit_reason.c_str(), s.synch ? "synch" : "real-time",
-               s.see_globals, s.thinks, s.datagrams, s.garbage, s.server_errors, s.warnings, s.sent, s.changes_sent,
-               s.changes_ok, types.c_str());
+  std::fprintf(
+      stderr,
+      "unison-coach %s %c: exit: %s; %s mode, %d see_global, %d thinks, %d datagrams received (%d dropped "
+      "as garbage, %d errors, %d warnings), %d sent; %d type changes sent, %d confirmed; types by unum: %s\n",
+      o.team.c_str(), side_char(client.side()), s.exit_reason.c_str(), s.synch ? "synch" : "real-time",
+      s.see_globals, s.thinks, s.datagrams, s.garbage, s.server_errors, s.warnings, s.sent, s.changes_sent,
+      s.changes_ok, types.c_str());
   return 0;
 }

@@ -15,12 +15,14 @@ TypeProfile type_profile(const PlayerType& t, const ServerParams& sp) {
   p.real_speed_max = t.real_speed_max(sp.max_dash_power);
   p.first_dash_speed = std::min(sp.max_dash_power * accel_per_power, t.player_speed_max);
   // rcssserver's dash: v += power * dpr * effort (capped), x += v, v *= decay; core/sim has it.
-  p.sprint_distance = sim::player_dash_distance(t, sp, TypeProfile::kSprintCycles, 0.0, sp.max_dash_power, t.effort_max);
+  p.sprint_distance =
+      sim::player_dash_distance(t, sp, TypeProfile::kSprintCycles, 0.0, sp.max_dash_power, t.effort_max);
   // Steady state v = a / (1 - decay): the power that holds the top speed.
-  p.top_speed_power = accel_per_power > 0.0 ? p.real_speed_max * (1.0 - t.player_decay) / accel_per_power : 0.0;
+  p.top_speed_power =
+      accel_per_power > 0.0 ? p.real_speed_max * (1.0 - t.player_decay) / accel_per_power : 0.0;
   p.stamina_drain = std::max(0.0, p.top_speed_power - t.stamina_inc_max);
-  p.sustainable_speed =
-      std::min(p.real_speed_max, std::min(t.stamina_inc_max, sp.max_dash_power) * accel_per_power / (1.0 - t.player_decay));
+  p.sustainable_speed = std::min(p.real_speed_max, std::min(t.stamina_inc_max, sp.max_dash_power) *
+                                                       accel_per_power / (1.0 - t.player_decay));
   p.stamina_inc_max = t.stamina_inc_max;
   p.extra_stamina = t.extra_stamina;
   p.kickable_area = t.kickable_area(sp.ball_size);
@@ -62,7 +64,8 @@ int group_of(const RoleDemand& r) {
   return 3;
 }
 
-void set_priorities(std::array<RoleDemand, kMaxPlayers>& roles, const std::array<double, kMaxPlayers>& abs_y) {
+void set_priorities(std::array<RoleDemand, kMaxPlayers>& roles,
+                    const std::array<double, kMaxPlayers>& abs_y) {
   std::array<int, kMaxPlayers> order{};
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
@@ -220,8 +223,8 @@ double TypeScorer::score(int type_id, RoleNeed need) const {
 
 // ---------------------------------------------------------------- rules and assignment
 
-SubstitutionRules substitution_rules(const PlayerParams& pp, const ServerParams& sp, Cycle time, PlayMode mode,
-                                     int subs_done, std::vector<int> used_count) {
+SubstitutionRules substitution_rules(const PlayerParams& pp, const ServerParams& sp, Cycle time,
+                                     PlayMode mode, int subs_done, std::vector<int> used_count) {
   SubstitutionRules r;
   r.pt_max = pp.pt_max;
   r.allow_mult_default_type = pp.allow_mult_default_type;
@@ -255,7 +258,8 @@ int capacity(int t, const SubstitutionRules& rules, const std::array<int, kMaxPl
   if (t == 0 && rules.allow_mult_default_type) return kMaxPlayers;
   int on_field = 0;
   for (int i = 0; i < kMaxPlayers; ++i)
-    if (types[i] == t && (t != 0 || substituted[i])) ++on_field;  // unsubstituted players are not counted for 0
+    if (types[i] == t && (t != 0 || substituted[i]))
+      ++on_field;  // unsubstituted players are not counted for 0
   int cap = rules.pt_max - on_field;
   if (after_kick_off && static_cast<std::size_t>(t) < rules.used_count.size())
     cap = std::min(cap, rules.pt_max - rules.used_count[t]);
@@ -270,7 +274,8 @@ TypeAssignment assign_player_types(std::span<const PlayerType> types, const Serv
   a.types = team.type;
   const TypeScorer scorer(types, sp);
   for (const auto& r : roles)
-    if (r.unum >= 1 && r.unum <= kMaxPlayers) a.scores[r.unum - 1] = scorer.score(team.type[r.unum - 1], r.need);
+    if (r.unum >= 1 && r.unum <= kMaxPlayers)
+      a.scores[r.unum - 1] = scorer.score(team.type[r.unum - 1], r.need);
   if (!rules.allowed) {
     a.refusal = rules.refusal;
     return a;
@@ -327,11 +332,13 @@ TypeAssignment assign_player_types(std::span<const PlayerType> types, const Serv
   if (rules.max_changes && static_cast<int>(a.changes.size()) > *rules.max_changes) {
     // Keep the changes that gain most, in their order; undo the others.
     std::vector<TypeChange> by_gain = a.changes;
-    std::stable_sort(by_gain.begin(), by_gain.end(), [](const auto& x, const auto& y) { return x.gain > y.gain; });
+    std::stable_sort(by_gain.begin(), by_gain.end(),
+                     [](const auto& x, const auto& y) { return x.gain > y.gain; });
     by_gain.resize(static_cast<std::size_t>(*rules.max_changes));
     std::vector<TypeChange> kept;
     for (const auto& c : a.changes) {
-      const bool keep = std::any_of(by_gain.begin(), by_gain.end(), [&](const auto& k) { return k.unum == c.unum; });
+      const bool keep =
+          std::any_of(by_gain.begin(), by_gain.end(), [&](const auto& k) { return k.unum == c.unum; });
       if (keep) {
         kept.push_back(c);
       } else {
@@ -350,13 +357,14 @@ Expected<void> check_assignment(const TypeAssignment& a, std::span<const RoleDem
   if (!rules.allowed && !a.changes.empty())
     return unexpected("changes planned although the rules allow none (" + rules.refusal + ")");
   if (rules.max_changes && static_cast<int>(a.changes.size()) > *rules.max_changes)
-    return unexpected(std::to_string(a.changes.size()) + " changes but only " + std::to_string(*rules.max_changes) +
-                      " substitutions left");
+    return unexpected(std::to_string(a.changes.size()) + " changes but only " +
+                      std::to_string(*rules.max_changes) + " substitutions left");
   std::array<bool, kMaxPlayers> substituted = team.substituted;
   for (const auto& c : a.changes) {
     const std::string who = "unum " + std::to_string(c.unum);
     if (c.unum < 1 || c.unum > kMaxPlayers) return unexpected("no such player", who);
-    if (c.type < 0 || c.type >= player_types) return unexpected("type " + std::to_string(c.type) + " out of range", who);
+    if (c.type < 0 || c.type >= player_types)
+      return unexpected("type " + std::to_string(c.type) + " out of range", who);
     if (!team.present[c.unum - 1]) return unexpected("player not connected", who);
     for (const auto& r : roles)
       if (r.unum == c.unum && r.need == RoleNeed::KeepDefault && c.type != 0)

@@ -42,7 +42,8 @@ AssignResult optimal_assign(const std::vector<std::vector<double>>& cost) {
       int j1 = 0;
       for (int j = 1; j <= cols; ++j) {
         if (used[static_cast<std::size_t>(j)]) continue;
-        const double cur = at(i0 - 1, j - 1) - u[static_cast<std::size_t>(i0)] - v[static_cast<std::size_t>(j)];
+        const double cur =
+            at(i0 - 1, j - 1) - u[static_cast<std::size_t>(i0)] - v[static_cast<std::size_t>(j)];
         if (cur < minv[static_cast<std::size_t>(j)]) {
           minv[static_cast<std::size_t>(j)] = cur;
           way[static_cast<std::size_t>(j)] = j0;

@@ -50,7 +50,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     // said numbers), the simulation only shows who would go.
     std::vector<const Mate*> claimants;
     for (const auto& m8 : own.mates)
-      if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me && !m8.frozen && !m8.stuck)
+      if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me && !m8.frozen &&
+          !m8.stuck)
         claimants.push_back(&m8);
     // (A pass claim is no claim on the ball once the pass is played: the receiver goes.)
     const bool i_claimed = self && self->claim && self->claim->handling && !self->claim->pass_to;
@@ -85,8 +86,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         }
       }
     }
-    if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck && !frozen &&
-        d.mine.task != Task::ReceivePass && i_win) {  // a pass to it comes first
+    if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck &&
+        !frozen && d.mine.task != Task::ReceivePass && i_win) {  // a pass to it comes first
       // The incumbent: it said it handles the ball and no other claim beats it, so nobody else
       // goes (the others yield to its claim): it keeps the ball although its own view now prefers
       // a teammate, until that teammate says it takes it.
@@ -99,8 +100,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         }
       }
     }
-    if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck && !frozen &&
-        claimants.empty() && !d.yielded && !i_claimed) {
+    if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck &&
+        !frozen && claimants.empty() && !d.yielded && !i_claimed) {
       // Nobody said it handles the ball: the handler of the own view (believed so last cycle
       // too, so that it had the time to say it) does not; the next best takes it.
       const auto hs = d.own.ball_handlers();
@@ -126,8 +127,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
       }
     }
   }
-  if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck && !frozen &&
-      !d.yielded) {
+  if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck &&
+      !frozen && !d.yielded) {
     bool anyone = false;
     for (const auto& e : sim) anyone = anyone || is_ball_handling(e.task);
     // With the claims, the own view's handler not saying so is handled above.
@@ -164,9 +165,10 @@ Coordinator::Coordinator(const FormationSet& formations, predictor::Projector pr
 TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
   const Unum me = wm.unum();
   // 1. Stuck (Δ on the command sent last cycle) and dead teammates.
-  if (dynamics_ && sent_state_ && sent_body_ && sent_time_ == wm.time() - 1 && wm.play_mode() == PlayMode::PlayOn) {
-    stuck_.update(*dynamics_, *sent_state_, sent_effort_, sent_body_, predictor::MotionState::of(wm.self().state),
-                  wm.my_type());
+  if (dynamics_ && sent_state_ && sent_body_ && sent_time_ == wm.time() - 1 &&
+      wm.play_mode() == PlayMode::PlayOn) {
+    stuck_.update(*dynamics_, *sent_state_, sent_effort_, sent_body_,
+                  predictor::MotionState::of(wm.self().state), wm.my_type());
   }
   if (wm.play_mode() != PlayMode::PlayOn) stuck_.reset();
   dead_.update(wm, comm);
@@ -194,7 +196,8 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
     if (!comm || !h || !h->say || !h->say->intent) continue;
     const int age = static_cast<int>(wm.time() - h->time);
     if (age < 0 || age > params_.view.claim_max_age) continue;
-    c = Claim{age, h->say->intent->handling, static_cast<double>(h->say->intent->cost), h->say->intent->pass_to};
+    c = Claim{age, h->say->intent->handling, static_cast<double>(h->say->intent->cost),
+              h->say->intent->pass_to};
   }
   if (wm.play_mode() != last_mode_) {
     last_mode_ = wm.play_mode();

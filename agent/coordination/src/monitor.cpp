@@ -2,13 +2,14 @@
 
 namespace unison::coordination {
 
-bool StuckDetector::update(const predictor::Dynamics& delta, const predictor::MotionState& before, double effort,
-                           const std::optional<BodyCommand>& cmd, const predictor::MotionState& observed,
-                           const PlayerType& type) {
+bool StuckDetector::update(const predictor::Dynamics& delta, const predictor::MotionState& before,
+                           double effort, const std::optional<BodyCommand>& cmd,
+                           const predictor::MotionState& observed, const PlayerType& type) {
   return update_predicted(delta.predict(before, effort, cmd, type), before, observed);
 }
 
-bool StuckDetector::update_predicted(const predictor::MotionState& predicted, const predictor::MotionState& before,
+bool StuckDetector::update_predicted(const predictor::MotionState& predicted,
+                                     const predictor::MotionState& before,
                                      const predictor::MotionState& observed) {
   (void)before;
   const double pv = predicted.vel.length();

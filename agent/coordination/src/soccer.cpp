@@ -33,8 +33,8 @@ Vec2 own_goal(const TeamView& v) { return to_global(v, {-Pitch::kHalfLength, 0.0
 /// Which side restarts in a set play (kick-offs included); Neutral for play-on and the rest.
 Side kicking_side(PlayMode m) {
   for (Side s : {Side::Left, Side::Right}) {
-    for (PlayMode left : {PlayMode::KickOffLeft, PlayMode::KickInLeft, PlayMode::FreeKickLeft, PlayMode::CornerKickLeft,
-                          PlayMode::GoalKickLeft, PlayMode::IndFreeKickLeft})
+    for (PlayMode left : {PlayMode::KickOffLeft, PlayMode::KickInLeft, PlayMode::FreeKickLeft,
+                          PlayMode::CornerKickLeft, PlayMode::GoalKickLeft, PlayMode::IndFreeKickLeft})
       if (m == sided(left, s)) return s;
     // A fault of one side gives the other side the free kick (rcssserver: offside_l -> free_kick_r).
     for (PlayMode left : {PlayMode::OffsideLeft, PlayMode::BackPassLeft, PlayMode::FreeKickFaultLeft,
@@ -44,7 +44,9 @@ Side kicking_side(PlayMode m) {
   return Side::Neutral;
 }
 
-TargetState stand_at(const Vec2& pos, const Vec2& look_at) { return TargetState{pos, (look_at - pos).dir(), 0.0}; }
+TargetState stand_at(const Vec2& pos, const Vec2& look_at) {
+  return TargetState{pos, (look_at - pos).dir(), 0.0};
+}
 
 double nearest_opp_dist(const TeamView& v, const Vec2& p) {
   double d = 1e9;
@@ -54,7 +56,8 @@ double nearest_opp_dist(const TeamView& v, const Vec2& p) {
 
 bool goal_kick_ours(const TeamView& v) {
   return v.mode == sided(PlayMode::GoalKickLeft, v.side) ||
-         (v.mode == sided(PlayMode::FreeKickLeft, v.side) && Pitch::penalty_area(v.side).contains(v.ball.pos) &&
+         (v.mode == sided(PlayMode::FreeKickLeft, v.side) &&
+          Pitch::penalty_area(v.side).contains(v.ball.pos) &&
           std::fabs(v.ball.pos.x) > Pitch::kHalfLength - 6.0);
 }
 
@@ -75,7 +78,8 @@ double offside_line(const TeamView& v) {
 
 }  // namespace
 
-double intercept_lower_bound(const Mate& r, const BallState& ball, const PlayerType& type, double decay, int horizon) {
+double intercept_lower_bound(const Mate& r, const BallState& ball, const PlayerType& type, double decay,
+                             int horizon) {
   // No player covers more than player_speed_max per cycle; P stops within 0.5 m and the search
   // grants one cycle for the kickable area, so the P-intercept is at least this n minus 1.
   Vec2 bp = ball.pos, bv = ball.vel;
@@ -129,7 +133,8 @@ double CostModel::cycles_avoiding(const Mate& m, const TargetState& t, std::span
   return projector_.cycles_via(m.state, zi, t, type_of(m));
 }
 
-std::optional<CostModel::Intercept> CostModel::intercept(const Mate& m, const BallState& ball, int horizon) const {
+std::optional<CostModel::Intercept> CostModel::intercept(const Mate& m, const BallState& ball,
+                                                         int horizon) const {
   for (const auto& c : cache_)
     if (c.type == m.type_id && c.s.pos == m.state.pos && c.s.vel == m.state.vel &&
         c.s.body.rad() == m.state.body.rad() && c.ball.pos == ball.pos && c.ball.vel == ball.vel)
@@ -142,10 +147,12 @@ std::optional<CostModel::Intercept> CostModel::intercept(const Mate& m, const Ba
     const Vec2 bp = sim::ball_position_after(ball, n, decay);
     return std::pair{std::max(0.0, cycles(m, stand_at(bp, bp + (bp - m.state.pos))) - kick_bonus), bp};
   };
-  static constexpr std::array<int, 19> kSteps{0, 1, 2, 3, 4, 5, 6, 8, 10, 12, 15, 18, 22, 26, 31, 37, 44, 52, 60};
+  static constexpr std::array<int, 19> kSteps{0,  1,  2,  3,  4,  5,  6,  8,  10, 12,
+                                              15, 18, 22, 26, 31, 37, 44, 52, 60};
   // Below the physical lower bound P(n) <= n cannot hold (up to the projector's error): start there.
   int lo = std::max(-1, static_cast<int>(std::floor(
-                            intercept_lower_bound(m, ball, type_of(m), decay, horizon) - kBoundMargin)) - 1);
+                            intercept_lower_bound(m, ball, type_of(m), decay, horizon) - kBoundMargin)) -
+                            1);
   std::optional<Intercept> res;
   for (int n : kSteps) {
     if (n > horizon) break;
@@ -225,9 +232,10 @@ Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p
   for (const auto& r : v.mates) {
     if (r.stuck || r.frozen) continue;
     if (has_ball(v, r, m, p)) return Phase::Offense;
-    order.emplace_back(intercept_lower_bound(r, v.ball, m.type_of(r), m.prm().server.ball_decay, p.intercept_horizon) -
-                           kBoundMargin,
-                       &r);
+    order.emplace_back(
+        intercept_lower_bound(r, v.ball, m.type_of(r), m.prm().server.ball_decay, p.intercept_horizon) -
+            kBoundMargin,
+        &r);
   }
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [lb, r] : order) {
@@ -244,7 +252,8 @@ Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p
     Vec2 bp = v.ball.pos, bv = v.ball.vel;
     for (int n = 0; n <= p.intercept_horizon && n < theirs; ++n) {
       for (const auto& o : v.opps)
-        if (o.pos.dist(bp) - kick <= std::max(0.0, n - 1.0) * top) theirs = std::min(theirs, static_cast<double>(n));
+        if (o.pos.dist(bp) - kick <= std::max(0.0, n - 1.0) * top)
+          theirs = std::min(theirs, static_cast<double>(n));
       bp += bv;
       bv *= m.prm().server.ball_decay;
     }
@@ -258,7 +267,8 @@ bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const 
   return has_ball(v, r, m, p) && r.state.pos.dist(opp_goal(v)) < p.shoot_dist;
 }
 
-std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p) {
+std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m,
+                                    const CoordParams& p) {
   if (!has_ball(v, r, m, p)) return std::nullopt;
   const Vec2 ball = v.ball.pos;
   if (r.unum != v.viewer && r.claim && r.claim->pass_to && r.claim->age == 0) {
@@ -337,7 +347,8 @@ Vec2 home_of(const TeamView& v, const Mate& r, Phase phase, const FormationSet& 
   if (phase == Phase::OppSetPlay) {
     // Keep the set-play distance (9.15 m + margin) from the ball.
     const Vec2 off = home - v.ball.pos;
-    if (off.length() < 9.65) home = v.ball.pos + (off.length() > 1e-6 ? off : own_goal(v) - v.ball.pos).with_length(9.65);
+    if (off.length() < 9.65)
+      home = v.ball.pos + (off.length() > 1e-6 ? off : own_goal(v) - v.ball.pos).with_length(9.65);
     home = clamp_field(home, -3.0);
   }
   return home;
@@ -354,13 +365,15 @@ std::vector<Slot> priority_list(const TeamView& v, Phase phase, const CostModel&
   const Vec2 ball_own = to_own(v, v.ball.pos);
   switch (phase) {
     case Phase::Offense: {
-      for (Task t : {Task::Shoot2Goal, Task::Pass2Player, Task::Dribble, Task::ClearBall, Task::Go2Ball, Task::ReceivePass})
+      for (Task t : {Task::Shoot2Goal, Task::Pass2Player, Task::Dribble, Task::ClearBall, Task::Go2Ball,
+                     Task::ReceivePass})
         s.push_back({t, 0, std::nullopt});
       const double line = offside_line(v) - 1.0;
       for (int i = 0; i < p.offer_count; ++i) {
         const double side = (i % 2 == 0 ? 1.0 : -1.0) * p.offer_side * (1.0 + i / 2);
         Vec2 o{std::min(ball_own.x + p.offer_ahead, line), ball_own.y + side};
-        if (std::fabs(o.y) > Pitch::kHalfWidth - 4.0) o.y = ball_own.y - side * 0.8;  // mirrored inside the field
+        if (std::fabs(o.y) > Pitch::kHalfWidth - 4.0)
+          o.y = ball_own.y - side * 0.8;  // mirrored inside the field
         o = to_global(v, clamp_field(o, 4.0));
         s.push_back({Task::Offer4Pass, i, stand_at(o, v.ball.pos)});
       }
@@ -426,7 +439,7 @@ struct Evaluator {
   // Per (robot, slot) evaluation of the current query.
   std::optional<Unum> q_partner{};
   std::optional<TargetState> q_target{};
-  std::vector<char> holder;  // per robot: has the ball in this view
+  std::vector<char> holder;                               // per robot: has the ball in this view
   std::vector<std::optional<CostModel::Intercept>> icpt;  // per robot: lazily computed
   std::vector<char> icpt_done;
   std::vector<std::optional<PassChoice>> pass;  // per robot
@@ -488,8 +501,8 @@ struct Evaluator {
     constexpr double kNone = -kInfeasible;
     switch (s.task) {
       case Task::Go2Ball:
-        return intercept_lower_bound(r, v.ball, type, m.prm().server.ball_decay, p.intercept_horizon) - kBoundMargin -
-               bonus(r, s.task);
+        return intercept_lower_bound(r, v.ball, type, m.prm().server.ball_decay, p.intercept_horizon) -
+               kBoundMargin - bonus(r, s.task);
       case Task::Offer4Pass:
       case Task::Block:
       case Task::Mark:
@@ -511,7 +524,8 @@ struct Evaluator {
     // Only one robot plays the ball: a ball action already given makes the others infeasible.
     bool ball_assigned = false;
     for (int b = 0; b < a; ++b)
-      if (robot_of_slot[static_cast<std::size_t>(b)] >= 0 && needs_ball(slots[static_cast<std::size_t>(b)].task))
+      if (robot_of_slot[static_cast<std::size_t>(b)] >= 0 &&
+          needs_ball(slots[static_cast<std::size_t>(b)].task))
         ball_assigned = true;
     const bool barred = excluded == r.unum || (only && *only != r.unum);
     const bool holds = holder[static_cast<std::size_t>(ri)] != 0 && !barred && !ball_assigned;
@@ -538,7 +552,8 @@ struct Evaluator {
       case Task::Dribble:
         if (holds && !said_pass && feasible_dribble(v, r, m, p)) {
           c = at_ball();
-          const Vec2 ahead = to_global(v, clamp_field(to_own(v, r.state.pos) + Vec2{p.dribble_step, 0.0}, 2.0));
+          const Vec2 ahead =
+              to_global(v, clamp_field(to_own(v, r.state.pos) + Vec2{p.dribble_step, 0.0}, 2.0));
           q_target = stand_at(ahead, opp_goal(v));
         }
         break;
@@ -561,8 +576,9 @@ struct Evaluator {
           if (passer < 0 || partner[static_cast<std::size_t>(b)] != r.unum) continue;
           q_partner = v.mates[static_cast<std::size_t>(passer)].unum;
           q_target = stand_at(r.state.pos, v.ball.pos);
-          c = std::max(0.0, m.cycles_avoiding(r, *q_target, assigned_targets(robot_of_slot, a), p.detour_radius) -
-                                bonus(r, s.task));
+          c = std::max(0.0,
+                       m.cycles_avoiding(r, *q_target, assigned_targets(robot_of_slot, a), p.detour_radius) -
+                           bonus(r, s.task));
         }
         break;
       }
@@ -586,7 +602,8 @@ struct Evaluator {
             int first = a;
             while (first > 0 && (slots[static_cast<std::size_t>(first - 1)].task == s.task)) --first;
             home_target[i] = stand_at(home_of(v, r, phase, f), v.ball.pos);
-            home_cost[i] = m.cycles_avoiding(r, home_target[i], assigned_targets(robot_of_slot, first), p.detour_radius);
+            home_cost[i] =
+                m.cycles_avoiding(r, home_target[i], assigned_targets(robot_of_slot, first), p.detour_radius);
             home_done[i] = 1;
           }
           q_target = home_target[i];
@@ -670,9 +687,11 @@ TeamAssignment run(const TeamView& v_in, const CostModel& m, const FormationSet&
         }
       }
     }
-    std::vector<std::vector<double>> mat(static_cast<std::size_t>(nr), std::vector<double>(static_cast<std::size_t>(ns)));
+    std::vector<std::vector<double>> mat(static_cast<std::size_t>(nr),
+                                         std::vector<double>(static_cast<std::size_t>(ns)));
     for (int r = 0; r < nr; ++r)
-      for (int a = 0; a < ns; ++a) mat[static_cast<std::size_t>(r)][static_cast<std::size_t>(a)] = ev.cost(r, a, none);
+      for (int a = 0; a < ns; ++a)
+        mat[static_cast<std::size_t>(r)][static_cast<std::size_t>(a)] = ev.cost(r, a, none);
     res = optimal_assign(mat);
     for (int a = 0; a < ns; ++a) {
       const int w = res.robot_of_slot[static_cast<std::size_t>(a)];
@@ -700,7 +719,8 @@ TeamAssignment run(const TeamView& v_in, const CostModel& m, const FormationSet&
 
 }  // namespace
 
-TeamAssignment assign_team(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p) {
+TeamAssignment assign_team(const TeamView& v, const CostModel& m, const FormationSet& f,
+                           const CoordParams& p) {
   return run(v, m, f, p, std::nullopt);
 }
 
@@ -709,8 +729,8 @@ TeamAssignment assign_team_excluding_ball(const TeamView& v, const CostModel& m,
   return run(v, m, f, p, excluded);
 }
 
-TeamAssignment assign_team_ball_to(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p,
-                                   Unum only) {
+TeamAssignment assign_team_ball_to(const TeamView& v, const CostModel& m, const FormationSet& f,
+                                   const CoordParams& p, Unum only) {
   return run(v, m, f, p, std::nullopt, only);
 }
 

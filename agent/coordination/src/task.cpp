@@ -7,11 +7,20 @@
 namespace unison::coordination {
 namespace {
 constexpr std::array<std::pair<Task, std::string_view>, 14> kNames{{
-    {Task::NoOperation, "no_operation"}, {Task::GetUnstuck, "get_unstuck"}, {Task::Shoot2Goal, "shoot2goal"},
-    {Task::Pass2Player, "pass2player"},  {Task::Dribble, "dribble"},         {Task::ClearBall, "clear_ball"},
-    {Task::Go2Ball, "go2ball"},          {Task::ReceivePass, "receive_pass"}, {Task::Offer4Pass, "offer4pass"},
-    {Task::Block, "block"},              {Task::Mark, "mark"},               {Task::Goalie, "goalie"},
-    {Task::GoHome, "gohome"},            {Task::SetPlay, "set_play"},
+    {Task::NoOperation, "no_operation"},
+    {Task::GetUnstuck, "get_unstuck"},
+    {Task::Shoot2Goal, "shoot2goal"},
+    {Task::Pass2Player, "pass2player"},
+    {Task::Dribble, "dribble"},
+    {Task::ClearBall, "clear_ball"},
+    {Task::Go2Ball, "go2ball"},
+    {Task::ReceivePass, "receive_pass"},
+    {Task::Offer4Pass, "offer4pass"},
+    {Task::Block, "block"},
+    {Task::Mark, "mark"},
+    {Task::Goalie, "goalie"},
+    {Task::GoHome, "gohome"},
+    {Task::SetPlay, "set_play"},
 }};
 }  // namespace
 

@@ -61,7 +61,7 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
       m.state.pos = e->pos;
       m.state.vel = e->vel;
       // Unknown body: the direction it moves in, else towards the ball.
-      m.state.body = e->body ? *e->body
+      m.state.body = e->body                  ? *e->body
                      : e->vel.length() > 0.05 ? e->vel.dir()
                                               : (wm.ball().state.pos - e->pos).dir();
       m.sigma = e->pos_sigma + p.mate_sigma_growth * e->age;
@@ -71,7 +71,9 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
       // confirm itself (and leave the ball to nobody when it does not).
       if (const auto& tgt = mem.previous_target[iu]; e->age > 0 && tgt && mem.previous[iu] != Task::Go2Ball) {
         const Task prev = mem.previous[iu];
-        const double speed = (prev == Task::GoHome || prev == Task::SetPlay || prev == Task::Goalie) ? p.home_speed : p.task_speed;
+        const double speed = (prev == Task::GoHome || prev == Task::SetPlay || prev == Task::Goalie)
+                                 ? p.home_speed
+                                 : p.task_speed;
         const Vec2 to = *tgt - m.state.pos;
         const double step = std::min(to.length(), speed * e->age);
         if (step > 0.1) {
@@ -91,7 +93,8 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
   return v;
 }
 
-TeamView build_teammate_view(const TeamView& own, const WorldModel& wm, Unum j, bool use_heard, const ViewParams& p) {
+TeamView build_teammate_view(const TeamView& own, const WorldModel& wm, Unum j, bool use_heard,
+                             const ViewParams& p) {
   TeamView v = own;
   v.viewer = j;
   if (!use_heard) return v;

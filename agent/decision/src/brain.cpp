@@ -39,10 +39,11 @@ Reach best_reach(const WorldModel& wm, bool ours, int max_age) {
   const Side want = ours ? wm.side() : opposite(wm.side());
   for (const auto& p : wm.players()) {
     if (p.side != want || p.age > max_age) continue;
-    const auto n = skills::estimate_reach_cycles(type_of_player(wm, p), wm.server_params(), p.pos, wm.ball().state,
-                                                 60, 1.0);
+    const auto n = skills::estimate_reach_cycles(type_of_player(wm, p), wm.server_params(), p.pos,
+                                                 wm.ball().state, 60, 1.0);
     if (!n) continue;
-    const bool better = !r.cycles || *n < *r.cycles || (*n == *r.cycles && p.unum && r.unum && *p.unum < *r.unum);
+    const bool better =
+        !r.cycles || *n < *r.cycles || (*n == *r.cycles && p.unum && r.unum && *p.unum < *r.unum);
     if (better) r = Reach{n, p.unum};
   }
   return r;
@@ -74,14 +75,22 @@ std::string task_of_action(std::string_view action, PlayMode mode) {
   const bool setplay_prefix = a.rfind("setplay_", 0) == 0;
   if (setplay_prefix) a.remove_prefix(8);
   Task t = Task::GoHome;
-  if (a == "intercept" || a == "chase") t = Task::Go2Ball;
-  else if (a == "shoot") t = Task::Shoot2Goal;
-  else if (a == "pass") t = Task::Pass2Player;
-  else if (a == "dribble" || a == "hold") t = Task::Dribble;
-  else if (a == "clear" || a == "kick_forward") t = Task::ClearBall;
-  else if (a == "tackle") t = Task::Block;
-  else if (a == "catch" || a == "goalie_position") t = Task::Goalie;
-  else if (a == "move" || a == "wait_kick_off") t = Task::SetPlay;
+  if (a == "intercept" || a == "chase")
+    t = Task::Go2Ball;
+  else if (a == "shoot")
+    t = Task::Shoot2Goal;
+  else if (a == "pass")
+    t = Task::Pass2Player;
+  else if (a == "dribble" || a == "hold")
+    t = Task::Dribble;
+  else if (a == "clear" || a == "kick_forward")
+    t = Task::ClearBall;
+  else if (a == "tackle")
+    t = Task::Block;
+  else if (a == "catch" || a == "goalie_position")
+    t = Task::Goalie;
+  else if (a == "move" || a == "wait_kick_off")
+    t = Task::SetPlay;
   // Any non-play-on positioning or restart is set_play (decision-log.md).
   if (mode != PlayMode::PlayOn && t != Task::Goalie) t = Task::SetPlay;
   if (setplay_prefix && t != Task::Goalie) t = Task::SetPlay;
@@ -90,7 +99,8 @@ std::string task_of_action(std::string_view action, PlayMode mode) {
 
 Decision Brain::decide(const WorldModel& wm) {
   Decision d;
-  d.strategy = std::string(strategy_name(paper_active() || strategy_ != Strategy::Paper ? strategy_ : Strategy::Default));
+  d.strategy = std::string(
+      strategy_name(paper_active() || strategy_ != Strategy::Paper ? strategy_ : Strategy::Default));
   d.comm = comm_;
   const PlayMode mode = wm.play_mode();
   if (mode != last_mode_) {
@@ -149,7 +159,8 @@ void Brain::before_kick_off(const WorldModel& wm, Decision& d) {
   }
   const SkillContext c = skill_context(wm);
   const Vec2 centre{0, 0};
-  if (std::fabs(((centre - c.self.pos).dir() - c.self.body).deg()) > 15.0) d.body = skills::turn_to_point(c, centre);
+  if (std::fabs(((centre - c.self.pos).dir() - c.self.body).deg()) > 15.0)
+    d.body = skills::turn_to_point(c, centre);
   d.action = "wait_kick_off";
 }
 
@@ -191,8 +202,9 @@ void Brain::play_default(const WorldModel& wm, Decision& d) {
       return;
     }
   }
-  bool chase = mine && (!mate.cycles || *mine < *mate.cycles + params_.intercept_margin ||
-                        (*mine == *mate.cycles + params_.intercept_margin && (!mate.unum || wm.unum() < *mate.unum)));
+  bool chase =
+      mine && (!mate.cycles || *mine < *mate.cycles + params_.intercept_margin ||
+               (*mine == *mate.cycles + params_.intercept_margin && (!mate.unum || wm.unum() < *mate.unum)));
   if (wm.goalie() && chase) {
     // The goalie leaves its goal only for balls it meets inside its own penalty area.
     const Vec2 meet = sim::ball_position_after(c.ball, *mine, c.sp().ball_decay);
@@ -232,7 +244,8 @@ void Brain::play_solo(const WorldModel& wm, Decision& d) {
   const Side us = wm.side(), them = opposite(wm.side());
   if (is_kick_off_of(mode, them) || is_set_play_of(mode, them)) return opp_set_play(wm, d);
   if (wm.goalie() && mode == PlayMode::PlayOn) {
-    if (auto k = skills::goalie_catch(c, params_.skills); k && Pitch::penalty_area(us).contains(ball.state.pos)) {
+    if (auto k = skills::goalie_catch(c, params_.skills);
+        k && Pitch::penalty_area(us).contains(ball.state.pos)) {
       d.body = *k;
       d.action = "catch";
       return;
@@ -271,7 +284,8 @@ void Brain::with_ball(const WorldModel& wm, Decision& d, bool solo) {
     opps.push_back(p.pos);
     if (p.goalie && p.side == opposite(us)) goalie = p.pos;
   }
-  const auto set = [&](const std::optional<skills::KickPlan>& k, std::string action, std::optional<Vec2> target) {
+  const auto set = [&](const std::optional<skills::KickPlan>& k, std::string action,
+                       std::optional<Vec2> target) {
     if (!k) return false;
     d.body = k->first;
     d.action = std::move(action);
@@ -319,7 +333,8 @@ void Brain::with_ball(const WorldModel& wm, Decision& d, bool solo) {
     for (const Vec2& o : opps) {
       const double dd = o.dist(c.self.pos);
       nearest_opp = std::min(nearest_opp, dd);
-      if (dd < params_.dribble_space && std::fabs(((o - c.self.pos).dir() - forward).deg()) < params_.dribble_cone)
+      if (dd < params_.dribble_space &&
+          std::fabs(((o - c.self.pos).dir() - forward).deg()) < params_.dribble_cone)
         cone_free = false;
     }
     const double me_x = own_x(wm, c.self.pos);
@@ -373,9 +388,10 @@ void Brain::our_set_play(const WorldModel& wm, Decision& d, bool solo) {
   // The kicker: the goalie for goal kicks and balls it holds, else the nearest teammate
   // (ties to the lower number).
   bool me = false;
-  const bool goalie_kick = mode == sided(PlayMode::GoalKickLeft, us) ||
-                           (mode == sided(PlayMode::FreeKickLeft, us) && Pitch::penalty_area(us).contains(c.ball.pos) &&
-                            std::fabs(c.ball.pos.x) > Pitch::kHalfLength - 6.0);
+  const bool goalie_kick =
+      mode == sided(PlayMode::GoalKickLeft, us) ||
+      (mode == sided(PlayMode::FreeKickLeft, us) && Pitch::penalty_area(us).contains(c.ball.pos) &&
+       std::fabs(c.ball.pos.x) > Pitch::kHalfLength - 6.0);
   if (goalie_kick && !solo) {
     me = wm.goalie();
   } else {
@@ -401,7 +417,8 @@ void Brain::our_set_play(const WorldModel& wm, Decision& d, bool solo) {
   }
   if (!solo && wm.time() - mode_start_ < params_.setplay_wait) {
     const Vec2 goal = own_to_global({Pitch::kHalfLength, 0}, us);
-    if (std::fabs(((goal - c.self.pos).dir() - c.self.body).deg()) > 10.0) d.body = skills::turn_to_point(c, goal);
+    if (std::fabs(((goal - c.self.pos).dir() - c.self.body).deg()) > 10.0)
+      d.body = skills::turn_to_point(c, goal);
     d.action = "setplay_wait";
     return;
   }
@@ -413,10 +430,12 @@ void Brain::opp_set_play(const WorldModel& wm, Decision& d) {
   const SkillContext c = skill_context(wm);
   if (wm.goalie()) return goalie_play(wm, d);
   const Vec2 ball_own = clamp_to_field(global_to_own(c.ball.pos, wm.side()));
-  Vec2 home = own_to_global(formations_.get(Situation::SetplayOpp).home_position(wm.unum(), ball_own), wm.side());
+  Vec2 home =
+      own_to_global(formations_.get(Situation::SetplayOpp).home_position(wm.unum(), ball_own), wm.side());
   const Vec2 off = home - c.ball.pos;
   if (off.length() < params_.setplay_clearance)
-    home = c.ball.pos + (off.length() > 1e-6 ? off : Vec2{-side_sign(wm.side()) * 1.0, 0.0}).with_length(params_.setplay_clearance);
+    home = c.ball.pos + (off.length() > 1e-6 ? off : Vec2{-side_sign(wm.side()) * 1.0, 0.0})
+                            .with_length(params_.setplay_clearance);
   home = clamp_to_field(home, -3.0);
   d.target = home;
   d.body = skills::go_to_point(c, home, params_.home_tolerance);

@@ -149,7 +149,8 @@ void Brain::execute_task(const WorldModel& wm, const coordination::TeamDecision&
         // receiver, hearing it, decides receive_pass in the cycle of the kick; not when pressed.
         bool pressed = false;
         for (const auto& p : wm.players())
-          pressed = pressed || (p.side == opposite(us) && p.age <= 2 && p.pos.dist(c.self.pos) < params_.pass_commit_free);
+          pressed = pressed || (p.side == opposite(us) && p.age <= 2 &&
+                                p.pos.dist(c.self.pos) < params_.pass_commit_free);
         if (!pressed) {
           if (auto k = skills::hold_ball(c, std::nullopt, params_.skills)) {
             d.body = *k;
@@ -185,7 +186,8 @@ void Brain::execute_task(const WorldModel& wm, const coordination::TeamDecision&
           d.action = "setplay_approach";
         } else {
           const Vec2 goal = own_to_global({Pitch::kHalfLength, 0}, us);
-          if (std::fabs(((goal - c.self.pos).dir() - c.self.body).deg()) > 10.0) d.body = skills::turn_to_point(c, goal);
+          if (std::fabs(((goal - c.self.pos).dir() - c.self.body).deg()) > 10.0)
+            d.body = skills::turn_to_point(c, goal);
           d.action = "setplay_wait";
         }
         return;
@@ -255,7 +257,8 @@ void Brain::execute_task(const WorldModel& wm, const coordination::TeamDecision&
       return;
     }
   }
-  if (std::fabs(((c.ball.pos - c.self.pos).dir() - c.self.body).deg()) > 20.0) d.body = skills::turn_to_point(c, c.ball.pos);
+  if (std::fabs(((c.ball.pos - c.self.pos).dir() - c.self.body).deg()) > 20.0)
+    d.body = skills::turn_to_point(c, c.ball.pos);
   d.action = "wait";
 }
 
@@ -288,11 +291,13 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
   if (challenges && wm.play_mode() == PlayMode::PlayOn) {
     in.handling = true;
-    in.cost = static_cast<int>(std::lround(std::clamp(*paper_challenge_, 0.0, static_cast<double>(kSayIntentMaxCost))));
+    in.cost = static_cast<int>(
+        std::lround(std::clamp(*paper_challenge_, 0.0, static_cast<double>(kSayIntentMaxCost))));
   } else if (in.handling) {
     const bool holding = paper_task_ != Task::Go2Ball;
-    in.cost = holding ? 0 : static_cast<int>(std::lround(std::clamp(paper_cost_.value_or(kSayIntentMaxCost), 0.0,
-                                                                      static_cast<double>(kSayIntentMaxCost))));
+    in.cost = holding ? 0
+                      : static_cast<int>(std::lround(std::clamp(paper_cost_.value_or(kSayIntentMaxCost), 0.0,
+                                                                static_cast<double>(kSayIntentMaxCost))));
     if (passes) in.pass_to = paper_partner_;
   }
   s.intent = in;

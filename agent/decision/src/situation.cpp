@@ -3,8 +3,8 @@
 namespace unison {
 
 bool is_set_play_of(PlayMode m, Side side) {
-  for (PlayMode left : {PlayMode::KickInLeft, PlayMode::FreeKickLeft, PlayMode::CornerKickLeft, PlayMode::GoalKickLeft,
-                        PlayMode::IndFreeKickLeft})
+  for (PlayMode left : {PlayMode::KickInLeft, PlayMode::FreeKickLeft, PlayMode::CornerKickLeft,
+                        PlayMode::GoalKickLeft, PlayMode::IndFreeKickLeft})
     if (m == sided(left, side)) return true;
   // A fault of one side gives the other side the free kick (rcssserver: offside_l -> free_kick_r).
   for (PlayMode left : {PlayMode::OffsideLeft, PlayMode::BackPassLeft, PlayMode::FreeKickFaultLeft,

@@ -1,8 +1,8 @@
 #include "unison/formation/delaunay.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 #include <map>
 #include <utility>
@@ -35,7 +35,8 @@ bool in_circumcircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
 
 /// Convex hull area (Andrew's monotone chain), for verifying the triangulation.
 double hull_area(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(p.begin(), p.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<Vec2> h(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -60,7 +61,8 @@ Expected<DelaunayTriangulation> DelaunayTriangulation::build(std::span<const Vec
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < i; ++j)
       if (points[i].dist(points[j]) < 1e-9)
-        return unexpected(fmt::format("points {} and {} coincide at ({}, {})", j, i, points[i].x, points[i].y));
+        return unexpected(
+            fmt::format("points {} and {} coincide at ({}, {})", j, i, points[i].x, points[i].y));
 
   // Bowyer–Watson with a single ghost vertex at infinity (index kGhost) instead of a finite
   // super triangle: a finite super triangle loses thin hull triangles (e.g. along a touch line
@@ -117,7 +119,9 @@ Expected<DelaunayTriangulation> DelaunayTriangulation::build(std::span<const Vec
         ++edge_count[{std::min(a, b), std::max(a, b)}];
       }
     }
-    if (!any_bad) return unexpected(fmt::format("point {} ({}, {}) lies in no circumcircle (numerical failure)", i, p.x, p.y));
+    if (!any_bad)
+      return unexpected(
+          fmt::format("point {} ({}, {}) lies in no circumcircle (numerical failure)", i, p.x, p.y));
     std::vector<Triangle> next;
     next.reserve(tris.size() + 4);
     for (std::size_t k = 0; k < tris.size(); ++k) {
@@ -130,7 +134,8 @@ Expected<DelaunayTriangulation> DelaunayTriangulation::build(std::span<const Vec
         if (edge_count[{std::min(a, b), std::max(a, b)}] != 1) continue;
         // Boundary edge a->b of the cavity (cavity on its left): the new triangle (a, b, p).
         if (a != kGhost && b != kGhost && orient(pts[a], pts[b], p) <= 0)
-          return unexpected(fmt::format("point {} ({}, {}) makes a degenerate triangle (numerical failure)", i, p.x, p.y));
+          return unexpected(
+              fmt::format("point {} ({}, {}) makes a degenerate triangle (numerical failure)", i, p.x, p.y));
         next.push_back({{a, b, i}});
       }
     }
@@ -157,7 +162,8 @@ Expected<DelaunayTriangulation> DelaunayTriangulation::build(std::span<const Vec
   for (const Triangle& t : dt.triangles_) area += 0.5 * orient(pts[t.v[0]], pts[t.v[1]], pts[t.v[2]]);
   const double hull = hull_area(dt.points_);
   if (std::fabs(area - hull) > 1e-9 * std::max(1.0, hull))
-    return unexpected(fmt::format("triangulation covers area {} but the convex hull has {} (numerical failure)", area, hull));
+    return unexpected(fmt::format(
+        "triangulation covers area {} but the convex hull has {} (numerical failure)", area, hull));
   return dt;
 }
 

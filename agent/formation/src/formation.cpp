@@ -1,8 +1,8 @@
 #include "unison/formation/formation.hpp"
 
+#include <fmt/format.h>
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -12,10 +12,10 @@ namespace {
 
 // rcssserver's fixed pitch size (PITCH_LENGTH 105, PITCH_WIDTH 68): home positions and sample
 // ball positions must lie on the pitch.
-constexpr double kHalfLength = 52.5;  // [m]
-constexpr double kHalfWidth = 34.0;   // [m]
-constexpr double kSameBall = 1e-6;    // [m] two sample balls closer than this are duplicates
-constexpr double kSymmetryTol = 0.01; // [m] tolerance of the y = 0 sample symmetry check
+constexpr double kHalfLength = 52.5;   // [m]
+constexpr double kHalfWidth = 34.0;    // [m]
+constexpr double kSameBall = 1e-6;     // [m] two sample balls closer than this are duplicates
+constexpr double kSymmetryTol = 0.01;  // [m] tolerance of the y = 0 sample symmetry check
 
 constexpr int kFormatVersion = 1;
 
@@ -97,29 +97,38 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
 
     if (!have_header) {
       if (kw != "unison-formation")
-        return fail(line_no, fmt::format("expected 'unison-formation {}' as the first statement, got '{}'", kFormatVersion, kw));
-      if (tok.size() != 2) return fail(line_no, "'unison-formation' takes exactly one argument (the format version)");
+        return fail(line_no, fmt::format("expected 'unison-formation {}' as the first statement, got '{}'",
+                                         kFormatVersion, kw));
+      if (tok.size() != 2)
+        return fail(line_no, "'unison-formation' takes exactly one argument (the format version)");
       const auto v = to_int(tok[1]);
       if (!v) return fail(line_no, fmt::format("bad format version '{}'", tok[1]));
-      if (*v != kFormatVersion) return fail(line_no, fmt::format("unsupported format version {} (this reader knows {})", *v, kFormatVersion));
+      if (*v != kFormatVersion)
+        return fail(line_no,
+                    fmt::format("unsupported format version {} (this reader knows {})", *v, kFormatVersion));
       have_header = true;
     } else if (kw == "name") {
       if (tok.size() != 2) return fail(line_no, "'name' takes exactly one word");
       name = std::string(tok[1]);
     } else if (kw == "method") {
       if (tok.size() != 2 || tok[1] != "delaunay")
-        return fail(line_no, fmt::format("unknown method '{}' (only 'delaunay' is supported)", tok.size() > 1 ? tok[1] : ""));
+        return fail(line_no, fmt::format("unknown method '{}' (only 'delaunay' is supported)",
+                                         tok.size() > 1 ? tok[1] : ""));
     } else if (kw == "symmetry") {
       if (symmetric) return fail(line_no, "'symmetry' given twice");
       if (tok.size() != 2 || (tok[1] != "mirror-y" && tok[1] != "none"))
-        return fail(line_no, fmt::format("symmetry must be 'mirror-y' or 'none', got '{}'", tok.size() > 1 ? tok[1] : ""));
+        return fail(line_no, fmt::format("symmetry must be 'mirror-y' or 'none', got '{}'",
+                                         tok.size() > 1 ? tok[1] : ""));
       symmetric = tok[1] == "mirror-y";
     } else if (kw == "role") {
       if (!symmetric) return fail(line_no, "'symmetry' must come before the first 'role'");
       if (!samples.empty()) return fail(line_no, "all 'role' lines must come before the first 'sample'");
-      if (tok.size() != 5) return fail(line_no, fmt::format("'role' needs 4 fields (unum name type mirror), got {}", tok.size() - 1));
+      if (tok.size() != 5)
+        return fail(line_no,
+                    fmt::format("'role' needs 4 fields (unum name type mirror), got {}", tok.size() - 1));
       const auto unum = to_int(tok[1]);
-      if (!unum || *unum < 1 || *unum > kMaxPlayers) return fail(line_no, fmt::format("unknown role number '{}' (must be 1..11)", tok[1]));
+      if (!unum || *unum < 1 || *unum > kMaxPlayers)
+        return fail(line_no, fmt::format("unknown role number '{}' (must be 1..11)", tok[1]));
       if (role_line[*unum - 1] != 0)
         return fail(line_no, fmt::format("role {} already defined on line {}", *unum, role_line[*unum - 1]));
       const auto type = to_role_type(tok[3]);
@@ -127,7 +136,8 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
       Unum mirror = 0;
       if (*symmetric) {
         const auto m = to_int(tok[4]);
-        if (!m || *m < 1 || *m > kMaxPlayers) return fail(line_no, fmt::format("unknown mirror role '{}' (must be 1..11)", tok[4]));
+        if (!m || *m < 1 || *m > kMaxPlayers)
+          return fail(line_no, fmt::format("unknown mirror role '{}' (must be 1..11)", tok[4]));
         mirror = *m;
       } else if (tok[4] != "-") {
         return fail(line_no, fmt::format("mirror must be '-' with 'symmetry none', got '{}'", tok[4]));
@@ -139,8 +149,11 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
         if (role_line[i] == 0) return fail(line_no, fmt::format("sample before role {} is defined", i + 1));
       constexpr std::size_t kFields = 1 + 2 + 1 + 2 * kMaxPlayers;  // sample bx by -> 22 numbers
       if (tok.size() != kFields || tok[3] != "->")
-        return fail(line_no, fmt::format("'sample' needs 'BX BY ->' and 22 numbers (x y of roles 1..11): expected {} fields, got {}",
-                                         kFields - 1, tok.size() - 1));
+        return fail(
+            line_no,
+            fmt::format(
+                "'sample' needs 'BX BY ->' and 22 numbers (x y of roles 1..11): expected {} fields, got {}",
+                kFields - 1, tok.size() - 1));
       FormationSample s;
       s.line = line_no;
       std::array<double, 2 + 2 * kMaxPlayers> v{};
@@ -151,15 +164,20 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
         v[i] = *d;
       }
       s.ball = {v[0], v[1]};
-      if (!on_pitch(s.ball)) return fail(line_no, fmt::format("ball ({}, {}) is off the pitch (|x| <= 52.5, |y| <= 34)", v[0], v[1]));
+      if (!on_pitch(s.ball))
+        return fail(line_no,
+                    fmt::format("ball ({}, {}) is off the pitch (|x| <= 52.5, |y| <= 34)", v[0], v[1]));
       for (int r = 0; r < kMaxPlayers; ++r) {
         s.homes[r] = {v[2 + 2 * r], v[3 + 2 * r]};
         if (!on_pitch(s.homes[r]))
-          return fail(line_no, fmt::format("home of role {} ({}, {}) is off the pitch (|x| <= 52.5, |y| <= 34)", r + 1, s.homes[r].x, s.homes[r].y));
+          return fail(line_no,
+                      fmt::format("home of role {} ({}, {}) is off the pitch (|x| <= 52.5, |y| <= 34)", r + 1,
+                                  s.homes[r].x, s.homes[r].y));
       }
       for (const FormationSample& o : samples)
         if (o.ball.dist(s.ball) < kSameBall)
-          return fail(line_no, fmt::format("duplicate sample: ball ({}, {}) already given on line {}", v[0], v[1], o.line));
+          return fail(line_no, fmt::format("duplicate sample: ball ({}, {}) already given on line {}", v[0],
+                                           v[1], o.line));
       samples.push_back(s);
     } else {
       return fail(line_no, fmt::format("unknown statement '{}'", kw));
@@ -167,7 +185,8 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
     if (eol == text.size()) break;
   }
 
-  if (!have_header) return fail(line_no, fmt::format("empty file: expected 'unison-formation {}'", kFormatVersion));
+  if (!have_header)
+    return fail(line_no, fmt::format("empty file: expected 'unison-formation {}'", kFormatVersion));
   if (!symmetric) return fail(line_no, "missing 'symmetry' statement");
   for (int i = 0; i < kMaxPlayers; ++i)
     if (role_line[i] == 0) return fail(line_no, fmt::format("role {} is not defined", i + 1));
@@ -176,8 +195,8 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
     for (const Role& r : roles) {
       const Role& partner = roles[r.mirror - 1];
       if (partner.mirror != r.unum)
-        return fail(role_line[r.unum - 1], fmt::format("role {} mirrors role {}, but role {} mirrors role {}", r.unum, r.mirror,
-                                                       partner.unum, partner.mirror));
+        return fail(role_line[r.unum - 1], fmt::format("role {} mirrors role {}, but role {} mirrors role {}",
+                                                       r.unum, r.mirror, partner.unum, partner.mirror));
     }
     const std::size_t explicit_count = samples.size();
     for (std::size_t k = 0; k < explicit_count; ++k) {
@@ -188,7 +207,8 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
           const Vec2 a = s.homes[r.unum - 1];
           const Vec2 b = s.homes[r.mirror - 1];
           if (std::fabs(a.x - b.x) > kSymmetryTol || std::fabs(a.y + b.y) > kSymmetryTol)
-            return fail(s.line, fmt::format("ball on the axis (y = 0) but the sample is not mirror-symmetric: role {} ({}, {}) vs role {} ({}, {})",
+            return fail(s.line, fmt::format("ball on the axis (y = 0) but the sample is not "
+                                            "mirror-symmetric: role {} ({}, {}) vs role {} ({}, {})",
                                             r.unum, a.x, a.y, r.mirror, b.x, b.y));
         }
         continue;
@@ -200,14 +220,17 @@ Expected<Formation> parse_formation(std::string_view text, std::string_view sour
       for (const Role& r : roles) m.homes[r.unum - 1] = {s.homes[r.mirror - 1].x, -s.homes[r.mirror - 1].y};
       for (std::size_t o = 0; o < explicit_count; ++o)
         if (samples[o].ball.dist(m.ball) < kSameBall)
-          return fail(samples[o].line, fmt::format("duplicate sample: ball ({}, {}) is the mirror of the sample on line {} "
-                                                   "('symmetry mirror-y' generates it)", m.ball.x, m.ball.y, s.line));
+          return fail(samples[o].line,
+                      fmt::format("duplicate sample: ball ({}, {}) is the mirror of the sample on line {} "
+                                  "('symmetry mirror-y' generates it)",
+                                  m.ball.x, m.ball.y, s.line));
       samples.push_back(m);
     }
   }
 
   if (samples.size() < 3)
-    return fail(line_no, fmt::format("fewer than 3 samples ({} after mirroring): cannot triangulate", samples.size()));
+    return fail(line_no,
+                fmt::format("fewer than 3 samples ({} after mirroring): cannot triangulate", samples.size()));
   std::vector<Vec2> balls;
   balls.reserve(samples.size());
   for (const FormationSample& s : samples) balls.push_back(s.ball);

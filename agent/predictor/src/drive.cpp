@@ -34,7 +34,8 @@ double run_in_distance(const PlayerType& type, const ServerParams& sp, double sp
   return dist + p.run_in_margin;
 }
 
-std::optional<BodyCommand> drive_to_state(const skills::SkillContext& c, const TargetState& t, const DriveParams& p) {
+std::optional<BodyCommand> drive_to_state(const skills::SkillContext& c, const TargetState& t,
+                                          const DriveParams& p) {
   if (!is_moving(t, p)) return skills::go_to_pose(c, t.pos, t.body, p.pos_tolerance, p.angle_tolerance_deg);
   if (state_reached(c, t, p)) return std::nullopt;
   const Vec2 u = Vec2::polar(1.0, t.body);
@@ -54,10 +55,12 @@ std::optional<BodyCommand> drive_to_state(const skills::SkillContext& c, const T
   // On the run-in: face the target orientation, then dash at full power with the dash direction
   // (rcssserver v13+ "(dash P D)") pointing at a point beyond the target on its line, so that the
   // lateral error shrinks without a turn (a turn would cost the speed) and the body stays aligned.
-  if (std::fabs((c.self.body - t.body).deg()) > p.angle_tolerance_deg) return BodyCommand{skills::turn_to_dir(c, t.body)};
+  if (std::fabs((c.self.body - t.body).deg()) > p.angle_tolerance_deg)
+    return BodyCommand{skills::turn_to_dir(c, t.body)};
   const Vec2 aim = t.pos + u * p.run_in_aim_beyond;
   const Vec2 next = c.self.pos + c.self.vel;
-  const double dir = std::clamp(((aim - next).dir() - c.self.body).deg(), -p.run_in_max_dash_dir, p.run_in_max_dash_dir);
+  const double dir =
+      std::clamp(((aim - next).dir() - c.self.body).deg(), -p.run_in_max_dash_dir, p.run_in_max_dash_dir);
   return BodyCommand{Dash{c.sp().max_dash_power, dir}};
 }
 

@@ -39,7 +39,8 @@ MotionState apply_dynamics_outputs(const MotionState& before, const DynamicsOutp
 Dynamics::Dynamics(MlpModel m, const ServerParams& sp, const PlayerType& t)
     : model_(std::move(m)), sp_(sp), default_type_(t), scratch_(model_.net.make_scratch()) {}
 
-Expected<Dynamics> Dynamics::from_model(MlpModel model, const ServerParams& sp, const PlayerType& default_type) {
+Expected<Dynamics> Dynamics::from_model(MlpModel model, const ServerParams& sp,
+                                        const PlayerType& default_type) {
   if (auto ok = model.validate(); !ok) return unexpected("invalid dynamics model: " + ok.error().to_string());
   if (model.kind != kDynamicsKind) {
     return unexpected("model kind is '" + model.kind + "', expected '" + std::string(kDynamicsKind) + "'");
@@ -57,7 +58,8 @@ Expected<Dynamics> Dynamics::from_model(MlpModel model, const ServerParams& sp, 
   return Dynamics(std::move(model), sp, default_type);
 }
 
-Expected<Dynamics> Dynamics::load(const std::string& path, const ServerParams& sp, const PlayerType& default_type) {
+Expected<Dynamics> Dynamics::load(const std::string& path, const ServerParams& sp,
+                                  const PlayerType& default_type) {
   auto m = load_model(path);
   if (!m) return unexpected(m.error());
   auto d = from_model(std::move(*m), sp, default_type);

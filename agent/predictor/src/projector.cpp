@@ -8,8 +8,10 @@ namespace unison::predictor {
 Projector::Projector(MlpModel m, const ServerParams& sp, const PlayerType& t)
     : model_(std::move(m)), sp_(sp), default_type_(t), scratch_(model_.net.make_scratch()) {}
 
-Expected<Projector> Projector::from_model(MlpModel model, const ServerParams& sp, const PlayerType& default_type) {
-  if (auto ok = model.validate(); !ok) return unexpected("invalid projector model: " + ok.error().to_string());
+Expected<Projector> Projector::from_model(MlpModel model, const ServerParams& sp,
+                                          const PlayerType& default_type) {
+  if (auto ok = model.validate(); !ok)
+    return unexpected("invalid projector model: " + ok.error().to_string());
   if (model.kind != kProjectorKind) {
     return unexpected("model kind is '" + model.kind + "', expected '" + std::string(kProjectorKind) + "'");
   }
@@ -26,7 +28,8 @@ Expected<Projector> Projector::from_model(MlpModel model, const ServerParams& sp
   return Projector(std::move(model), sp, default_type);
 }
 
-Expected<Projector> Projector::load(const std::string& path, const ServerParams& sp, const PlayerType& default_type) {
+Expected<Projector> Projector::load(const std::string& path, const ServerParams& sp,
+                                    const PlayerType& default_type) {
   auto m = load_model(path);
   if (!m) return unexpected(m.error());
   auto p = from_model(std::move(*m), sp, default_type);
@@ -34,15 +37,16 @@ Expected<Projector> Projector::load(const std::string& path, const ServerParams&
   return p;
 }
 
-double Projector::cycles_to_reach(const MotionState& start, const TargetState& target, const PlayerType& type) const {
+double Projector::cycles_to_reach(const MotionState& start, const TargetState& target,
+                                  const PlayerType& type) const {
   const ProjectorFeatures f = projector_features(start, target, type, sp_);
   std::array<double, 1> out{};
   model_.predict(f, out, scratch_);
   return std::max(0.0, out[0]);
 }
 
-double Projector::cycles_via(const MotionState& start, const TargetState& intermediate, const TargetState& target,
-                             const PlayerType& type) const {
+double Projector::cycles_via(const MotionState& start, const TargetState& intermediate,
+                             const TargetState& target, const PlayerType& type) const {
   return cycles_to_reach(start, intermediate, type) + cycles_to_reach(intermediate.as_start(), target, type);
 }
 

@@ -11,7 +11,9 @@ namespace {
 
 double rate_of(const SkillContext& c) { return sim::kick_power_rate(c.self, c.ball.pos, c.type(), c.sp()); }
 /// [m/cycle^2] the largest acceleration one kick can give now.
-double max_accel(const SkillContext& c) { return std::min(c.sp().ball_accel_max, c.sp().maxpower * rate_of(c)); }
+double max_accel(const SkillContext& c) {
+  return std::min(c.sp().ball_accel_max, c.sp().maxpower * rate_of(c));
+}
 bool kickable(const SkillContext& c) { return sim::ball_kickable(c.self, c.ball, c.type(), c.sp()); }
 
 /// The kick that turns the ball velocity into `vel` (nullopt beyond one kick's reach).
@@ -107,8 +109,10 @@ std::optional<Kick> hold_ball(const SkillContext& c, std::optional<Vec2> threat,
 std::optional<BodyCommand> dribble(const SkillContext& c, const Vec2& target, const SkillParams& sk) {
   const Angle dir = (target - c.self.pos).dir();
   if (kickable(c)) {
-    if (std::fabs((dir - c.self.body).deg()) > 40.0 && c.ball.vel.length() < 0.3) return BodyCommand{turn_to_dir(c, dir)};
-    if (auto p = kick_to(c, c.ball.pos + Vec2::polar(10.0, dir), sk.dribble_speed)) return BodyCommand{p->first};
+    if (std::fabs((dir - c.self.body).deg()) > 40.0 && c.ball.vel.length() < 0.3)
+      return BodyCommand{turn_to_dir(c, dir)};
+    if (auto p = kick_to(c, c.ball.pos + Vec2::polar(10.0, dir), sk.dribble_speed))
+      return BodyCommand{p->first};
     return std::nullopt;
   }
   if (auto ip = plan_intercept(c, sk)) return ip->first;

@@ -38,8 +38,8 @@ Turn turn_to_point(const SkillContext& c, const Vec2& target) {
 
 Turn turn_to_dir(const SkillContext& c, Angle dir) { return turn_by(c, (dir - c.self.body).deg()); }
 
-std::optional<BodyCommand> go_to_point(const SkillContext& c, const Vec2& target, double tolerance, double max_power,
-                                       const SkillParams& sk) {
+std::optional<BodyCommand> go_to_point(const SkillContext& c, const Vec2& target, double tolerance,
+                                       double max_power, const SkillParams& sk) {
   const Vec2 next = c.self.pos + c.self.vel;  // where the player drifts to without a command
   const Vec2 rel = target - next;
   const double d = rel.length();
@@ -66,7 +66,8 @@ std::optional<BodyCommand> go_to_pose(const SkillContext& c, const Vec2& target,
 std::optional<InterceptPlan> plan_intercept(const SkillContext& c, const SkillParams& sk) {
   const auto& sp = c.sp();
   const auto& type = c.type();
-  if (sim::ball_kickable(c.self, c.ball, type, sp)) return InterceptPlan{0, c.ball.pos, c.ball.pos, std::nullopt};
+  if (sim::ball_kickable(c.self, c.ball, type, sp))
+    return InterceptPlan{0, c.ball.pos, c.ball.pos, std::nullopt};
   const double kickable = type.kickable_area(sp.ball_size);
   const double tol = kickable * sk.intercept_tolerance;
   // The free ball's trajectory, by the same step the server uses.
@@ -126,7 +127,8 @@ std::optional<Catch> goalie_catch(const SkillContext& c, const SkillParams& sk) 
   if (!sim::catch_allowed(c.self, c.mode)) return std::nullopt;
   const double dir = ((c.ball.pos - c.self.pos).dir() - c.self.body).deg();
   if (dir < c.sp().min_catch_angle || dir > c.sp().max_catch_angle) return std::nullopt;
-  if (sim::catch_probability(c.self, c.ball.pos, dir, c.type(), c.sp()) < sk.min_catch_probability) return std::nullopt;
+  if (sim::catch_probability(c.self, c.ball.pos, dir, c.type(), c.sp()) < sk.min_catch_probability)
+    return std::nullopt;
   return Catch{dir};
 }
 
@@ -153,7 +155,8 @@ Angle body_after(const SkillContext& c, const std::optional<BodyCommand>& cmd) {
 
 TurnNeck neck_to_point(const SkillContext& c, Angle body_next, const Vec2& point) {
   const Vec2 next = c.self.pos + c.self.vel;
-  const double want = std::clamp(((point - next).dir() - body_next).deg(), c.sp().minneckang, c.sp().maxneckang);
+  const double want =
+      std::clamp(((point - next).dir() - body_next).deg(), c.sp().minneckang, c.sp().maxneckang);
   return TurnNeck{want - c.self.neck.deg()};
 }
 

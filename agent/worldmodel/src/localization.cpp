@@ -1,10 +1,10 @@
 #include "unison/worldmodel/localization.hpp"
 
 #include <ceres/ceres.h>
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 #include <vector>
 
@@ -196,8 +196,8 @@ LandmarkObservations landmark_observations(const protocol::See& see, Side side) 
 Expected<LocalizationResult> localize(const LocalizationInput& in, const LocalizationParams& params) {
   const auto flags = in.flags;
   if (!in.seed && flags.size() < 2 && (flags.empty() || in.lines.empty()))
-    return unexpected(fmt::format("cannot localize without a seed from {} flag(s) and {} line(s)", flags.size(),
-                                  in.lines.size()));
+    return unexpected(fmt::format("cannot localize without a seed from {} flag(s) and {} line(s)",
+                                  flags.size(), in.lines.size()));
   if (flags.empty() && in.lines.empty() && !in.seed) return unexpected("no landmarks");
 
   // --- Initial guess: closed form from candidate head angles; each candidate's position is the
@@ -244,11 +244,13 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
       double c = candidate_cost(flags, p, h);
       // A line candidate must put the player on the side of the line its normal assumed, and
       // every pose must be where rcssserver keeps players.
-      if (cand.line && std::fabs(Angle::normalize_rad(line_normal(*cand.line, p) - cand.normal)) > 1.0) c += 1e4;
+      if (cand.line && std::fabs(Angle::normalize_rad(line_normal(*cand.line, p) - cand.normal)) > 1.0)
+        c += 1e4;
       if (!allowed.contains(p)) c += 1e4;
       if (in.seed) {
         const double ep = p.dist(in.seed->pos) / std::max(in.seed->pos_sigma, 1e-3);
-        const double eh = Angle::normalize_rad(h - in.seed->head.rad()) / (std::max(in.seed->head_sigma, 1e-3) * kDeg);
+        const double eh =
+            Angle::normalize_rad(h - in.seed->head.rad()) / (std::max(in.seed->head_sigma, 1e-3) * kDeg);
         c += ep * ep + eh * eh;
       }
       if (c < best) best = c, pos[0] = p.x, pos[1] = p.y, head = h;
@@ -299,10 +301,11 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     }
   }
   if (in.seed) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 3, 2, 1>(new PriorResidual{
-                                 in.seed->pos.x, in.seed->pos.y, in.seed->head.rad(),
-                                 1.0 / std::max(in.seed->pos_sigma, 1e-3), 1.0 / (std::max(in.seed->head_sigma, 1e-3) * kDeg)}),
-                             nullptr, pos, &head);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PriorResidual, 3, 2, 1>(new PriorResidual{
+            in.seed->pos.x, in.seed->pos.y, in.seed->head.rad(), 1.0 / std::max(in.seed->pos_sigma, 1e-3),
+            1.0 / (std::max(in.seed->head_sigma, 1e-3) * kDeg)}),
+        nullptr, pos, &head);
   }
   if (flags.empty() && !in.seed) return unexpected("lines alone do not fix the position");
 

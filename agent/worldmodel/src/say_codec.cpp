@@ -7,7 +7,8 @@
 namespace unison {
 namespace {
 
-constexpr std::string_view kAlphabet = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ-.+*/?<>_";
+constexpr std::string_view kAlphabet =
+    "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ-.+*/?<>_";
 constexpr std::uint64_t kBase = kAlphabet.size();  // 71
 
 // Position grid: x in [-57.6, 57.6], y in [-39.2, 39.2] at 0.2 m (the pitch plus its margin).
@@ -43,8 +44,12 @@ std::optional<std::uint64_t> from_base(std::string_view s) {
   return v;
 }
 
-std::uint64_t pack_pos(const Vec2& p) { return quant(p.x, kXMin, kPosStep, kNx) * kNy + quant(p.y, kYMin, kPosStep, kNy); }
-Vec2 unpack_pos(std::uint64_t k) { return {dequant(k / kNy, kXMin, kPosStep), dequant(k % kNy, kYMin, kPosStep)}; }
+std::uint64_t pack_pos(const Vec2& p) {
+  return quant(p.x, kXMin, kPosStep, kNx) * kNy + quant(p.y, kYMin, kPosStep, kNy);
+}
+Vec2 unpack_pos(std::uint64_t k) {
+  return {dequant(k / kNy, kXMin, kPosStep), dequant(k % kNy, kYMin, kPosStep)};
+}
 
 char intent_char(const SayIntent& i) {
   std::uint64_t k = 70;

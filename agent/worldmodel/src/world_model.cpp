@@ -36,7 +36,9 @@ double view_half_angle(ViewWidth w) {
 using Mat4 = Eigen::Matrix4d;
 using Mat2 = Eigen::Matrix2d;
 
-Mat4 cov_of(const BallEstimate& b) { return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(b.cov.data()); }
+Mat4 cov_of(const BallEstimate& b) {
+  return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(b.cov.data());
+}
 void set_cov(BallEstimate& b, Mat4 c) {
   c = 0.5 * (c + c.transpose());  // keep it symmetric against rounding
   for (int i = 0; i < 4; ++i) c(i, i) = std::clamp(c(i, i), 1e-8, i < 2 ? 1e4 : 100.0);
@@ -51,7 +53,8 @@ void set_cov(BallEstimate& b, Mat4 c) {
 Mat2 polar_cov(const Vec2& e, double radial, double tangential) {
   Mat2 r;
   const double rr = radial * radial, tt = tangential * tangential;
-  r << rr * e.x * e.x + tt * e.y * e.y, (rr - tt) * e.x * e.y, (rr - tt) * e.x * e.y, rr * e.y * e.y + tt * e.x * e.x;
+  r << rr * e.x * e.x + tt * e.y * e.y, (rr - tt) * e.x * e.y, (rr - tt) * e.x * e.y,
+      rr * e.y * e.y + tt * e.x * e.x;
   return r;
 }
 void ball_predict_cov(BallEstimate& b, double decay, double q_rand, double q_p, double q_v) {
@@ -78,7 +81,8 @@ double ball_mahalanobis(const BallEstimate& b, int off, const Vec2& z, const Mat
 /// Kalman update with a measurement of the position (off 0) or velocity (off 2) block.
 void ball_update(BallEstimate& b, int off, const Vec2& z, const Mat2& r) {
   const Mat4 p = cov_of(b);
-  const Eigen::Vector2d nu(z.x - (off == 0 ? b.state.pos.x : b.state.vel.x), z.y - (off == 0 ? b.state.pos.y : b.state.vel.y));
+  const Eigen::Vector2d nu(z.x - (off == 0 ? b.state.pos.x : b.state.vel.x),
+                           z.y - (off == 0 ? b.state.pos.y : b.state.vel.y));
   const Mat2 s = p.block<2, 2>(off, off) + r;
   const Eigen::Matrix<double, 4, 2> k = p.block<4, 2>(0, off) * s.inverse();
   const Eigen::Vector4d dx = k * nu;
@@ -159,7 +163,8 @@ void WorldModel::set_player_type(const PlayerType& t) {
 }
 
 void WorldModel::set_player_type_of(Unum unum, int type_id) {
-  if (unum < 1 || unum > kMaxPlayers || type_id < 0 || static_cast<std::size_t>(type_id) >= types_.size()) return;
+  if (unum < 1 || unum > kMaxPlayers || type_id < 0 || static_cast<std::size_t>(type_id) >= types_.size())
+    return;
   our_types_[static_cast<std::size_t>(unum)] = type_id;
   if (unum == unum_) self_.state.type_id = type_id;
 }
@@ -223,7 +228,8 @@ void WorldModel::on_init(const protocol::InitReply& init) {
   if (auto pm = play_mode_from_string(init.play_mode)) mode_ = *pm;
 }
 
-void WorldModel::on_commands_sent(const std::optional<BodyCommand>& body, const std::optional<TurnNeck>& neck) {
+void WorldModel::on_commands_sent(const std::optional<BodyCommand>& body,
+                                  const std::optional<TurnNeck>& neck) {
   last_body_ = body;
   last_neck_ = neck;
 }
@@ -284,7 +290,8 @@ void WorldModel::predict_step() {
       if (p.age <= 3 && p.pos.dist(ball_.state.pos) < config_.kick_reach) q_kick = config_.kick_vel_sigma;
     // Our own kick: kick_rand and the error of our relative ball position make its effect uncertain.
     const double own = own_kick.length() > 0.0 ? config_.own_kick_sigma_rate * own_kick.length() + 0.03 : 0.0;
-    ball_predict_cov(ball_, server_.ball_decay, rv * rv / 3.0, gp * gp, gv * gv + q_kick * q_kick + own * own);
+    ball_predict_cov(ball_, server_.ball_decay, rv * rv / 3.0, gp * gp,
+                     gv * gv + q_kick * q_kick + own * own);
     if (ball_.pos_age > config_.ball_forget_cycles) ball_.known = false;
   }
   const bool frozen = mode_ == PlayMode::BeforeKickOff;
@@ -373,8 +380,9 @@ void WorldModel::localize_from_see(const protocol::See& see) {
                        std::max(1.0, self_.head_sigma)};
   }
   LocalizationParams prm = config_.localization;
-  prm.noise = config_.protocol_version >= 18 ? (config_.gaussian_see ? DistNoise::Gaussian : DistNoise::FocusQuantize)
-                                             : DistNoise::LogQuantize;
+  prm.noise = config_.protocol_version >= 18
+                  ? (config_.gaussian_see ? DistNoise::Gaussian : DistNoise::FocusQuantize)
+                  : DistNoise::LogQuantize;
   prm.quantize_step_l = server_.quantize_step_l;
   prm.land_dist_noise_rate = my_type().land_dist_noise_rate;
   prm.land_focus_dist_noise_rate = my_type().land_focus_dist_noise_rate;
@@ -473,7 +481,8 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
         // The equivalent Gaussian measurement: gives the truncated mean and variance.
         const double r_eff = 1.0 / (1.0 / t->second - 1.0 / s_r);
         const double z_eff = mu + (t->first - mu) * (s_r + r_eff) / s_r;
-        ball_update(ball_, 0, self_.state.pos + e * z_eff, polar_cov(e, std::sqrt(r_eff), tangential) + iso(self_.pos_sigma));
+        ball_update(ball_, 0, self_.state.pos + e * z_eff,
+                    polar_cov(e, std::sqrt(r_eff), tangential) + iso(self_.pos_sigma));
         return;
       }
       if (const auto t = truncated_normal(mu, s_r, lo, hi); t) {
@@ -493,7 +502,8 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     const Vec2 rel = e * *seen->dist_chg + Vec2{-e.y, e.x} * (d * *seen->dir_chg * kDeg);
     vel_meas = rel + self_.state.vel;
     const double rel_d = radial / std::max(d, 0.1);  // relative distance error
-    const double r_rad = std::hypot(gaussian ? 0.01 / std::sqrt(12.0) : d * 0.02 / std::sqrt(12.0), *seen->dist_chg * rel_d);
+    const double r_rad =
+        std::hypot(gaussian ? 0.01 / std::sqrt(12.0) : d * 0.02 / std::sqrt(12.0), *seen->dist_chg * rel_d);
     const double r_tan = std::hypot(d * 0.1 * kDeg / std::sqrt(12.0), rel.length() * (rel_d + head_rad));
     const double own = std::hypot(0.01, self_.state.vel.length() * (head_rad + 0.5 * kDeg));
     r_vel = polar_cov(e, r_rad, r_tan) + iso(own);
@@ -529,8 +539,9 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     const double dec = server_.ball_decay;
     const double sum = kick_steps >= 1 ? (1.0 - std::pow(dec, kick_steps)) / (1.0 - dec) : 0.0;
     const double sum_all = k >= 1 ? (1.0 - std::pow(dec, k)) / (1.0 - dec) : 0.0;
-    const bool soft = ball_.known && !ball_.from_heard && k >= 1 && k <= 3 &&
-                      meas.dist(ball_.state.pos) <= server_.ball_speed_max * sum_all + 3.0 * std::sqrt(r_pos.trace());
+    const bool soft =
+        ball_.known && !ball_.from_heard && k >= 1 && k <= 3 &&
+        meas.dist(ball_.state.pos) <= server_.ball_speed_max * sum_all + 3.0 * std::sqrt(r_pos.trace());
     if (soft) {
       const double kv = config_.kick_reset_sigma * config_.kick_reset_sigma;
       const double dk = std::pow(dec, kick_steps);
@@ -626,7 +637,8 @@ void WorldModel::drop_unseen_in_view(const std::vector<bool>& matched) {
     if (!matched[i]) {
       const Vec2 rel = p.pos - self_.state.pos;
       const double ang = std::fabs((rel.dir() - self_.head()).deg());
-      const bool in_view = rel.length() < config_.unseen_drop_dist && ang < half && p.pos_sigma < rel.length();
+      const bool in_view =
+          rel.length() < config_.unseen_drop_dist && ang < half && p.pos_sigma < rel.length();
       if (in_view || rel.length() < server_.visible_distance - 0.5) {
         ++stats_.players_dropped;
         continue;
@@ -676,7 +688,8 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
     }
     return;
   }
-  if (hear.from == From::Teammate && hear.unum && hear.message && *hear.unum >= 1 && *hear.unum <= kMaxPlayers) {
+  if (hear.from == From::Teammate && hear.unum && hear.message && *hear.unum >= 1 &&
+      *hear.unum <= kMaxPlayers) {
     HeardTeammate h;
     h.unum = *hear.unum;
     h.time = hear.time;
@@ -699,7 +712,8 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
         // Weaker evidence than our own sighting: fused when consistent; it replaces our
         // estimate only when that is less certain (the speaker saw a kick we did not).
         const bool better = !ball_.known || ball_.pos_sigma > sig;
-        const bool consistent = ball_.known && ball_mahalanobis(ball_, 0, b.pos, iso(sig)) < config_.ball_gate_chi2 &&
+        const bool consistent = ball_.known &&
+                                ball_mahalanobis(ball_, 0, b.pos, iso(sig)) < config_.ball_gate_chi2 &&
                                 ball_mahalanobis(ball_, 2, b.vel, iso(vsig)) < config_.ball_gate_chi2;
         if (consistent) {
           ball_update(ball_, 0, b.pos, iso(sig));

@@ -10,8 +10,10 @@ namespace {
 Expected<int> header_version(std::string_view first) {
   if (first.size() >= 4 && first.substr(0, 3) == "ULG") {
     const char v = first[3];
-    if (v >= '4' && v <= '6' && (first.size() == 4 || (first.size() == 5 && first[4] == '\r'))) return v - '0';
-    if (v >= 1 && v <= 3) return unexpected("binary rcg version " + std::to_string(int(v)) + " is not supported");
+    if (v >= '4' && v <= '6' && (first.size() == 4 || (first.size() == 5 && first[4] == '\r')))
+      return v - '0';
+    if (v >= 1 && v <= 3)
+      return unexpected("binary rcg version " + std::to_string(int(v)) + " is not supported");
     return unexpected("unsupported rcg header '" + std::string(first.substr(0, 8)) + "'");
   }
   if (!first.empty() && first.front() == '[')
@@ -102,8 +104,9 @@ Expected<RcgSummary> read_rcg(LineReader& reader, RcgVisitor& visitor, const Rcg
     // "(msg T 1 \"(result ...)\")" appended to it (fixtures golden/referee goal_r.rcg line 120).
     const std::size_t msg_at = text.find("(msg ", 1);
     const bool cut = msg_at != std::string_view::npos && is_msg(text.substr(msg_at));
-    if (cut) bad->message = "record cut off mid-line (the server stopped while writing it), a (msg ...) follows: " +
-                            bad->message;
+    if (cut)
+      bad->message = "record cut off mid-line (the server stopped while writing it), a (msg ...) follows: " +
+                     bad->message;
     if (options.stop_on_error) return unexpected(*bad);
     ++sum.bad_lines;
     visitor.on_bad_line(RcgBadLine{*bad, cut ? text.substr(0, msg_at) : text, cut});
@@ -153,7 +156,9 @@ Expected<void> RcgWriter::write_playmode(const protocol::PlaymodeRecord& r) {
   return write_line(protocol::serialize_playmode(r));
 }
 
-Expected<void> RcgWriter::write_team(const protocol::TeamRecord& r) { return write_line(protocol::serialize_team(r)); }
+Expected<void> RcgWriter::write_team(const protocol::TeamRecord& r) {
+  return write_line(protocol::serialize_team(r));
+}
 
 Expected<void> RcgWriter::write_show(const protocol::ShowRecord& r) {
   line_.clear();
@@ -162,6 +167,8 @@ Expected<void> RcgWriter::write_show(const protocol::ShowRecord& r) {
   return out_.write(line_);
 }
 
-Expected<void> RcgWriter::write_msg(const protocol::MsgRecord& r) { return write_line(protocol::serialize_msg(r)); }
+Expected<void> RcgWriter::write_msg(const protocol::MsgRecord& r) {
+  return write_line(protocol::serialize_msg(r));
+}
 
 }  // namespace unison::logio

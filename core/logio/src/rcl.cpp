@@ -36,7 +36,8 @@ void classify(RclRecord& r, std::string_view body) {
     const std::string_view who = rest.substr(0, sp);
     if (who.size() >= 2 && who.back() == ':') {
       const std::string_view name = who.substr(0, who.size() - 1);
-      const std::string_view message = sp == std::string_view::npos ? std::string_view{} : rest.substr(sp + 1);
+      const std::string_view message =
+          sp == std::string_view::npos ? std::string_view{} : rest.substr(sp + 1);
       const std::size_t us = name.rfind('_');
       bool ok = false;
       if (name == "Coach") {
@@ -97,10 +98,8 @@ std::string rcl_body(const RclRecord& r) {
       s += r.message;
       return s;
     }
-    case RclKind::Referee:
-      return "(referee " + r.message + ")";
-    case RclKind::Other:
-      break;
+    case RclKind::Referee: return "(referee " + r.message + ")";
+    case RclKind::Other: break;
   }
   return r.message;
 }
@@ -111,7 +110,9 @@ std::string serialize_rcl(const RclRecord& r) {
 
 Expected<RclRecord> parse_rcl(std::string_view text) {
   auto p = parse_prefix(text);
-  if (!p) return unexpected("not an rcl record (expected 'time,stime<TAB>'): '" + std::string(text.substr(0, 30)) + "'");
+  if (!p)
+    return unexpected("not an rcl record (expected 'time,stime<TAB>'): '" + std::string(text.substr(0, 30)) +
+                      "'");
   RclRecord r;
   r.time = p->time;
   r.stime = p->stime;

@@ -280,7 +280,8 @@ class GzSink final : public TextWriter::Sink {
 
 }  // namespace
 
-TextWriter::TextWriter(std::unique_ptr<Sink> sink, std::string path) : sink_(std::move(sink)), path_(std::move(path)) {}
+TextWriter::TextWriter(std::unique_ptr<Sink> sink, std::string path)
+    : sink_(std::move(sink)), path_(std::move(path)) {}
 TextWriter::TextWriter(TextWriter&&) noexcept = default;
 TextWriter& TextWriter::operator=(TextWriter&& other) noexcept {
   if (this != &other) {

@@ -5,14 +5,14 @@
 namespace unison {
 namespace {
 
-constexpr double kL = Pitch::kHalfLength;              // 52.5
-constexpr double kW = Pitch::kHalfWidth;               // 34
+constexpr double kL = Pitch::kHalfLength;                    // 52.5
+constexpr double kW = Pitch::kHalfWidth;                     // 34
 constexpr double kOL = Pitch::kHalfLength + Pitch::kMargin;  // 57.5: outer flags beyond the goal lines
 constexpr double kOW = Pitch::kHalfWidth + Pitch::kMargin;   // 39: outer flags beyond the touch lines
 // rcssserver's GOAL_MOUTH_L/R (landmarkreader.cpp): the post flags at y = -+7.01, a constant.
 constexpr double kPostFlagY = 7.01;
 constexpr double kPenX = Pitch::kHalfLength - Pitch::kPenaltyAreaLength;  // 36
-constexpr double kPenY = Pitch::kPenaltyAreaHalfWidth;                   // 20.16
+constexpr double kPenY = Pitch::kPenaltyAreaHalfWidth;                    // 20.16
 
 using K = LandmarkKind;
 
@@ -103,7 +103,9 @@ static_assert(kLandmarks[kNumFlags].kind == K::Line && kLandmarks[kNumFlags - 1]
 
 }  // namespace
 
-std::span<const Landmark, kNumLandmarks> landmarks() { return std::span<const Landmark, kNumLandmarks>{kLandmarks}; }
+std::span<const Landmark, kNumLandmarks> landmarks() {
+  return std::span<const Landmark, kNumLandmarks>{kLandmarks};
+}
 std::span<const Landmark, kNumFlags> flags() { return landmarks().first<kNumFlags>(); }
 std::span<const Landmark, kNumLines> lines() { return landmarks().last<kNumLines>(); }
 
@@ -117,16 +119,18 @@ std::optional<LandmarkId> find_landmark(std::string_view name) {
 
 Segment line_segment(const Landmark& line) {
   if (line.pos.y == 0.0) return {{line.pos.x, -kW}, {line.pos.x, kW}};  // goal line l l / l r
-  return {{-kL, line.pos.y}, {kL, line.pos.y}};                          // touch line l t / l b
+  return {{-kL, line.pos.y}, {kL, line.pos.y}};                         // touch line l t / l b
 }
 
 Rect Pitch::penalty_area(Side side) {
-  if (side == Side::Right) return {{kHalfLength - kPenaltyAreaLength, -kPenaltyAreaHalfWidth}, {kHalfLength, kPenaltyAreaHalfWidth}};
+  if (side == Side::Right)
+    return {{kHalfLength - kPenaltyAreaLength, -kPenaltyAreaHalfWidth}, {kHalfLength, kPenaltyAreaHalfWidth}};
   return {{-kHalfLength, -kPenaltyAreaHalfWidth}, {-kHalfLength + kPenaltyAreaLength, kPenaltyAreaHalfWidth}};
 }
 
 Rect Pitch::goal_area(Side side) {
-  if (side == Side::Right) return {{kHalfLength - kGoalAreaLength, -kGoalAreaHalfWidth}, {kHalfLength, kGoalAreaHalfWidth}};
+  if (side == Side::Right)
+    return {{kHalfLength - kGoalAreaLength, -kGoalAreaHalfWidth}, {kHalfLength, kGoalAreaHalfWidth}};
   return {{-kHalfLength, -kGoalAreaHalfWidth}, {-kHalfLength + kGoalAreaLength, kGoalAreaHalfWidth}};
 }
 
@@ -138,7 +142,10 @@ Segment Pitch::goal_mouth(Side side, const ServerParams& sp) {
 std::array<Circle, 4> Pitch::goal_posts(const ServerParams& sp) {
   const double x = kHalfLength - kGoalPostRadius;
   const double y = sp.goal_width / 2.0 + kGoalPostRadius;
-  return {{{{-x, -y}, kGoalPostRadius}, {{-x, y}, kGoalPostRadius}, {{x, -y}, kGoalPostRadius}, {{x, y}, kGoalPostRadius}}};
+  return {{{{-x, -y}, kGoalPostRadius},
+           {{-x, y}, kGoalPostRadius},
+           {{x, -y}, kGoalPostRadius},
+           {{x, y}, kGoalPostRadius}}};
 }
 
 }  // namespace unison

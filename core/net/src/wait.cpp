@@ -24,7 +24,8 @@ bool wait_any(std::span<Transport* const> transports, std::chrono::microseconds 
   timeout = std::max(timeout, std::chrono::microseconds{0});
   if (fds.empty()) {
     std::this_thread::sleep_for(std::min(timeout, std::chrono::microseconds{100}));
-    return std::any_of(transports.begin(), transports.end(), [](Transport* t) { return t && t->has_queued(); });
+    return std::any_of(transports.begin(), transports.end(),
+                       [](Transport* t) { return t && t->has_queued(); });
   }
   const auto us = timeout.count();
   const timespec ts{static_cast<std::time_t>(us / 1000000), static_cast<long>((us % 1000000) * 1000)};
@@ -38,7 +39,7 @@ ReadySet::~ReadySet() {
 }
 
 std::span<const std::uint8_t> ReadySet::wait(std::span<Transport* const> transports,
-                                              std::chrono::microseconds timeout) {
+                                             std::chrono::microseconds timeout) {
   timeout = std::max(timeout, std::chrono::microseconds{0});
   selective_ = false;
   ready_.assign(transports.size(), 0);
@@ -88,7 +89,8 @@ std::span<const std::uint8_t> ReadySet::wait(std::span<Transport* const> transpo
   const int ms = static_cast<int>((timeout.count() + 999) / 1000);
   const int r = ::epoll_wait(epoll_fd_, events.data(), static_cast<int>(events.size()), ms);
   if (r < 0) return all_ready();  // EINTR: the caller checks its stop condition
-  for (int k = 0; k < r; ++k) ready_[static_cast<std::size_t>(events[static_cast<std::size_t>(k)].data.u64)] = 1;
+  for (int k = 0; k < r; ++k)
+    ready_[static_cast<std::size_t>(events[static_cast<std::size_t>(k)].data.u64)] = 1;
   // A full event list may have left readable sockets out: then read them all.
   if (r == static_cast<int>(events.size())) return all_ready();
   selective_ = true;

@@ -12,19 +12,14 @@ namespace {
 template <typename D>
 void apply_activation(Activation a, Eigen::DenseBase<D>& z) {
   switch (a) {
-    case Activation::Linear:
-      break;
+    case Activation::Linear: break;
     case Activation::Tanh:
       // tanh z = 1 - 2 / (e^{2z} + 1), on Eigen's vectorised exp (Eigen 3.4's tanh for double is
       // scalar std::tanh, 3x slower here). Absolute error ~1e-16; the clamp keeps e^{2z} finite.
       z.derived().array() = 1.0 - 2.0 / ((2.0 * z.derived().array().min(40.0)).exp() + 1.0);
       break;
-    case Activation::Logistic:
-      z.derived().array() = (1.0 + (-z.derived().array()).exp()).inverse();
-      break;
-    case Activation::Relu:
-      z.derived().array() = z.derived().array().max(0.0);
-      break;
+    case Activation::Logistic: z.derived().array() = (1.0 + (-z.derived().array()).exp()).inverse(); break;
+    case Activation::Relu: z.derived().array() = z.derived().array().max(0.0); break;
   }
 }
 
@@ -32,11 +27,8 @@ void apply_activation(Activation a, Eigen::DenseBase<D>& z) {
 template <typename A, typename D>
 void times_derivative(Activation a, const Eigen::DenseBase<A>& act, Eigen::DenseBase<D>& d) {
   switch (a) {
-    case Activation::Linear:
-      break;
-    case Activation::Tanh:
-      d.derived().array() *= 1.0 - act.derived().array().square();
-      break;
+    case Activation::Linear: break;
+    case Activation::Tanh: d.derived().array() *= 1.0 - act.derived().array().square(); break;
     case Activation::Logistic:
       d.derived().array() *= act.derived().array() * (1.0 - act.derived().array());
       break;
@@ -103,11 +95,17 @@ void Mlp::init_random(Rng& rng) {
 Eigen::Map<const Eigen::MatrixXd> Mlp::weights(int l) const {
   return {params_.data() + w_offset_[l], sizes_[l + 1], sizes_[l]};
 }
-Eigen::Map<Eigen::MatrixXd> Mlp::weights(int l) { return {params_.data() + w_offset_[l], sizes_[l + 1], sizes_[l]}; }
-Eigen::Map<const Eigen::VectorXd> Mlp::biases(int l) const { return {params_.data() + b_offset_[l], sizes_[l + 1]}; }
+Eigen::Map<Eigen::MatrixXd> Mlp::weights(int l) {
+  return {params_.data() + w_offset_[l], sizes_[l + 1], sizes_[l]};
+}
+Eigen::Map<const Eigen::VectorXd> Mlp::biases(int l) const {
+  return {params_.data() + b_offset_[l], sizes_[l + 1]};
+}
 Eigen::Map<Eigen::VectorXd> Mlp::biases(int l) { return {params_.data() + b_offset_[l], sizes_[l + 1]}; }
 
-Mlp::Scratch Mlp::make_scratch() const { return {Eigen::VectorXd::Zero(widest_), Eigen::VectorXd::Zero(widest_)}; }
+Mlp::Scratch Mlp::make_scratch() const {
+  return {Eigen::VectorXd::Zero(widest_), Eigen::VectorXd::Zero(widest_)};
+}
 
 Mlp::BatchScratch Mlp::make_batch_scratch(Eigen::Index chunk) const {
   BatchScratch s;

@@ -95,7 +95,8 @@ Expected<double> to_double(std::string_view tok) {
 Expected<int> to_int(std::string_view tok) {
   int v = 0;
   const auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
-  if (ec != std::errc{} || p != tok.data() + tok.size()) return unexpected("bad integer '" + std::string(tok) + "'");
+  if (ec != std::errc{} || p != tok.data() + tok.size())
+    return unexpected("bad integer '" + std::string(tok) + "'");
   return v;
 }
 
@@ -159,8 +160,8 @@ Expected<void> MlpModel::validate() const {
   if (net.num_layers() == 0) return unexpected("model has no network");
   if (input_mean.size() != net.num_inputs() || input_scale.size() != net.num_inputs()) {
     return unexpected("input normalisation has " + std::to_string(input_mean.size()) + "/" +
-                      std::to_string(input_scale.size()) + " entries for " + std::to_string(net.num_inputs()) +
-                      " inputs");
+                      std::to_string(input_scale.size()) + " entries for " +
+                      std::to_string(net.num_inputs()) + " inputs");
   }
   if (output_scale.size() != net.num_outputs() || output_offset.size() != net.num_outputs()) {
     return unexpected("output scaling does not match " + std::to_string(net.num_outputs()) + " outputs");
@@ -175,12 +176,15 @@ Expected<void> MlpModel::validate() const {
   auto is_token = [](const std::string& s) {
     return !s.empty() && s.find_first_of(" \t\r\n#") == std::string::npos;
   };
-  if (!is_token(kind) || !is_token(feature_set)) return unexpected("kind and feature_set must be non-empty tokens");
+  if (!is_token(kind) || !is_token(feature_set))
+    return unexpected("kind and feature_set must be non-empty tokens");
   return {};
 }
 
 bool operator==(const MlpModel& a, const MlpModel& b) {
-  auto same = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return x.size() == y.size() && x == y; };
+  auto same = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    return x.size() == y.size() && x == y;
+  };
   return a.kind == b.kind && a.feature_set == b.feature_set && same(a.input_mean, b.input_mean) &&
          same(a.input_scale, b.input_scale) && same(a.output_scale, b.output_scale) &&
          same(a.output_offset, b.output_offset) && a.net == b.net;
@@ -188,8 +192,8 @@ bool operator==(const MlpModel& a, const MlpModel& b) {
 
 std::string to_text(const MlpModel& m) {
   std::string out;
-  fmt::format_to(std::back_inserter(out), "{} {}\nkind {}\nfeature_set {}\nlayers", kMagic, kFormatVersion, m.kind,
-                 m.feature_set);
+  fmt::format_to(std::back_inserter(out), "{} {}\nkind {}\nfeature_set {}\nlayers", kMagic, kFormatVersion,
+                 m.kind, m.feature_set);
   for (int n : m.net.layer_sizes()) fmt::format_to(std::back_inserter(out), " {}", n);
   out += "\nactivations";
   for (Activation a : m.net.activations()) fmt::format_to(std::back_inserter(out), " {}", to_string(a));
@@ -206,7 +210,8 @@ std::string to_text(const MlpModel& m) {
     const auto w = m.net.weights(l);
     fmt::format_to(std::back_inserter(out), "weights {} {} {}\n", l + 1, w.rows(), w.cols());
     for (Eigen::Index i = 0; i < w.rows(); ++i) {
-      for (Eigen::Index j = 0; j < w.cols(); ++j) fmt::format_to(std::back_inserter(out), "{}{}", j ? " " : "", w(i, j));
+      for (Eigen::Index j = 0; j < w.cols(); ++j)
+        fmt::format_to(std::back_inserter(out), "{}{}", j ? " " : "", w(i, j));
       out += '\n';
     }
     const auto b = m.net.biases(l);
@@ -225,14 +230,16 @@ Expected<MlpModel> parse_model(std::string_view text, std::string_view source) {
     auto l = r.expect(kMagic);
     if (!l) return unexpected(l.error());
     if (l->tokens.size() != 1 || l->tokens[0] != std::to_string(kFormatVersion)) {
-      return r.error_at(l->number, "unsupported format version (this reader knows " + std::string(kMagic) + " " +
-                                       std::to_string(kFormatVersion) + ")");
+      return r.error_at(l->number, "unsupported format version (this reader knows " + std::string(kMagic) +
+                                       " " + std::to_string(kFormatVersion) + ")");
     }
   }
-  for (auto [key, dst] : {std::pair<std::string_view, std::string*>{"kind", &m.kind}, {"feature_set", &m.feature_set}}) {
+  for (auto [key, dst] :
+       {std::pair<std::string_view, std::string*>{"kind", &m.kind}, {"feature_set", &m.feature_set}}) {
     auto l = r.expect(key);
     if (!l) return unexpected(l.error());
-    if (l->tokens.size() != 1) return r.error_at(l->number, "'" + std::string(key) + "' takes exactly one token");
+    if (l->tokens.size() != 1)
+      return r.error_at(l->number, "'" + std::string(key) + "' takes exactly one token");
     *dst = std::string(l->tokens[0]);
   }
   std::vector<int> sizes;
@@ -279,14 +286,17 @@ Expected<MlpModel> parse_model(std::string_view text, std::string_view source) {
     auto l = r.expect("weights");
     if (!l) return unexpected(l.error());
     auto w = m.net.weights(layer);
-    const std::string want = std::to_string(layer + 1) + " " + std::to_string(w.rows()) + " " + std::to_string(w.cols());
+    const std::string want =
+        std::to_string(layer + 1) + " " + std::to_string(w.rows()) + " " + std::to_string(w.cols());
     if (l->tokens.size() != 3 ||
-        std::string(l->tokens[0]) + " " + std::string(l->tokens[1]) + " " + std::string(l->tokens[2]) != want) {
+        std::string(l->tokens[0]) + " " + std::string(l->tokens[1]) + " " + std::string(l->tokens[2]) !=
+            want) {
       return r.error_at(l->number, "expected 'weights " + want + "'");
     }
     std::vector<double> row(static_cast<std::size_t>(w.cols()));
     for (Eigen::Index i = 0; i < w.rows(); ++i) {
-      if (r.done()) return r.error("unexpected end of file in the weights of layer " + std::to_string(layer + 1));
+      if (r.done())
+        return r.error("unexpected end of file in the weights of layer " + std::to_string(layer + 1));
       const Line& rl = r.peek();
       if (auto ok = read_numbers(r, rl, 0, w.cols(), row.data()); !ok) return unexpected(ok.error());
       for (Eigen::Index j = 0; j < w.cols(); ++j) w(i, j) = row[static_cast<std::size_t>(j)];

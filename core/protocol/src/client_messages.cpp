@@ -32,15 +32,15 @@ Expected<double> need_num(const SExpr& e, const SExpr& cmd, std::string_view wha
   return v;
 }
 
-#define UNISON_TRY(lhs, expr)                                  \
-  do {                                                         \
-    auto unison_tmp_ = (expr);                                 \
+#define UNISON_TRY(lhs, expr)                                 \
+  do {                                                        \
+    auto unison_tmp_ = (expr);                                \
     if (!unison_tmp_) return unexpected(unison_tmp_.error()); \
-    lhs = *unison_tmp_;                                        \
+    lhs = *unison_tmp_;                                       \
   } while (false)
-#define UNISON_CHECK(expr)                                     \
-  do {                                                         \
-    auto unison_tmp_ = (expr);                                 \
+#define UNISON_CHECK(expr)                                    \
+  do {                                                        \
+    auto unison_tmp_ = (expr);                                \
     if (!unison_tmp_) return unexpected(unison_tmp_.error()); \
   } while (false)
 
@@ -63,9 +63,12 @@ Expected<Ear> parse_ear(const SExpr& cmd) {
   } else {
     e.parenthesized = false;
   }
-  if (onoff.is("on")) e.on = true;
-  else if (onoff.is("off")) e.on = false;
-  else return expected_at(onoff, "on or off", end_of(cmd));
+  if (onoff.is("on"))
+    e.on = true;
+  else if (onoff.is("off"))
+    e.on = false;
+  else
+    return expected_at(onoff, "on or off", end_of(cmd));
   if (rest.valid()) {
     if (rest.is("partial") || rest.is("complete")) {
       e.mode = std::string(rest.text());
@@ -145,9 +148,12 @@ Expected<PlayerCommand> parse_player_command(const SExpr& cmd, int version) {
     Tackle t;
     UNISON_TRY(t.power_or_angle, need_num(a1, cmd, "a power or angle"));
     if (a2.valid()) {
-      if (a2.is("on") || a2.is("true")) t.foul = true;
-      else if (a2.is("off") || a2.is("false")) t.foul = false;
-      else return expected_at(a2, "on, off, true or false");
+      if (a2.is("on") || a2.is("true"))
+        t.foul = true;
+      else if (a2.is("off") || a2.is("false"))
+        t.foul = false;
+      else
+        return expected_at(a2, "on, off, true or false");
       UNISON_CHECK(no_more(a2.next()));
     }
     return PlayerCommand{t};
@@ -197,7 +203,8 @@ Expected<PlayerCommand> parse_player_command(const SExpr& cmd, int version) {
       UNISON_CHECK(no_more(a2));
       return PlayerCommand{at};
     }
-    if (!a1.valid() || !a1.is_atom()) return expected_at(a1, "our, opp, l, r, a team name or off", end_of(cmd));
+    if (!a1.valid() || !a1.is_atom())
+      return expected_at(a1, "our, opp, l, r, a team name or off", end_of(cmd));
     at.team = std::string(a1.text());
     int u = 0;
     if (!num(a2, u)) return expected_at(a2, "a uniform number", end_of(cmd));
@@ -270,18 +277,25 @@ Expected<PlayerCommand> parse_player_command(const SExpr& cmd, int version) {
   }
   // Commands without arguments.
   std::optional<PlayerCommand> bare;
-  if (h == "bye") bare = Bye{};
-  else if (h == "done") bare = Done{};
-  else if (h == "sense_body") bare = SenseBodyRequest{};
-  else if (h == "score") bare = ScoreRequest{};
-  else if (h == "synch_see") bare = SynchSee{};
-  else if (h == "gaussian_see") bare = GaussianSee{};
+  if (h == "bye")
+    bare = Bye{};
+  else if (h == "done")
+    bare = Done{};
+  else if (h == "sense_body")
+    bare = SenseBodyRequest{};
+  else if (h == "score")
+    bare = ScoreRequest{};
+  else if (h == "synch_see")
+    bare = SynchSee{};
+  else if (h == "gaussian_see")
+    bare = GaussianSee{};
   if (bare) {
     UNISON_CHECK(no_more(a1));
     return *bare;
   }
   if (h.empty()) return expected_at(cmd.first(), "a command name", cmd.offset() + 1);
-  return unexpected("unknown command '" + std::string(h) + "' at offset " + std::to_string(cmd.first().offset()));
+  return unexpected("unknown command '" + std::string(h) + "' at offset " +
+                    std::to_string(cmd.first().offset()));
 }
 
 // ---------------------------------------------------------------- coach / trainer
@@ -380,19 +394,27 @@ Expected<CoachCommand> parse_coach_command(const SExpr& cmd, CoachKind kind, int
     return CoachCommand{std::move(r)};
   }
   std::optional<CoachCommand> bare;
-  if (h == "done") bare = Done{};
-  else if (h == "bye") bare = Bye{};
-  else if (h == "look") bare = Look{};
-  else if (h == "check_ball") bare = CheckBall{};
-  else if (h == "team_names") bare = TeamNames{};
-  else if (h == "start") bare = Start{};
-  else if (h == "recover") bare = Recover{};
+  if (h == "done")
+    bare = Done{};
+  else if (h == "bye")
+    bare = Bye{};
+  else if (h == "look")
+    bare = Look{};
+  else if (h == "check_ball")
+    bare = CheckBall{};
+  else if (h == "team_names")
+    bare = TeamNames{};
+  else if (h == "start")
+    bare = Start{};
+  else if (h == "recover")
+    bare = Recover{};
   if (bare) {
     UNISON_CHECK(no_more(a1));
     return *bare;
   }
   if (h.empty()) return expected_at(cmd.first(), "a command name", cmd.offset() + 1);
-  return unexpected("unknown command '" + std::string(h) + "' at offset " + std::to_string(cmd.first().offset()));
+  return unexpected("unknown command '" + std::string(h) + "' at offset " +
+                    std::to_string(cmd.first().offset()));
 }
 
 template <typename Cmd, typename ParseOne>
@@ -417,34 +439,38 @@ std::optional<BodyCommand> body_command(const PlayerCommand& c) {
   return std::visit(
       [](const auto& x) -> std::optional<BodyCommand> {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_constructible_v<BodyCommand, T>) return BodyCommand{x};
-        else return std::nullopt;
+        if constexpr (std::is_constructible_v<BodyCommand, T>)
+          return BodyCommand{x};
+        else
+          return std::nullopt;
       },
       c);
 }
 
 std::string_view kind_name(const PlayerCommand& c) {
   static constexpr std::string_view kNames[] = {
-      "init",        "reconnect",   "bye",      "dash",         "turn",       "turn_neck", "kick",  "tackle",
-      "catch",       "move",        "say",      "change_view",  "change_focus", "attentionto", "pointto", "sense_body",
-      "score",       "done",        "ear",      "clang",        "synch_see",  "compression", "gaussian_see"};
+      "init",  "reconnect", "bye", "dash",        "turn",         "turn_neck",   "kick",        "tackle",
+      "catch", "move",      "say", "change_view", "change_focus", "attentionto", "pointto",     "sense_body",
+      "score", "done",      "ear", "clang",       "synch_see",    "compression", "gaussian_see"};
   return kNames[c.index()];
 }
 
 std::string_view kind_name(const CoachCommand& c) {
-  static constexpr std::string_view kNames[] = {"init",       "done",       "bye",   "change_player_type",
-                                                "say",        "eye",        "ear",   "look",
-                                                "check_ball", "team_names", "start", "recover",
-                                                "change_mode", "move",      "compression", "reconnect"};
+  static constexpr std::string_view kNames[] = {
+      "init",        "done", "bye",         "change_player_type", "say",   "eye",
+      "ear",         "look", "check_ball",  "team_names",         "start", "recover",
+      "change_mode", "move", "compression", "reconnect"};
   return kNames[c.index()];
 }
 
 Expected<std::vector<PlayerCommand>> parse_player_commands(std::string_view text, int version) {
-  return parse_datagram<PlayerCommand>(text, [version](const SExpr& c) { return parse_player_command(c, version); });
+  return parse_datagram<PlayerCommand>(
+      text, [version](const SExpr& c) { return parse_player_command(c, version); });
 }
 
 Expected<std::vector<CoachCommand>> parse_coach_commands(std::string_view text, CoachKind kind, int version) {
-  return parse_datagram<CoachCommand>(text, [kind, version](const SExpr& c) { return parse_coach_command(c, kind, version); });
+  return parse_datagram<CoachCommand>(
+      text, [kind, version](const SExpr& c) { return parse_coach_command(c, kind, version); });
 }
 
 void append(std::string& out, const PlayerCommand& cmd) {
@@ -477,8 +503,10 @@ void append(std::string& out, const PlayerCommand& cmd) {
           out += "(move", sp(out, c.x), sp(out, c.y), out += ')';
         } else if constexpr (std::is_same_v<T, Say>) {
           out += "(say ";
-          if (c.quoted) append_quoted(out, c.message);
-          else append_str(out, c.message);
+          if (c.quoted)
+            append_quoted(out, c.message);
+          else
+            append_str(out, c.message);
           out += ')';
         } else if constexpr (std::is_same_v<T, ChangeView>) {
           out += "(change_view ";
@@ -489,13 +517,17 @@ void append(std::string& out, const PlayerCommand& cmd) {
           out += "(change_focus", sp(out, c.dist), sp(out, c.dir), out += ')';
         } else if constexpr (std::is_same_v<T, AttentionTo>) {
           out += "(attentionto ";
-          if (c.team) append_str(out, *c.team), out += ' ', append_int(out, c.unum);
-          else out += "off";
+          if (c.team)
+            append_str(out, *c.team), out += ' ', append_int(out, c.unum);
+          else
+            out += "off";
           out += ')';
         } else if constexpr (std::is_same_v<T, PointTo>) {
           out += "(pointto";
-          if (c.dist) sp(out, *c.dist), sp(out, c.dir);
-          else out += " off";
+          if (c.dist)
+            sp(out, *c.dist), sp(out, c.dir);
+          else
+            out += " off";
           out += ')';
         } else if constexpr (std::is_same_v<T, PlayerInit>) {
           out += "(init ";

@@ -22,7 +22,8 @@ class Parser {
 
   bool fail(std::string_view expected, const Token& t) {
     if (!error_)
-      error_ = "expected " + std::string(expected) + ", got " + describe(t) + " at offset " + std::to_string(t.offset);
+      error_ = "expected " + std::string(expected) + ", got " + describe(t) + " at offset " +
+               std::to_string(t.offset);
     return false;
   }
   bool fail_text(std::string message) {
@@ -127,8 +128,8 @@ void append_state(std::string& out, std::uint32_t state) {
 /// The names, scores and optional 4 penalty counts of (tm ...) / (team T ...), up to the ')'.
 bool parse_team_body(Parser& p, TeamScores& t) {
   std::string_view l, r;
-  if (!(p.atom(l, "the left team name") && p.atom(r, "the right team name") && p.integer(t.score_l, "score_l") &&
-        p.integer(t.score_r, "score_r")))
+  if (!(p.atom(l, "the left team name") && p.atom(r, "the right team name") &&
+        p.integer(t.score_l, "score_l") && p.integer(t.score_r, "score_r")))
     return false;
   t.left = l;
   t.right = r;
@@ -162,8 +163,7 @@ void append_team_body(std::string& out, const TeamScores& t) {
 /// After "((l 1)": the rest of one player entry including its closing ')'.
 bool parse_player_body(Parser& p, ShowPlayer& pl) {
   std::string_view state_text;
-  if (!(p.integer(pl.type, "player type") && p.atom(state_text, "the player state")))
-    return false;
+  if (!(p.integer(pl.type, "player type") && p.atom(state_text, "the player state"))) return false;
   if (auto s = parse_state(state_text)) {
     pl.state = *s;
   } else {
@@ -195,7 +195,8 @@ bool parse_player_body(Parser& p, ShowPlayer& pl) {
   } else if (head != "s") {
     return p.fail_text("expected 's' or 'fp', got '" + std::string(head) + "'");
   }
-  if (!(p.number(pl.stamina, "stamina") && p.number(pl.effort, "effort") && p.number(pl.recovery, "recovery")))
+  if (!(p.number(pl.stamina, "stamina") && p.number(pl.effort, "effort") &&
+        p.number(pl.recovery, "recovery")))
     return false;
   if (p.peek().kind == TokenKind::Atom) {
     double cap = 0;
@@ -213,11 +214,12 @@ bool parse_player_body(Parser& p, ShowPlayer& pl) {
     return p.fail_text("expected 'f' or 'c', got '" + std::string(head) + "'");
   }
   ShowCounts& c = pl.counts;
-  if (!(p.integer(c.kick, "kick count") && p.integer(c.dash, "dash count") && p.integer(c.turn, "turn count") &&
-        p.integer(c.catch_, "catch count") && p.integer(c.move, "move count") &&
-        p.integer(c.turn_neck, "turn_neck count") && p.integer(c.change_view, "change_view count") &&
-        p.integer(c.say, "say count") && p.integer(c.tackle, "tackle count") &&
-        p.integer(c.pointto, "pointto count") && p.integer(c.attentionto, "attentionto count")))
+  if (!(p.integer(c.kick, "kick count") && p.integer(c.dash, "dash count") &&
+        p.integer(c.turn, "turn count") && p.integer(c.catch_, "catch count") &&
+        p.integer(c.move, "move count") && p.integer(c.turn_neck, "turn_neck count") &&
+        p.integer(c.change_view, "change_view count") && p.integer(c.say, "say count") &&
+        p.integer(c.tackle, "tackle count") && p.integer(c.pointto, "pointto count") &&
+        p.integer(c.attentionto, "attentionto count")))
     return false;
   if (p.peek().kind == TokenKind::Atom) {
     int cf = 0;
@@ -264,8 +266,8 @@ void append_player(std::string& out, const ShowPlayer& pl, const ShowFormat* for
   }
   const ShowCounts& c = pl.counts;
   out += " (c";
-  detail::append_numbers(out, c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say, c.tackle,
-                         c.pointto, c.attentionto);
+  detail::append_numbers(out, c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say,
+                         c.tackle, c.pointto, c.attentionto);
   const bool with_cf = format ? format->version >= 5 : c.change_focus.has_value();
   if (with_cf) {
     out += ' ';
@@ -330,7 +332,8 @@ std::string serialize_dispinit(int version) {
 Expected<ShowRecord> parse_show(std::string_view text) {
   Parser p("show", trim_end(text));
   ShowRecord s;
-  if (!(p.open("at the start") && p.keyword("show") && p.integer(s.time, "the time"))) return p.result(std::move(s));
+  if (!(p.open("at the start") && p.keyword("show") && p.integer(s.time, "the time")))
+    return p.result(std::move(s));
   bool have_ball = false;
   for (;;) {
     Token t = p.next();
@@ -366,7 +369,8 @@ Expected<ShowRecord> parse_show(std::string_view text) {
           return p.result(std::move(s));
         s.players.push_back(std::move(pl));
       } else {
-        return unexpected("show: unknown object '" + std::string(who) + "' at offset " + std::to_string(t.offset));
+        return unexpected("show: unknown object '" + std::string(who) + "' at offset " +
+                          std::to_string(t.offset));
       }
     } else {
       p.fail("'pm', 'tm' or an object", t);
@@ -448,7 +452,8 @@ Expected<MsgRecord> parse_msg(std::string_view text) {
   if (first == std::string_view::npos || last == first) return unexpected("msg: no quoted text");
   std::string_view rest = line.substr(last + 1);
   while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
-  if (rest != ")") return unexpected("msg: expected ')' after the quoted text at offset " + std::to_string(last + 1));
+  if (rest != ")")
+    return unexpected("msg: expected ')' after the quoted text at offset " + std::to_string(last + 1));
   r.text = line.substr(first + 1, last - first - 1);
   return r;
 }

@@ -93,7 +93,8 @@ char* write_fixed6(char* p, double v) {
 char* detail::write_number(char* p, double v) {
   // Integral values of moderate size are the common case (cycle counts, "0", "130600"): print
   // them directly. %g prints an integer below 1e6 without exponent and without a point.
-  if (v > -1e6 && v < 1e6 && v == static_cast<double>(static_cast<long long>(v)) && !(v == 0.0 && std::signbit(v))) {
+  if (v > -1e6 && v < 1e6 && v == static_cast<double>(static_cast<long long>(v)) &&
+      !(v == 0.0 && std::signbit(v))) {
     return write_int(p, static_cast<long long>(v));
   }
   const double a = std::fabs(v);

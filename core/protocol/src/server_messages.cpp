@@ -90,7 +90,7 @@ class TokenReader {
     const std::uint32_t begin = p + 1;
     for (std::uint32_t q = begin; q < n; ++q) {
       const char c = in[q];
-      if (!detail::has_class(c, detail::kDelim)) continue;  // an atom byte
+      if (!detail::has_class(c, detail::kDelim)) continue;      // an atom byte
       if (c == ' ' && q > begin && in[q - 1] != ' ') continue;  // a single separating space
       if (c != ')' || q == begin || in[q - 1] == ' ') return false;
       slice = in.substr(begin, q - begin);
@@ -152,8 +152,8 @@ bool is_atom(const Token& t, std::string_view s) { return t.kind == TokenKind::A
 
 // The readers return false on failure, with the error recorded in the TokenReader (cheaper than
 // an bool per call on the hot path).
-#define UNISON_TRY(expr) \
-  do {                   \
+#define UNISON_TRY(expr)       \
+  do {                         \
     if (!(expr)) return false; \
   } while (false)
 
@@ -299,7 +299,7 @@ bool read_object_tail(TokenReader& r, int max_numbers, ObjectTail& tail) {
 
 /// One `((name) numbers markers)` of an object list: `open` is its '('; fills name and tail.
 bool read_object(TokenReader& r, const Token& open, std::string_view what, ObjectName& name,
-                           ObjectTail& tail) {
+                 ObjectTail& tail) {
   if (open.kind != TokenKind::Open) return r.fail(open, what);
   Token first;
   if (!r.open(first)) {
@@ -350,7 +350,7 @@ bool read_see(TokenReader& r, See& s) {
   for (;;) {
     Token c;
     if (!r.open(c) && (c = r.next()).kind == TokenKind::Close) break;  // else read_object rejects c
-    SeenObject& o = s.objects.emplace_back();  // filled in place: no SeenObject moves
+    SeenObject& o = s.objects.emplace_back();                          // filled in place: no SeenObject moves
     ObjectTail tail;
     UNISON_TRY(read_object(r, c, "an object like ((f c) 10 20)", o.name, tail));
     const double* v = tail.vals;
@@ -375,7 +375,8 @@ bool read_see(TokenReader& r, See& s) {
 
 // ---------------------------------------------------------------- see_global / ok look
 
-// After "(see_global" or "(ok look": "0 ((g r) 52.5 0) ((b) 0 0 0 0) ((p "HELIOS_A" 1 goalie) -49 0 0 0 8 0))"
+// After "(see_global" or "(ok look": "0 ((g r) 52.5 0) ((b) 0 0 0 0) ((p "HELIOS_A" 1 goalie) -49 0 0 0 8
+// 0))"
 bool read_see_global(TokenReader& r, SeeGlobal& g) {
   UNISON_TRY(read_num(r, g.time, "the time"));
   for (Token c = r.next(); c.kind != TokenKind::Close; c = r.next()) {
@@ -399,7 +400,6 @@ bool read_see_global(TokenReader& r, SeeGlobal& g) {
 }
 
 void append_see_global(std::string& out, const SeeGlobal& g) {
-
   out += g.look ? "(ok look " : "(see_global ";
   append_int(out, g.time);
   for (const GlobalObject& o : g.objects) {
@@ -435,11 +435,11 @@ Expected<double> dbl_arg(const SExpr& list, std::size_t i) {
   return v;
 }
 
-#define UNISON_TRY_ASSIGN(lhs, expr)            \
-  do {                                          \
-    auto unison_tmp_ = (expr);                  \
+#define UNISON_TRY_ASSIGN(lhs, expr)                          \
+  do {                                                        \
+    auto unison_tmp_ = (expr);                                \
     if (!unison_tmp_) return unexpected(unison_tmp_.error()); \
-    lhs = *unison_tmp_;                         \
+    lhs = *unison_tmp_;                                       \
   } while (false)
 
 void append_arm(std::string& out, const ArmState& a) {
@@ -529,7 +529,11 @@ bool read_sense_body(TokenReader& r, SenseBody& b) {
     switch (h.size()) {
       case 3: counter = eq(h, "say") ? &b.say : nullptr; break;
       case 4:
-        counter = eq(h, "kick") ? &b.kick : eq(h, "dash") ? &b.dash : eq(h, "turn") ? &b.turn : eq(h, "move") ? &b.move : nullptr;
+        counter = eq(h, "kick")   ? &b.kick
+                  : eq(h, "dash") ? &b.dash
+                  : eq(h, "turn") ? &b.turn
+                  : eq(h, "move") ? &b.move
+                                  : nullptr;
         break;
       case 5: counter = eq(h, "catch") ? &b.catch_count : nullptr; break;
       case 9: counter = eq(h, "turn_neck") ? &b.turn_neck : nullptr; break;
@@ -579,7 +583,7 @@ bool read_sense_body(TokenReader& r, SenseBody& b) {
         if (eq(h, "collision") && is_atom(t, "none")) continue;
         const std::string_view what = eq(h, "tackle")      ? "(expires N) or (count N)"
                                       : eq(h, "collision") ? "none, (ball), (player) or (post)"
-                                                         : "(charged N) or (card C)";
+                                                           : "(charged N) or (card C)";
         if (t.kind != TokenKind::Open) return r.fail(t, what);
         const Token w = r.next();
         if (eq(h, "tackle") && is_atom(w, "expires")) {
@@ -692,12 +696,18 @@ Expected<Fullstate> parse_fullstate_root(std::string_view input, const SExpr& ro
       for (; x.valid(); x = x.next()) {
         if (x.is_atom()) {
           const std::string_view m = x.text();
-          if (m == "t") p.tackle = true;
-          else if (m == "k") p.kick = true;
-          else if (m == "f") p.foul = true;
-          else if (m == "y") p.card = Card::Yellow;
-          else if (m == "r") p.card = Card::Red;
-          else return expected_at(x, "a marker t, k, f, y or r");
+          if (m == "t")
+            p.tackle = true;
+          else if (m == "k")
+            p.kick = true;
+          else if (m == "f")
+            p.foul = true;
+          else if (m == "y")
+            p.card = Card::Yellow;
+          else if (m == "r")
+            p.card = Card::Red;
+          else
+            return expected_at(x, "a marker t, k, f, y or r");
           continue;
         }
         const std::string_view sh = x.head();
@@ -956,7 +966,9 @@ Expected<int> parse_param_list(const SExpr& root, P& params, int floor_version) 
       }
       ++i;
     });
-    if (!found) return unexpected("unknown parameter '" + std::string(name) + "' at offset " + std::to_string(c.offset()));
+    if (!found)
+      return unexpected("unknown parameter '" + std::string(name) + "' at offset " +
+                        std::to_string(c.offset()));
     if (!ok) return expected_at(c[1], "a value for " + std::string(name));
   }
   std::string missing;
@@ -966,8 +978,8 @@ Expected<int> parse_param_list(const SExpr& root, P& params, int floor_version) 
     ++i;
   });
   if (!missing.empty()) {
-    return unexpected("parameter '" + missing + "' missing from (" + std::string(root.head()) + " ...) at offset " +
-                      std::to_string(end_of(root)));
+    return unexpected("parameter '" + missing + "' missing from (" + std::string(root.head()) +
+                      " ...) at offset " + std::to_string(end_of(root)));
   }
   return max_version;
 }
@@ -1103,7 +1115,8 @@ Expected<ServerMessage> parse_root(std::string_view input, const SExpr& root) {
   if (h == "clang") {
     // (clang (ver (p "HELIOS_A" 9) 7 8))
     SExpr v = a1;
-    if (v.head() != "ver" || v.size() != 4) return expected_at(v, "(ver (p \"Team\" N) Min Max)", end_of(root));
+    if (v.head() != "ver" || v.size() != 4)
+      return expected_at(v, "(ver (p \"Team\" N) Min Max)", end_of(root));
     auto name = parse_object_name(input, v[1]);
     if (!name || name->kind != ObjectKind::Player || !name->team || !name->unum) {
       return expected_at(v[1], "(p \"Team\" Unum [goalie])");
@@ -1116,7 +1129,8 @@ Expected<ServerMessage> parse_root(std::string_view input, const SExpr& root) {
     if (!num(v[3], m.max)) return expected_at(v[3], "the maximum clang version");
     return ServerMessage{std::move(m)};
   }
-  return unexpected("unknown server message '" + std::string(h) + "' at offset " + std::to_string(root.first().offset()));
+  return unexpected("unknown server message '" + std::string(h) + "' at offset " +
+                    std::to_string(root.first().offset()));
 }
 
 }  // namespace
@@ -1140,10 +1154,10 @@ std::optional<ViewQuality> parse_view_quality(std::string_view s) {
 }
 
 std::string_view kind_name(const ServerMessage& m) {
-  static constexpr std::string_view kNames[] = {"init",      "reconnect",  "server_param", "player_param", "player_type",
-                                                "see",       "sense_body", "hear",         "fullstate",    "think",
-                                                "ok",        "error",      "warning",      "change_player_type",
-                                                "score",     "see_global", "clang"};
+  static constexpr std::string_view kNames[] = {
+      "init",  "reconnect",  "server_param", "player_param", "player_type", "see",     "sense_body",
+      "hear",  "fullstate",  "think",        "ok",           "error",       "warning", "change_player_type",
+      "score", "see_global", "clang"};
   if (const auto* g = std::get_if<SeeGlobal>(&m); g && g->look) return "ok_look";
   return kNames[m.index()];
 }
@@ -1162,7 +1176,8 @@ Expected<ServerMessage> parse_server_message(std::string_view text, int version)
       };
       if (is_atom(h, "see")) return wrap(parse_see(text));
       if (is_atom(h, "sense_body")) return wrap(parse_sense_body(text));
-      if (is_atom(h, "see_global")) return wrap(read_message<SeeGlobal>(text, "see_global", "", read_see_global));
+      if (is_atom(h, "see_global"))
+        return wrap(read_message<SeeGlobal>(text, "see_global", "", read_see_global));
       if (is_atom(h, "ok") && is_atom(lex.next(), "look")) {
         return wrap(read_message<SeeGlobal>(text, "ok", "look", [](TokenReader& r, SeeGlobal& g) {
           g.look = true;
@@ -1183,19 +1198,32 @@ static Expected<T> parse_as(std::string_view text, std::string_view head) {
   auto m = parse_server_message(text);
   if (!m) return unexpected(m.error());
   if (auto* v = std::get_if<T>(&*m)) return std::move(*v);
-  return unexpected("expected a (" + std::string(head) + " ...) message, got (" + std::string(kind_name(*m)) + " ...)");
+  return unexpected("expected a (" + std::string(head) + " ...) message, got (" + std::string(kind_name(*m)) +
+                    " ...)");
 }
 Expected<See> parse_see(std::string_view text) { return read_message<See>(text, "see", "", read_see); }
 Expected<SenseBody> parse_sense_body(std::string_view text) {
   return read_message<SenseBody>(text, "sense_body", "", read_sense_body);
 }
-Expected<ServerParamMsg> parse_server_param(std::string_view text) { return parse_as<ServerParamMsg>(text, "server_param"); }
-Expected<PlayerParamMsg> parse_player_param(std::string_view text) { return parse_as<PlayerParamMsg>(text, "player_param"); }
-Expected<PlayerTypeMsg> parse_player_type(std::string_view text) { return parse_as<PlayerTypeMsg>(text, "player_type"); }
+Expected<ServerParamMsg> parse_server_param(std::string_view text) {
+  return parse_as<ServerParamMsg>(text, "server_param");
+}
+Expected<PlayerParamMsg> parse_player_param(std::string_view text) {
+  return parse_as<PlayerParamMsg>(text, "player_param");
+}
+Expected<PlayerTypeMsg> parse_player_type(std::string_view text) {
+  return parse_as<PlayerTypeMsg>(text, "player_type");
+}
 
-std::string serialize(const ServerParams& p, int version) { return serialize_params("server_param", p, version); }
-std::string serialize(const PlayerParams& p) { return serialize_params("player_param", p, kParamsForMonitor); }
-std::string serialize(const PlayerType& t, int version) { return serialize_params("player_type", t, version); }
+std::string serialize(const ServerParams& p, int version) {
+  return serialize_params("server_param", p, version);
+}
+std::string serialize(const PlayerParams& p) {
+  return serialize_params("player_param", p, kParamsForMonitor);
+}
+std::string serialize(const PlayerType& t, int version) {
+  return serialize_params("player_type", t, version);
+}
 
 void append(std::string& out, const See& s) {
   out += "(see ";

@@ -100,7 +100,9 @@ SExpr::iterator& SExpr::iterator::operator++() {
   index_ = tree_->node(index_).next_sibling;
   return *this;
 }
-SExpr::iterator SExpr::begin() const { return iterator(tree_, valid() ? tree_->node(index_).first_child : 0); }
+SExpr::iterator SExpr::begin() const {
+  return iterator(tree_, valid() ? tree_->node(index_).first_child : 0);
+}
 
 Expected<void> SExprTree::parse(std::string_view text) {
   Lexer lex(text);
@@ -132,15 +134,16 @@ Expected<void> SExprTree::parse(std::string_view text) {
     switch (t.kind) {
       case TokenKind::End:
         if (stack_.size() > 1) {
-          return unexpected("unbalanced: " + std::to_string(stack_.size() - 1) + " '(' not closed at end (first open at offset " +
+          return unexpected("unbalanced: " + std::to_string(stack_.size() - 1) +
+                            " '(' not closed at end (first open at offset " +
                             std::to_string(nodes_[stack_[1]].offset) + ")");
         }
         return {};
-      case TokenKind::Error:
-        return unexpected("unterminated string at offset " + std::to_string(t.offset));
+      case TokenKind::Error: return unexpected("unterminated string at offset " + std::to_string(t.offset));
       case TokenKind::Open: {
         if (static_cast<int>(stack_.size()) > kMaxDepth) {
-          return unexpected("nesting deeper than " + std::to_string(kMaxDepth) + " at offset " + std::to_string(t.offset));
+          return unexpected("nesting deeper than " + std::to_string(kMaxDepth) + " at offset " +
+                            std::to_string(t.offset));
         }
         const std::uint32_t idx = append(SNode{NodeKind::List, t.offset, 0, 0, 0, 0, {}});
         stack_.push_back(idx);
@@ -154,10 +157,12 @@ Expected<void> SExprTree::parse(std::string_view text) {
         last_.pop_back();
         break;
       case TokenKind::Atom:
-        append(SNode{NodeKind::Atom, t.offset, 0, 0, 0, static_cast<std::uint32_t>(t.offset + t.text.size()), t.text});
+        append(SNode{NodeKind::Atom, t.offset, 0, 0, 0, static_cast<std::uint32_t>(t.offset + t.text.size()),
+                     t.text});
         break;
       case TokenKind::String:
-        append(SNode{NodeKind::String, t.offset, 0, 0, 0, static_cast<std::uint32_t>(t.offset + t.text.size() + 2), t.text});
+        append(SNode{NodeKind::String, t.offset, 0, 0, 0,
+                     static_cast<std::uint32_t>(t.offset + t.text.size() + 2), t.text});
         break;
     }
   }
@@ -207,7 +212,8 @@ namespace unison::protocol::detail {
 bool is_plain_atom(std::string_view s) {
   if (s.empty()) return false;
   for (char c : s) {
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '(' || c == ')' || c == '"' || c == '\0') {
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '(' || c == ')' ||
+        c == '"' || c == '\0') {
       return false;
     }
   }

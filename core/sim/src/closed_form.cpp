@@ -14,7 +14,9 @@ double ball_travel_distance(double speed, int n, double d) {
 
 double ball_final_distance(double speed, double d) { return speed / (1.0 - d); }
 
-Vec2 ball_velocity_after(const BallState& ball, int n, double d) { return ball.vel * std::pow(d, std::max(n, 0)); }
+Vec2 ball_velocity_after(const BallState& ball, int n, double d) {
+  return ball.vel * std::pow(d, std::max(n, 0));
+}
 
 Vec2 ball_position_after(const BallState& ball, int n, double d) {
   if (n <= 0) return ball.pos;

@@ -29,7 +29,8 @@ Vec2 leg_dash_accel(const LegCommand& leg, double consumed, const PlayerState& p
   const double rate = dash_dir_rate(leg.dash_dir, sp);
   double magnitude = std::fabs(p.effort * power * rate * type.dash_power_rate);
   if (p.pos.y < 0.0) {
-    magnitude /= (p.id.side == Side::Right ? sp.slowness_on_top_for_right_team : sp.slowness_on_top_for_left_team);
+    magnitude /=
+        (p.id.side == Side::Right ? sp.slowness_on_top_for_right_team : sp.slowness_on_top_for_left_team);
   }
   Vec2 accel = polar(magnitude, normalize_angle_rad(p.body.rad() + leg.dash_dir * kDeg2Rad));
   if (power < 0.0) accel = -accel;
@@ -52,7 +53,8 @@ double turn_rand_of(const PlayerState& p, const ServerParams& sp) {
 
 bool is_penalty_shootout(PlayMode m) {
   const int i = static_cast<int>(m);
-  return i >= static_cast<int>(PlayMode::PenaltySetupLeft) && i <= static_cast<int>(PlayMode::PenaltyScoreRight);
+  return i >= static_cast<int>(PlayMode::PenaltySetupLeft) &&
+         i <= static_cast<int>(PlayMode::PenaltyScoreRight);
 }
 
 }  // namespace
@@ -149,8 +151,8 @@ bool apply_turn(PlayerState& p, const Turn& cmd, const PlayerType& type, const S
   if (p.right_leg.kind == LegCommand::Kind::None) p.right_leg.kind = LegCommand::Kind::Turn;
   const double r = turn_rand_of(p, sp);
   const double noise = r > 0.0 ? rng.uniform(-r, r) : 0.0;
-  p.body = Angle::rad(normalize_angle_rad(
-      p.body.rad() + (1.0 + noise) * clamp_moment_rad(cmd.moment, sp) / (1.0 + type.inertia_moment * length(p.vel))));
+  p.body = Angle::rad(normalize_angle_rad(p.body.rad() + (1.0 + noise) * clamp_moment_rad(cmd.moment, sp) /
+                                                             (1.0 + type.inertia_moment * length(p.vel))));
   ++p.counts.turn;
   p.command_done = true;
   return true;
@@ -169,7 +171,8 @@ bool ball_kicks_allowed(PlayMode m) {
   return m != PlayMode::BeforeKickOff && m != PlayMode::TimeOver && !is_stoppage(m);
 }
 
-bool ball_kickable(const PlayerState& p, const BallState& ball, const PlayerType& type, const ServerParams& sp) {
+bool ball_kickable(const PlayerState& p, const BallState& ball, const PlayerType& type,
+                   const ServerParams& sp) {
   return p.pos.dist2(ball.pos) <= std::pow(type.kickable_area(sp.ball_size), 2);
 }
 
@@ -183,7 +186,8 @@ void ball_offset(const PlayerState& p, const Vec2& ball_pos, const PlayerType& t
 }
 }  // namespace
 
-double kick_power_rate(const PlayerState& p, const Vec2& ball_pos, const PlayerType& type, const ServerParams& sp) {
+double kick_power_rate(const PlayerState& p, const Vec2& ball_pos, const PlayerType& type,
+                       const ServerParams& sp) {
   double dir_diff = 0.0, dist_ball = 0.0;
   ball_offset(p, ball_pos, type, sp, dir_diff, dist_ball);
   return type.kick_power_rate * (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / type.kickable_margin);
@@ -216,12 +220,13 @@ KickResult apply_kick(PlayerState& p, BallState& ball, const Kick& cmd, const Pl
   ++p.counts.kick;
   res.kicked = true;
   res.accel = accel;
-  res.effective_power_rate = type.kick_power_rate * (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / type.kickable_margin);
+  res.effective_power_rate =
+      type.kick_power_rate * (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / type.kickable_margin);
   return res;
 }
 
-std::optional<double> tackle_fail_probability(const PlayerState& p, const Vec2& ball_pos, const ServerParams& sp,
-                                              bool foul) {
+std::optional<double> tackle_fail_probability(const PlayerState& p, const Vec2& ball_pos,
+                                              const ServerParams& sp, bool foul) {
   const Vec2 rel = rotate(ball_pos - p.pos, -p.body.rad());
   const double dist = rel.x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
   if (std::fabs(dist) <= 1.0e-5) return std::nullopt;
@@ -292,8 +297,8 @@ struct CatchGeometry {
   Vec2 rel;  // ball in the catch-direction frame
   double angle;
 };
-CatchGeometry catch_geometry(const PlayerState& p, const Vec2& ball_pos, double dir_deg, const PlayerType& type,
-                             const ServerParams& sp) {
+CatchGeometry catch_geometry(const PlayerState& p, const Vec2& ball_pos, double dir_deg,
+                             const PlayerType& type, const ServerParams& sp) {
   CatchGeometry g{};
   // Heterogeneous goalie (rcssserver 2009): the catch length stretches by catchable_area_l_stretch.
   const double delta = sp.catchable_area_l * (type.catchable_area_l_stretch - 1.0);
@@ -315,7 +320,8 @@ double catch_probability(const PlayerState& p, const Vec2& ball_pos, double dir_
   const CatchGeometry g = catch_geometry(p, ball_pos, dir_deg, type, sp);
   if (!in_catch_box(g.rel, g.l_max, g.width)) return 0.0;
   if (in_catch_box(g.rel, g.l_min, g.width)) return sp.catch_probability;
-  const double prob = sp.catch_probability - sp.catch_probability * ((g.rel.x - g.l_min) / (g.l_max - g.l_min));
+  const double prob =
+      sp.catch_probability - sp.catch_probability * ((g.rel.x - g.l_min) / (g.l_max - g.l_min));
   return std::min(std::max(0.0, prob), 1.0);
 }
 
@@ -362,12 +368,15 @@ CatchResult apply_catch(PlayerState& p, BallState& ball, const Catch& cmd, const
   return res;
 }
 
-MoveResult apply_move(PlayerState& p, const Move& cmd, const ServerParams& sp, PlayMode mode, bool holds_ball) {
+MoveResult apply_move(PlayerState& p, const Move& cmd, const ServerParams& sp, PlayMode mode,
+                      bool holds_ball) {
   MoveResult res;
   if (frozen(p)) return res;
   const double sign = p.id.side == Side::Right ? -1.0 : 1.0;
-  if (mode == PlayMode::BeforeKickOff || mode == PlayMode::AfterGoalLeft || mode == PlayMode::AfterGoalRight) {
-    res.to_opponent_field = mode == PlayMode::BeforeKickOff && sp.forbid_kick_off_offside && cmd.x >= -sp.player_size;
+  if (mode == PlayMode::BeforeKickOff || mode == PlayMode::AfterGoalLeft ||
+      mode == PlayMode::AfterGoalRight) {
+    res.to_opponent_field =
+        mode == PlayMode::BeforeKickOff && sp.forbid_kick_off_offside && cmd.x >= -sp.player_size;
     p.pos = Vec2{cmd.x * sign, cmd.y * sign};
     res.moved = true;
   } else if ((mode == PlayMode::FreeKickLeft || mode == PlayMode::FreeKickRight) && holds_ball) {

@@ -34,7 +34,8 @@ MoveLimits player_limits(const PlayerType& type, const ServerParams& sp, Side si
   const double slow = y_negative ? (side == Side::Right ? sp.slowness_on_top_for_right_team
                                                         : sp.slowness_on_top_for_left_team)
                                  : 1.0;
-  return {type.player_size, type.player_decay, rand, type.player_speed_max * slow, sp.player_accel_max * slow};
+  return {type.player_size, type.player_decay, rand, type.player_speed_max * slow,
+          sp.player_accel_max * slow};
 }
 
 namespace {

@@ -16,7 +16,8 @@ bool resolve_collisions(WorldState& w, const SimParams& prm, Rng& rng) {
   return resolve_collisions(w.players, w.ball, prm.types, prm.server, w.mode, w.ball_catcher, rng);
 }
 
-CommandOutcome apply_command(WorldState& w, std::size_t idx, const BodyCommand& cmd, const SimParams& prm, Rng& rng) {
+CommandOutcome apply_command(WorldState& w, std::size_t idx, const BodyCommand& cmd, const SimParams& prm,
+                             Rng& rng) {
   PlayerState& p = w.players[idx];
   const PlayerType& type = prm.type_of(p);
   const ServerParams& sp = prm.server;
@@ -133,8 +134,8 @@ void place_ball(WorldState& w, Vec2 pos, Vec2 vel) {
   w.ball.accel = Vec2{};
 }
 
-void place_player(WorldState& w, std::size_t idx, Vec2 pos, std::optional<Angle> body, std::optional<Vec2> vel,
-                  const SimParams& prm, Rng& rng) {
+void place_player(WorldState& w, std::size_t idx, Vec2 pos, std::optional<Angle> body,
+                  std::optional<Vec2> vel, const SimParams& prm, Rng& rng) {
   PlayerState& p = w.players[idx];
   p.pos = pos;
   if (body) p.body = *body;

@@ -20,7 +20,8 @@ BallPosition ball_position(const ServerParams& sp, Vec2 b) {
   if (in_box(-goal_cx, 0.0, kDepth * 0.5, goal_half_w)) return BallPosition::GoalLeft;
   if (in_box(goal_cx, 0.0, kDepth * 0.5, goal_half_w)) return BallPosition::GoalRight;
   // NaN/inf positions are outside every box (E2b.014: a ball at inf is out_of_field).
-  if (!in_box(0.0, 0.0, kLength * 0.5 + sp.ball_size, kWidth * 0.5 + sp.ball_size)) return BallPosition::OutOfField;
+  if (!in_box(0.0, 0.0, kLength * 0.5 + sp.ball_size, kWidth * 0.5 + sp.ball_size))
+    return BallPosition::OutOfField;
   return BallPosition::InField;
 }
 
@@ -93,7 +94,8 @@ protocol::SeeGlobal make_see_global(const Match& m, bool look, int version,
 
 std::string serialize_global_view(const Match& m, bool look, int version,
                                   const std::function<std::optional<double>(PlayerId)>& pointing) {
-  if (version >= 7) return protocol::to_string(protocol::ServerMessage{make_see_global(m, look, version, pointing)});
+  if (version >= 7)
+    return protocol::to_string(protocol::ServerMessage{make_see_global(m, look, version, pointing)});
   // Protocol 1-6 (SerializerCoachStdv1): long names, body and neck before the velocity.
   std::string out = look ? "(ok look " : "(see ";
   protocol::append_int(out, m.time());

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scan.hpp"
 #include "../server_internal.hpp"
+#include "scan.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/coach_view.hpp"
 
@@ -24,7 +24,9 @@ bool team_char(char c) {
   return std::isalnum(u) || (u >= 0x2B && u <= 0x5F);
 }
 
-bool mode_char(char c) { return c != ' ' && c != '(' && c != ')' && !std::isspace(static_cast<unsigned char>(c)); }
+bool mode_char(char c) {
+  return c != ' ' && c != '(' && c != ')' && !std::isspace(static_cast<unsigned char>(c));
+}
 
 /// The clang message types rcssserver's coach language parser knows.
 enum class ClangKind { Freeform, Info, Advice, Define, Meta, Del, Rule };
@@ -42,14 +44,22 @@ std::optional<std::pair<ClangKind, std::string>> read_clang_say(std::string_view
   auto head = s.set(detail::command_char);
   if (!head) return std::nullopt;
   ClangKind kind{};
-  if (*head == "freeform") kind = ClangKind::Freeform;
-  else if (*head == "info") kind = ClangKind::Info;
-  else if (*head == "advice") kind = ClangKind::Advice;
-  else if (*head == "define") kind = ClangKind::Define;
-  else if (*head == "meta") kind = ClangKind::Meta;
-  else if (*head == "delete") kind = ClangKind::Del;
-  else if (*head == "rule") kind = ClangKind::Rule;
-  else return std::nullopt;
+  if (*head == "freeform")
+    kind = ClangKind::Freeform;
+  else if (*head == "info")
+    kind = ClangKind::Info;
+  else if (*head == "advice")
+    kind = ClangKind::Advice;
+  else if (*head == "define")
+    kind = ClangKind::Define;
+  else if (*head == "meta")
+    kind = ClangKind::Meta;
+  else if (*head == "delete")
+    kind = ClangKind::Del;
+  else if (*head == "rule")
+    kind = ClangKind::Rule;
+  else
+    return std::nullopt;
   // Balanced to the closing parenthesis of the message (quotes hide parentheses).
   std::string_view rest = text.substr(s.pos());
   int depth = 1;
@@ -203,8 +213,10 @@ void Server::send_coach_init(Coach& co) {
     for (const PlayerType& t : types_) send_coach(co, protocol::serialize(t, pversion));
     for (const PlayerState& q : match_->players()) {
       if (!type_book(q.id.side).substituted(q.id.unum)) continue;
-      if (q.id.side == co.side) send_coach(co, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
-      else send_coach(co, fmt::format("(change_player_type {})", q.id.unum));
+      if (q.id.side == co.side)
+        send_coach(co, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
+      else
+        send_coach(co, fmt::format("(change_player_type {})", q.id.unum));
     }
   }
   if (co.version >= 8.0) {
@@ -242,7 +254,8 @@ void Server::coach_command(Coach& co, std::string_view text) {
   }
   const std::string& com = *name;
   if (com == "check_ball") {
-    send_coach(co, fmt::format("(ok check_ball {} {})", m.time(), to_string(ball_position(options_.server, m.ball().pos))));
+    send_coach(co, fmt::format("(ok check_ball {} {})", m.time(),
+                               to_string(ball_position(options_.server, m.ball().pos))));
   } else if (com == "look") {
     send_coach(co, serialize_global_view(m, true, static_cast<int>(co.version),
                                          [this](PlayerId id) { return pointing_dir(id); }));
@@ -283,8 +296,10 @@ void Server::coach_command(Coach& co, std::string_view text) {
       send_coach(co, "(error illegal_command_form)");
       return;
     }
-    if (*level <= 0) send_coach(co, fmt::format("(ok compression {})", *level));
-    else send_coach(co, "(warning compression_unsupported)");
+    if (*level <= 0)
+      send_coach(co, fmt::format("(ok compression {})", *level));
+    else
+      send_coach(co, "(warning compression_unsupported)");
   } else if (com == "team_graphic") {
     if (m.mode() != PlayMode::BeforeKickOff) {
       send_coach(co, "(warning only_before_kick_off)");
@@ -312,7 +327,8 @@ void Server::coach_command(Coach& co, std::string_view text) {
       rest = rest.substr(e + 1);
     }
     int w = 0, h = 0, ncolors = 0, cpp = 0;
-    if (rows.empty() || std::sscanf(std::string(rows[0]).c_str(), "%d %d %d %d", &w, &h, &ncolors, &cpp) != 4 ||
+    if (rows.empty() ||
+        std::sscanf(std::string(rows[0]).c_str(), "%d %d %d %d", &w, &h, &ncolors, &cpp) != 4 ||
         static_cast<int>(rows.size()) != 1 + ncolors + h) {
       send_coach(co, "(error invalid_xpm_data)");
       return;
@@ -418,8 +434,10 @@ void Server::coach_say(Coach& co, std::string_view text) {
       return;
     }
     std::string said(*msg);
-    if (said.size() > static_cast<std::size_t>(sp.say_coach_msg_size)) said.resize(static_cast<std::size_t>(sp.say_coach_msg_size));
-    else if (!said.empty() && said.back() == ')') said.pop_back();
+    if (said.size() > static_cast<std::size_t>(sp.say_coach_msg_size))
+      said.resize(static_cast<std::size_t>(sp.say_coach_msg_size));
+    else if (!said.empty() && said.back() == ')')
+      said.pop_back();
     ++co.freeform_said;
     co.queue.push_back(CoachMessage{m.time(), said});
     send_coach(co, "(ok say)");
@@ -525,8 +543,8 @@ void Server::send_global_views(bool think) {
 
 void Server::observers_hear_say(const Client& c, const std::string& message) {
   const Cycle t = match_->time();
-  const std::string h = fmt::format("(hear {} (p \"{}\" {}{}) \"{}\")", t, c.team, c.id.unum, c.goalie ? " goalie" : "",
-                                    message);
+  const std::string h = fmt::format("(hear {} (p \"{}\" {}{}) \"{}\")", t, c.team, c.id.unum,
+                                    c.goalie ? " goalie" : "", message);
   if (trainer_ && trainer_->ear) send_trainer(h);
   for (auto& co : coaches_)
     if (co->connected) send_coach(*co, h);

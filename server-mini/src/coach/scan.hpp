@@ -87,10 +87,16 @@ inline bool command_char(char c) {
   const auto u = static_cast<unsigned char>(c);
   if (std::isalnum(u)) return true;
   switch (c) {
-    case '-': case '.': case '+': case '*': case '/': case '?': case '<': case '>': case '_':
-      return true;
-    default:
-      return false;
+    case '-':
+    case '.':
+    case '+':
+    case '*':
+    case '/':
+    case '?':
+    case '<':
+    case '>':
+    case '_': return true;
+    default: return false;
   }
 }
 

@@ -47,7 +47,8 @@ void TypeBook::substitute(Unum u, int type, Cycle time) {
   }
 }
 
-std::vector<std::pair<Unum, int>> TypeBook::assign_default_types(const PlayerParams& pp, const ServerParams& sp,
+std::vector<std::pair<Unum, int>> TypeBook::assign_default_types(const PlayerParams& pp,
+                                                                 const ServerParams& sp,
                                                                  std::optional<Unum> goalie) {
   on_field_.clear();
   used_.clear();
@@ -86,8 +87,8 @@ std::vector<std::pair<Unum, int>> TypeBook::assign_default_types(const PlayerPar
 }
 
 std::optional<std::string> online_substitution_refusal(const TypeBook& book, const PlayerParams& pp,
-                                                       const ServerParams& sp, PlayMode mode, Cycle time, Unum unum,
-                                                       int type) {
+                                                       const ServerParams& sp, PlayMode mode, Cycle time,
+                                                       Unum unum, int type) {
   if (mode == PlayMode::PlayOn) return "(warning cannot_sub_while_playon)";
   if (sp.half_time >= 0) {
     const int regular = sp.half_time_cycles() * sp.nr_normal_halfs +
@@ -97,7 +98,8 @@ std::optional<std::string> online_substitution_refusal(const TypeBook& book, con
   if (book.subs() >= pp.subs_max) return "(warning no_subs_left)";
   if (type < 0 || type >= pp.player_types) return "(error out_of_range_player_type)";
   const bool default_free = type == 0 && pp.allow_mult_default_type;
-  if (book.used(type) > 0 && !default_free && book.used(type) >= pp.pt_max) return "(warning no_left_of_that_type)";
+  if (book.used(type) > 0 && !default_free && book.used(type) >= pp.pt_max)
+    return "(warning no_left_of_that_type)";
   if (!book.has_player(unum)) return "(warning no_such_player)";
   if (!default_free && book.on_field(type) >= pp.pt_max) {
     if (!(book.substituted(unum) && book.type_of(unum) == type)) return "(warning max_of_that_type_on_field)";

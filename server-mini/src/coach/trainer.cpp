@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scan.hpp"
 #include "../server_internal.hpp"
+#include "scan.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/coach_view.hpp"
 
@@ -39,8 +39,10 @@ void Server::handle_trainer_port(const net::Datagram& d) {
   if (trainer_) {
     // The registered trainer writing to 6001 is answered from its own port (E2b.051); anyone
     // else finds the place taken (E2a.008).
-    if (trainer_->peer == d.from) send_trainer("(error only_init_allowed_on_init_port)");
-    else reply("(error already_have_offline_coach)");
+    if (trainer_->peer == d.from)
+      send_trainer("(error only_init_allowed_on_init_port)");
+    else
+      reply("(error already_have_offline_coach)");
     return;
   }
   const auto name = detail::command_name(text);
@@ -106,7 +108,9 @@ namespace {
 bool say_char(char c) { return c == ' ' || c == '(' || c == ')' || detail::command_char(c); }
 
 /// %15[^ ()]
-bool mode_char(char c) { return c != ' ' && c != '(' && c != ')' && !std::isspace(static_cast<unsigned char>(c)); }
+bool mode_char(char c) {
+  return c != ' ' && c != '(' && c != ')' && !std::isspace(static_cast<unsigned char>(c));
+}
 
 }  // namespace
 
@@ -142,7 +146,8 @@ void Server::trainer_command(std::string_view text) {
     const int normal = half * sp.nr_normal_halfs;
     const int extra = sp.extra_half_time * 1000 / sp.simulator_step;
     const Cycle t = m.time();
-    if (half <= 0 || (t <= normal && t % half == 0) || (t > normal && extra > 0 && (t - normal) % extra == 0)) {
+    if (half <= 0 || (t <= normal && t % half == 0) ||
+        (t > normal && extra > 0 && (t - normal) % extra == 0)) {
       const int cur = t > normal ? t - normal : t;
       const int len = t > normal ? extra : half;
       const Side side = (len <= 0 || (cur / len) % 2 == 0) ? Side::Left : Side::Right;
@@ -151,7 +156,9 @@ void Server::trainer_command(std::string_view text) {
           if (!p.enabled) continue;
           p.stamina = sp.stamina_max;
           p.recovery = 1.0;
-          p.effort = types_[static_cast<std::size_t>(std::clamp<int>(p.type_id, 0, static_cast<int>(types_.size()) - 1))].effort_max;
+          p.effort = types_[static_cast<std::size_t>(
+                                std::clamp<int>(p.type_id, 0, static_cast<int>(types_.size()) - 1))]
+                         .effort_max;
           p.capacity = sp.stamina_capacity;
         }
       }
@@ -203,13 +210,16 @@ void Server::trainer_command(std::string_view text) {
       if (!p.enabled) continue;
       p.stamina = options_.server.stamina_max;
       p.recovery = 1.0;
-      p.effort = types_[static_cast<std::size_t>(std::clamp<int>(p.type_id, 0, static_cast<int>(types_.size()) - 1))].effort_max;
+      p.effort =
+          types_[static_cast<std::size_t>(std::clamp<int>(p.type_id, 0, static_cast<int>(types_.size()) - 1))]
+              .effort_max;
       p.capacity = options_.server.stamina_capacity;
     }
     for (auto& c : clients_) c->hear_cap_our = c->hear_cap_opp = options_.server.hear_max;
     send_trainer("(ok recover)\n");
   } else if (com == "check_ball") {
-    send_trainer(fmt::format("(ok check_ball {} {})", m.time(), to_string(ball_position(options_.server, m.ball().pos))));
+    send_trainer(fmt::format("(ok check_ball {} {})", m.time(),
+                             to_string(ball_position(options_.server, m.ball().pos))));
   } else if (com == "say") {
     // " ( %s %[-0-9a-zA-Z ().+*/?<>_]": the head word, then the raw rest; a trailing ')' is
     // chopped when the text fits say_coach_msg_size, else it is cut there.
@@ -226,8 +236,10 @@ void Server::trainer_command(std::string_view text) {
     }
     std::string said(*msg);
     const auto max = static_cast<std::size_t>(std::max(0, options_.server.say_coach_msg_size));
-    if (said.size() > max) said.resize(max);
-    else if (!said.empty() && said.back() == ')') said.pop_back();
+    if (said.size() > max)
+      said.resize(max);
+    else if (!said.empty() && said.back() == ')')
+      said.pop_back();
     if (trainer_ && trainer_->ear) send_trainer(fmt::format("(hear {} referee \"{}\")", m.time(), said));
     trainer_says_.push_back(fmt::format("\"{}\"", said));
     send_trainer("(ok say)");
@@ -253,8 +265,10 @@ void Server::trainer_command(std::string_view text) {
       return;
     }
     // Replies are never compressed here: level 0 is what we do anyway.
-    if (*level <= 0) send_trainer(fmt::format("(ok compression {})", *level));
-    else send_trainer("(warning compression_unsupported)");
+    if (*level <= 0)
+      send_trainer(fmt::format("(ok compression {})", *level));
+    else
+      send_trainer("(warning compression_unsupported)");
   } else {
     ++stats_.bad_commands;
     send_trainer("(error unknown_command)");
@@ -324,14 +338,17 @@ void Server::trainer_move(std::string_view text) {
     return;
   }
   std::optional<Side> side;
-  if (m.team(Side::Left).name == *team) side = Side::Left;
-  else if (m.team(Side::Right).name == *team) side = Side::Right;
+  if (m.team(Side::Left).name == *team)
+    side = Side::Left;
+  else if (m.team(Side::Right).name == *team)
+    side = Side::Right;
   if (side) {
     if (PlayerState* pl = m.player(PlayerId{*side, static_cast<Unum>(*unum)})) {
       // Stadium::movePlayer: body clamped to [minmoment, maxmoment]; velocity and accel kept
       // unless given; overlaps resolved at once.
       pl->pos = pos;
-      if (n >= 4) pl->body = Angle::deg(std::clamp(v[2], options_.server.minmoment, options_.server.maxmoment));
+      if (n >= 4)
+        pl->body = Angle::deg(std::clamp(v[2], options_.server.minmoment, options_.server.maxmoment));
       if (n == 6) pl->vel = Vec2{v[3], v[4]};
       m.resolve_collisions();
     }

@@ -34,7 +34,8 @@ std::optional<Side> monitor_side(long v) {
 
 /// Referee::truncateToPitch: inside the lines.
 Vec2 truncate_to_pitch(Vec2 p) {
-  return Vec2{std::clamp(p.x, -Pitch::kHalfLength, Pitch::kHalfLength), std::clamp(p.y, -Pitch::kHalfWidth, Pitch::kHalfWidth)};
+  return Vec2{std::clamp(p.x, -Pitch::kHalfLength, Pitch::kHalfLength),
+              std::clamp(p.y, -Pitch::kHalfWidth, Pitch::kHalfWidth)};
 }
 }  // namespace
 
@@ -52,7 +53,8 @@ void Server::send_monitor_shows() {
 
 void Server::send_monitor_msg(Monitor& mon, std::string_view text) {
   if (mon.peer.port == 0) return;
-  send(*mon.socket, mon.peer, protocol::serialize_msg(protocol::MsgRecord{match_->time(), 1, std::string(text)}));
+  send(*mon.socket, mon.peer,
+       protocol::serialize_msg(protocol::MsgRecord{match_->time(), 1, std::string(text)}));
 }
 
 void Server::handle_monitor(Monitor& mon, const net::Datagram& d) {
@@ -109,7 +111,8 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
     if (!side || *side == Side::Neutral || (*v)[1] < 1 || (*v)[1] > kMaxPlayers) return;
     if (PlayerState* p = m.player(PlayerId{*side, static_cast<Unum>((*v)[1])})) {
       // Stadium::movePlayer with the given angle and zero velocity.
-      p->pos = Vec2{static_cast<double>((*v)[2]) / kShowInfoScale, static_cast<double>((*v)[3]) / kShowInfoScale};
+      p->pos =
+          Vec2{static_cast<double>((*v)[2]) / kShowInfoScale, static_cast<double>((*v)[3]) / kShowInfoScale};
       p->body = Angle::deg(static_cast<double>((*v)[4]));
       p->vel = Vec2{};
       m.resolve_collisions();
@@ -128,8 +131,10 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
   if (text.starts_with("(compression")) {
     auto v = scan_ints("compression", 1);
     if (!v || (*v)[0] > 9) return bad();
-    if ((*v)[0] <= 0) send_monitor_msg(mon, fmt::format("(ok compression {})", (*v)[0]));
-    else send_monitor_msg(mon, "(warning compression_unsupported)");
+    if ((*v)[0] <= 0)
+      send_monitor_msg(mon, fmt::format("(ok compression {})", (*v)[0]));
+    else
+      send_monitor_msg(mon, "(warning compression_unsupported)");
     return;
   }
   if (text.starts_with("(dispfoul")) {

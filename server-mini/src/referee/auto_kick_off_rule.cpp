@@ -9,7 +9,8 @@ namespace unison::server {
 void AutoKickOffRule::analyse(Match& m) {
   const auto& sp = m.params();
   if (!sp.auto_mode) return;
-  const int maximum = sp.half_time_cycles() * sp.nr_normal_halfs + sp.extra_half_time_cycles() * sp.nr_extra_halfs;
+  const int maximum =
+      sp.half_time_cycles() * sp.nr_normal_halfs + sp.extra_half_time_cycles() * sp.nr_extra_halfs;
   if (m.mode() != PlayMode::BeforeKickOff || m.time() >= maximum) {
     // Outside before_kick_off both countdowns start again (for the next half).
     kick_off_wait_.reset();

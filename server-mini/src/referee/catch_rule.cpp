@@ -50,7 +50,8 @@ bool CatchRule::back_pass(const Match& m, const PlayerState& goalie, bool punche
   if (!m.params().back_passes || after_goal_or_over(m.mode()) || !last_passer_) return false;
   if (last_passer_->side != goalie.id.side) return false;
   // The goalie's own kick after an opponent's is no back pass.
-  if (*last_passer_ == goalie.id && before_last_passer_ && before_last_passer_->side != goalie.id.side) return false;
+  if (*last_passer_ == goalie.id && before_last_passer_ && before_last_passer_->side != goalie.id.side)
+    return false;
   const bool same_cycle = m.event_time() == last_passer_time_;
   if (punched) return !same_cycle;  // ballPunched: any teammate's earlier kick
   // Kick and catch in the same cycle, with no teammate's pass before it.
@@ -90,8 +91,8 @@ void CatchRule::ball_punched(Match& m, const PlayerState& goalie) {
     return;
   }
   // rcssserver keeps the pass record when the back-pass test declines (return before clearing).
-  if (!(m.params().back_passes && !after_goal_or_over(m.mode()) && last_passer_ && last_passer_->side == side &&
-        m.event_time() != last_passer_time_))
+  if (!(m.params().back_passes && !after_goal_or_over(m.mode()) && last_passer_ &&
+        last_passer_->side == side && m.event_time() != last_passer_time_))
     clear_passers();
 }
 
@@ -105,7 +106,8 @@ void CatchRule::analyse(Match& m) {
   if (is_penalty_mode(pm) || after_goal_or_over(pm)) return;
   // A goalie that carries the ball out of its penalty area (goalie moves) commits a catch fault.
   if (const auto holder = m.ball_catcher()) {
-    if (!refgeom::in_penalty_area(holder->side, m.ball().pos, m.params().ball_size)) call_catch_fault(m, holder->side);
+    if (!refgeom::in_penalty_area(holder->side, m.ball().pos, m.params().ball_size))
+      call_catch_fault(m, holder->side);
   }
 }
 

@@ -82,12 +82,13 @@ void OffsideRule::set_mark(Match& m, const PlayerState& kicker, double accel_r) 
   candidates_.clear();
   switch (m.mode()) {
     // No offside from a goal kick, a kick-in or a corner kick.
-    case PlayMode::GoalKickLeft: case PlayMode::GoalKickRight:
-    case PlayMode::KickInLeft: case PlayMode::KickInRight:
-    case PlayMode::CornerKickLeft: case PlayMode::CornerKickRight:
-      return;
-    default:
-      break;
+    case PlayMode::GoalKickLeft:
+    case PlayMode::GoalKickRight:
+    case PlayMode::KickInLeft:
+    case PlayMode::KickInRight:
+    case PlayMode::CornerKickLeft:
+    case PlayMode::CornerKickRight: return;
+    default: break;
   }
   const Side side = kicker.id.side;
   if (side == Side::Neutral) return;
@@ -122,9 +123,12 @@ void OffsideRule::call_offside(Match& m) {
   const double gy = (o.y > 0 ? 1.0 : -1.0) * Pitch::kGoalAreaHalfWidth;
   // From beyond the goal line or inside a goal area the free kick is taken at the goal area's
   // corner; elsewhere it is kept inside the corner-kick margins.
-  if (o.x > Pitch::kHalfLength || g_r.contains(o)) pos = Vec2{Pitch::kHalfLength - Pitch::kGoalAreaLength, gy};
-  else if (o.x < -Pitch::kHalfLength || g_l.contains(o)) pos = Vec2{-Pitch::kHalfLength + Pitch::kGoalAreaLength, gy};
-  else if (!pt.contains(o)) pos = pt.clamp(o);
+  if (o.x > Pitch::kHalfLength || g_r.contains(o))
+    pos = Vec2{Pitch::kHalfLength - Pitch::kGoalAreaLength, gy};
+  else if (o.x < -Pitch::kHalfLength || g_l.contains(o))
+    pos = Vec2{-Pitch::kHalfLength + Pitch::kGoalAreaLength, gy};
+  else if (!pt.contains(o))
+    pos = pt.clamp(o);
   const Side offender = last_kicker_side_;
   candidates_.clear();
   m.place_ball(pos);  // also releases a held ball
@@ -163,7 +167,8 @@ void OffsideRule::analyse(Match& m) {
     if (after_offside_ > StoppageTiming::kWait - StoppageTiming::kClearTime)
       m.clear_players_from_ball(offender, ServerParams::kKickOffClearDistance);
     keep_players_back(m);
-    if (after_offside_ > StoppageTiming::kWait) m.change_mode(sided(PlayMode::FreeKickLeft, opposite(offender)));
+    if (after_offside_ > StoppageTiming::kWait)
+      m.change_mode(sided(PlayMode::FreeKickLeft, opposite(offender)));
     return;
   }
   if (pm != PlayMode::PlayOn) candidates_.clear();

@@ -51,7 +51,8 @@ void OutOfFieldRule::analyse(Match& m) {
   const double sx = b.x < 0 ? -1.0 : 1.0;
   const double sy = b.y < 0 ? -1.0 : 1.0;
   if (toucher && toucher->side == defender) {
-    m.place_ball(Vec2{sx * (Pitch::kHalfLength - sp.ckick_margin), sy * (Pitch::kHalfWidth - sp.ckick_margin)});
+    m.place_ball(
+        Vec2{sx * (Pitch::kHalfLength - sp.ckick_margin), sy * (Pitch::kHalfWidth - sp.ckick_margin)});
     m.change_mode(sided(PlayMode::CornerKickLeft, attacker));
   } else {
     m.place_ball(Vec2{sx * (Pitch::kHalfLength - Pitch::kGoalAreaLength), sy * Pitch::kGoalAreaHalfWidth});

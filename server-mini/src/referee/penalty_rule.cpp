@@ -14,8 +14,8 @@ bool is_setup(PlayMode m) { return m == PlayMode::PenaltySetupLeft || m == PlayM
 bool is_ready(PlayMode m) { return m == PlayMode::PenaltyReadyLeft || m == PlayMode::PenaltyReadyRight; }
 bool is_taken(PlayMode m) { return m == PlayMode::PenaltyTakenLeft || m == PlayMode::PenaltyTakenRight; }
 bool is_result(PlayMode m) {
-  return m == PlayMode::PenaltyMissLeft || m == PlayMode::PenaltyMissRight || m == PlayMode::PenaltyScoreLeft ||
-         m == PlayMode::PenaltyScoreRight;
+  return m == PlayMode::PenaltyMissLeft || m == PlayMode::PenaltyMissRight ||
+         m == PlayMode::PenaltyScoreLeft || m == PlayMode::PenaltyScoreRight;
 }
 
 double size_of(const Match& m, const PlayerState& p) {
@@ -39,10 +39,12 @@ void PenaltyRule::next_kick(Match& m) {
 
 void PenaltyRule::start(Match& m) {
   const auto& sp = m.params();
-  if (started_ || !sp.penalty_shoot_outs || m.mode() == PlayMode::BeforeKickOff || m.mode() == PlayMode::TimeOver)
+  if (started_ || !sp.penalty_shoot_outs || m.mode() == PlayMode::BeforeKickOff ||
+      m.mode() == PlayMode::TimeOver)
     return;
   if (m.team(Side::Left).score != m.team(Side::Right).score) return;
-  const int maximum = sp.half_time_cycles() * sp.nr_normal_halfs + sp.extra_half_time_cycles() * sp.nr_extra_halfs;
+  const int maximum =
+      sp.half_time_cycles() * sp.nr_normal_halfs + sp.extra_half_time_cycles() * sp.nr_extra_halfs;
   const bool no_time = sp.half_time < 0 && sp.nr_normal_halfs + sp.nr_extra_halfs == 0;
   if (!no_time && !(sp.half_time >= 0 && m.time() >= maximum)) return;
   started_ = true;
@@ -76,8 +78,10 @@ void PenaltyRule::miss(Match& m, Side side) {
 void PenaltyRule::foul(Match& m, Side side) {
   m.announce(side == Side::Left ? "penalty_foul_l" : "penalty_foul_r");
   // A foul of the taking side is a miss, one of the defending side a goal.
-  if (side == taker_side_) miss(m, side);
-  else score(m, opposite(side));
+  if (side == taker_side_)
+    miss(m, side);
+  else
+    score(m, opposite(side));
 }
 
 void PenaltyRule::check_result(Match& m) {
@@ -86,8 +90,10 @@ void PenaltyRule::check_result(Match& m) {
   const int r = m.team(Side::Right).pen_score;
   if (nr_taken_ > 2 * (sp.pen_max_extra_kicks + sp.pen_nr_kicks)) {
     // Out of kicks: a coin toss or a draw.
-    if (sp.pen_random_winner) m.announce(m.rng().uniform(0.0, 1.0) < 0.5 ? "penalty_winner_l" : "penalty_winner_r");
-    else m.announce("penalty_draw");
+    if (sp.pen_random_winner)
+      m.announce(m.rng().uniform(0.0, 1.0) < 0.5 ? "penalty_winner_l" : "penalty_winner_r");
+    else
+      m.announce("penalty_draw");
     over_ = true;
   } else if (nr_taken_ > 2 * sp.pen_nr_kicks) {
     // Sudden death: the first complete round with different scores decides.
@@ -148,7 +154,7 @@ bool PenaltyRule::players_ok(const Match& m, Side side) const {
   } else {
     if (!is_taken(pm) && (std::fabs(goalie->pos.x) < Pitch::kHalfLength - m.params().pen_max_goalie_dist_x ||
                           std::fabs(goalie->pos.y) > m.params().goal_width * 0.5))
-      ok = false;  // the defending goalie in front of its goal
+      ok = false;                  // the defending goalie in front of its goal
     if (outside != 0) ok = false;  // everyone else in the centre circle
   }
   if (ok && outside_player) {
@@ -201,7 +207,7 @@ void PenaltyRule::place_players(Match& m, Side side) {
     return;
   }
   const double line = side_sign(pen_side_) > 0 ? -Pitch::kHalfLength + m.params().pen_max_goalie_dist_x
-                                                : Pitch::kHalfLength - m.params().pen_max_goalie_dist_x;
+                                               : Pitch::kHalfLength - m.params().pen_max_goalie_dist_x;
   for (auto& p : m.players()) {
     if (!p.enabled || p.id.side != side) continue;
     if (p.goalie) {
@@ -244,7 +250,8 @@ void PenaltyRule::kick_taken(Match& m, const PlayerState& kicker, double) {
     auto& taken = now == PlayMode::PenaltyReadyLeft ? taken_l_ : taken_r_;
     taken.insert(kicker.id.unum);
     if (static_cast<int>(taken.size()) == kMaxPlayers) taken.clear();  // everybody kicked: start again
-    m.change_mode(now == PlayMode::PenaltyReadyLeft ? PlayMode::PenaltyTakenLeft : PlayMode::PenaltyTakenRight);
+    m.change_mode(now == PlayMode::PenaltyReadyLeft ? PlayMode::PenaltyTakenLeft
+                                                    : PlayMode::PenaltyTakenRight);
   } else if (!is_taken(now)) {
     freeze_ball(m);  // a kick that was not allowed does not move the ball
   }
@@ -254,10 +261,12 @@ void PenaltyRule::ball_caught(Match& m, const PlayerState& goalie) {
   const PlayMode pm = m.mode();
   if (!is_penalty_mode(pm)) return;
   if (is_taken(pm)) {
-    if (goalie.id.side == taker_side_) foul(m, taker_side_);  // the taker side's goalie
+    if (goalie.id.side == taker_side_)
+      foul(m, taker_side_);  // the taker side's goalie
     else if (!refgeom::in_penalty_area(pen_side_, m.ball().pos, m.params().ball_size))
       foul(m, opposite(taker_side_));  // caught outside the area
-    else miss(m, taker_side_);  // a save
+    else
+      miss(m, taker_side_);  // a save
   } else if (is_ready(pm)) {
     foul(m, goalie.id.side);  // caught before the kick
   }
@@ -313,8 +322,10 @@ void PenaltyRule::analyse(Match& m) {
         if (is_result(pm)) {
           next_kick(m);
         } else if (ok_l && ok_r) {
-          if (is_setup(pm)) m.change_mode(sided(PlayMode::PenaltyReadyLeft, taker_side_));
-          else if (is_taken(pm) || is_ready(pm)) miss(m, taker_side_);  // out of time: missed
+          if (is_setup(pm))
+            m.change_mode(sided(PlayMode::PenaltyReadyLeft, taker_side_));
+          else if (is_taken(pm) || is_ready(pm))
+            miss(m, taker_side_);  // out of time: missed
         } else {
           foul_of_misplaced();
         }
@@ -329,7 +340,8 @@ void PenaltyRule::analyse(Match& m) {
             // crossGoalLine towards pen_side_'s goal, between the posts (plus the post radius).
             const double line = (Pitch::kHalfLength + bs) * -side_sign(pen_side_);
             const Vec2 a = prev_ball_;
-            if (a.x == b.x || std::fabs(b.x) <= Pitch::kHalfLength + bs || std::fabs(a.x) > Pitch::kHalfLength + bs)
+            if (a.x == b.x || std::fabs(b.x) <= Pitch::kHalfLength + bs ||
+                std::fabs(a.x) > Pitch::kHalfLength + bs)
               return false;
             if (side_sign(pen_side_) * b.x >= 0.0) return false;
             const double y = a.y + (b.y - a.y) / (b.x - a.x) * (line - a.x);

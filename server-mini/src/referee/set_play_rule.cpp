@@ -23,15 +23,19 @@ void clear_area(Match& m, Side side, const Rect& area) {
     const double to_bottom = area.max.y - p.pos.y;
     const double to_field = side_sign(opposite(side)) > 0 ? p.pos.x - area.min.x : area.max.x - p.pos.x;
     const double best = std::min({to_top, to_bottom, to_field});
-    if (best == to_top) p.pos.y = area.min.y - size;
-    else if (best == to_bottom) p.pos.y = area.max.y + size;
-    else p.pos.x = side_sign(opposite(side)) > 0 ? area.min.x - size : area.max.x + size;
+    if (best == to_top)
+      p.pos.y = area.min.y - size;
+    else if (best == to_bottom)
+      p.pos.y = area.max.y + size;
+    else
+      p.pos.x = side_sign(opposite(side)) > 0 ? area.min.x - size : area.max.x + size;
   }
 }
 
 /// The defenders of a (non-goal-kick) set play are kept 9.15 m from the ball.
 void clear_defenders(Match& m, PlayMode mode) {
-  m.clear_players_from_ball(opposite(mode_side(mode)), ServerParams::kKickOffClearDistance, is_indirect(mode));
+  m.clear_players_from_ball(opposite(mode_side(mode)), ServerParams::kKickOffClearDistance,
+                            is_indirect(mode));
 }
 
 }  // namespace
@@ -81,7 +85,8 @@ void SetPlayRule::kick_taken(Match& m, const PlayerState& kicker, double) {
     return;
   }
   if (mode != PlayMode::PlayOn || !taker_) return;
-  if (kicker.id == *taker_ && taker_dashed_ && m.params().free_kick_faults) return call_fault(m, kicker.id.side);
+  if (kicker.id == *taker_ && taker_dashed_ && m.params().free_kick_faults)
+    return call_fault(m, kicker.id.side);
   if (kicker.id != *taker_) taker_.reset();
 }
 

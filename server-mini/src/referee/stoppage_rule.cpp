@@ -10,13 +10,13 @@ namespace {
 /// The free kick that follows a stoppage (for the side that did not offend).
 std::optional<PlayMode> follow_up(PlayMode m) {
   switch (m) {
-    case PlayMode::BackPassLeft: case PlayMode::BackPassRight:
-      return PlayMode::IndFreeKickLeft;
-    case PlayMode::CatchFaultLeft: case PlayMode::CatchFaultRight:
-    case PlayMode::FreeKickFaultLeft: case PlayMode::FreeKickFaultRight:
-      return PlayMode::FreeKickLeft;
-    default:
-      return std::nullopt;
+    case PlayMode::BackPassLeft:
+    case PlayMode::BackPassRight: return PlayMode::IndFreeKickLeft;
+    case PlayMode::CatchFaultLeft:
+    case PlayMode::CatchFaultRight:
+    case PlayMode::FreeKickFaultLeft:
+    case PlayMode::FreeKickFaultRight: return PlayMode::FreeKickLeft;
+    default: return std::nullopt;
   }
 }
 
@@ -36,8 +36,8 @@ void StoppageRule::analyse(Match& m) {
     // clearPlayersFromBall during a back pass keeps the goal-area distance and lets defenders
     // stand on the goal line (indirect); the others clear the centre-circle radius.
     const bool back_pass = mode == PlayMode::BackPassLeft || mode == PlayMode::BackPassRight;
-    m.clear_players_from_ball(offender, back_pass ? Pitch::kGoalAreaLength : ServerParams::kKickOffClearDistance,
-                              back_pass);
+    m.clear_players_from_ball(
+        offender, back_pass ? Pitch::kGoalAreaLength : ServerParams::kKickOffClearDistance, back_pass);
   }
   if (count_ > StoppageTiming::kWait) m.change_mode(sided(*next, opposite(offender)));
 }

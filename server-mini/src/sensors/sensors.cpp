@@ -29,8 +29,8 @@ Vec2 focus_point(const PlayerState& p, const SensorState& s) {
 /// protocols with the focus at the head, i.e. f == d) or, after (gaussian_see), the Gaussian model
 /// (GaussianObservation: N(d, d*rate + f*focus_rate), clipped at 0 and NOT quantised: rcssserver
 /// prints it with 6 significant digits).
-double observe_dist(double d, double f, double qstep, bool landmark, const SensorState& s, const PlayerType& t,
-                    Rng& rng) {
+double observe_dist(double d, double f, double qstep, bool landmark, const SensorState& s,
+                    const PlayerType& t, Rng& rng) {
   if (s.gaussian) {
     const double sigma = landmark ? d * t.land_dist_noise_rate + f * t.land_focus_dist_noise_rate
                                   : d * t.dist_noise_rate + f * t.focus_dist_noise_rate;
@@ -72,10 +72,12 @@ std::pair<double, double> changes(const PlayerState& p, Vec2 pos, Vec2 vel, doub
 /// The arm of a pointing player as others see it (VisualSenderPlayerV8::calcPointDir): the
 /// direction of its target relative to the observer's head, with Gaussian noise whose sigma grows
 /// from 1.25 deg with (dist / team_too_far_length)^4 up to 180 deg; whole degrees.
-double seen_point_dir(const PlayerState& me, const PlayerState& q, Vec2 target, const PlayerType& t, Rng& rng) {
+double seen_point_dir(const PlayerState& me, const PlayerState& q, Vec2 target, const PlayerType& t,
+                      Rng& rng) {
   const double rel = ((target - q.pos).dir() - head_dir(me)).rad();
   const double min_noise = deg_to_rad(2.5) * 0.5;
-  const double sigma = std::pow(me.pos.dist(q.pos) / t.team_too_far_length, 4) * (std::numbers::pi - min_noise) + min_noise;
+  const double sigma =
+      std::pow(me.pos.dist(q.pos) / t.team_too_far_length, 4) * (std::numbers::pi - min_noise) + min_noise;
   return rint_deg(Angle::rad(rng.normal(rel, sigma)).deg());
 }
 
@@ -91,7 +93,9 @@ protocol::Card card_of(const PlayerState&) { return protocol::Card::None; }
 
 double quantize(double v, double q) { return std::rint(v / q) * q; }
 
-double quantize_dist(double d, double qstep) { return quantize(std::exp(quantize(std::log(d + kEps), qstep)), 0.1); }
+double quantize_dist(double d, double qstep) {
+  return quantize(std::exp(quantize(std::log(d + kEps), qstep)), 0.1);
+}
 
 double view_width_deg(const SensorState& s) {
   if (s.synch_see || s.version >= 18) {
@@ -257,7 +261,8 @@ protocol::See make_see(const Match& m, const PlayerState& p, const SensorState& 
         o.body = rint_deg((q.body - head).deg());
         o.head = rint_deg((q.body + q.neck - head).deg());
       }
-      if (const Vec2* target = point_target_of(arms, q.id)) o.point_dir = seen_point_dir(p, q, *target, t, rng);
+      if (const Vec2* target = point_target_of(arms, q.id))
+        o.point_dir = seen_point_dir(p, q, *target, t, rng);
       o.tackle = q.tackle_cycles > 0;
       o.kick = !o.tackle && q.last.kicked;
     }
@@ -292,7 +297,8 @@ protocol::See make_see(const Match& m, const PlayerState& p, const SensorState& 
     o.name.kind = protocol::ObjectKind::Line;
     o.name.id = std::string(lm.name.substr(2));
     o.dist = quantize_dist(std::fabs(p2l / std::cos(sight)), sp.quantize_step_l);
-    o.dir = rint_deg(rad_to_deg(sight > 0.0 ? sight - std::numbers::pi / 2.0 : sight + std::numbers::pi / 2.0));
+    o.dir =
+        rint_deg(rad_to_deg(sight > 0.0 ? sight - std::numbers::pi / 2.0 : sight + std::numbers::pi / 2.0));
     see.objects.push_back(std::move(o));
     ++line_count;
   }
@@ -306,8 +312,8 @@ protocol::Fullstate make_fullstate(const Match& m, const PlayerState& p, const S
   f.play_mode = std::string(m.fullstate_mode_name());  // goalie_catch_ball_l/r while held
   f.view_quality = s.quality;
   f.view_width = s.width;
-  f.counts = {p.counts.kick, p.counts.dash, p.counts.turn, p.counts.catch_, p.counts.move,
-              p.counts.turn_neck, s.change_view, s.say};
+  f.counts = {p.counts.kick, p.counts.dash,      p.counts.turn, p.counts.catch_,
+              p.counts.move, p.counts.turn_neck, s.change_view, s.say};
   if (s.version >= 18) f.counts.push_back(s.change_focus);
   f.arm.movable = s.arm_movable;
   f.arm.expires = s.arm_expires;

@@ -29,7 +29,8 @@ std::string unison_server_bin() {
 
 std::vector<std::string> transcript_server_datagrams() {
   std::vector<std::string> out;
-  auto r = logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/coach.txt.gz");
+  auto r =
+      logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/coach.txt.gz");
   if (!r) return out;
   while (auto l = r->next()) {
     if (l->rfind("S> ", 0) != 0) continue;
@@ -54,8 +55,9 @@ TEST(CoachApp, AgainstAFakeCoachPortOverUdp) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const test::Child coach = test::spawn(
-      {UNISON_COACH_BIN, "-h", "127.0.0.1", "-p", std::to_string(init_port->local_endpoint().port), "-t", "HELIOS_A",
-       "--log-dir", dir.string(), "--server-timeout", "1500", "--formations", std::string(UNISON_SOURCE_DIR) + "/formations"},
+      {UNISON_COACH_BIN, "-h", "127.0.0.1", "-p", std::to_string(init_port->local_endpoint().port), "-t",
+       "HELIOS_A", "--log-dir", dir.string(), "--server-timeout", "1500", "--formations",
+       std::string(UNISON_SOURCE_DIR) + "/formations"},
       {}, (dir / "coach.out").string());
   ASSERT_GT(coach.pid, 0);
 
@@ -80,9 +82,9 @@ TEST(CoachApp, AgainstAFakeCoachPortOverUdp) {
     } else if (std::sscanf(cmd.c_str(), "(change_player_type %d %d)", &u, &t) == 2) {
       if (kicked_off) after_kick_off = true;
       changes.emplace_back(u, t);
-      const std::string reply = taken.insert(t).second
-                                    ? "(ok change_player_type " + std::to_string(u) + " " + std::to_string(t) + ")"
-                                    : std::string("(warning max_of_that_type_on_field)");
+      const std::string reply = taken.insert(t).second ? "(ok change_player_type " + std::to_string(u) + " " +
+                                                             std::to_string(t) + ")"
+                                                       : std::string("(warning max_of_that_type_on_field)");
       (void)own_port->send(client, reply + '\0');
     } else {
       ++other;
@@ -105,10 +107,11 @@ TEST(CoachApp, AgainstAFakeCoachPortOverUdp) {
   const auto status = test::wait_for(coach, std::chrono::seconds(10));
   if (!status) test::end_group(coach);
   const std::string out = test::read_text(dir / "coach.out");
-  std::printf("fake server over UDP: %zu datagrams replayed, %d thinks, %d (done), %d (eye on), %zu type changes, %d "
-              "other, %d not NUL-terminated; coach said: %s\n",
-              dgrams.size(), thinks, dones, eye_on, changes.size(), other, unterminated,
-              out.substr(out.rfind("unison-coach ") == std::string::npos ? 0 : out.rfind("unison-coach ")).c_str());
+  std::printf(
+      "fake server over UDP: %zu datagrams replayed, %d thinks, %d (done), %d (eye on), %zu type changes, %d "
+      "other, %d not NUL-terminated; coach said: %s\n",
+      dgrams.size(), thinks, dones, eye_on, changes.size(), other, unterminated,
+      out.substr(out.rfind("unison-coach ") == std::string::npos ? 0 : out.rfind("unison-coach ")).c_str());
   ASSERT_TRUE(status) << "the coach did not exit after the server went away";
   EXPECT_TRUE(WIFEXITED(*status));
   EXPECT_EQ(WEXITSTATUS(*status), 0);
@@ -134,15 +137,18 @@ TEST(CoachApp, HelpAndBadOptions) {
   ASSERT_TRUE(s1);
   EXPECT_EQ(WEXITSTATUS(*s1), 0);
   const std::string text = test::read_text(dir / "help.out");
-  for (const char* opt : {"--host", "--port", "--team", "--version", "--log-dir", "--formations", "--no-hetero"})
+  for (const char* opt :
+       {"--host", "--port", "--team", "--version", "--log-dir", "--formations", "--no-hetero"})
     EXPECT_NE(text.find(opt), std::string::npos) << opt;
-  const test::Child bad = test::spawn({UNISON_COACH_BIN, "--port", "notaport"}, {}, (dir / "bad.out").string());
+  const test::Child bad =
+      test::spawn({UNISON_COACH_BIN, "--port", "notaport"}, {}, (dir / "bad.out").string());
   const auto s2 = test::wait_for(bad, std::chrono::seconds(10));
   ASSERT_TRUE(s2);
   EXPECT_EQ(WEXITSTATUS(*s2), 2);
   // Nobody on the port: a clear message and exit code 1 (5 tries of 1 s).
   const int port = test::free_port_triple();
-  const test::Child none = test::spawn({UNISON_COACH_BIN, "-p", std::to_string(port)}, {}, (dir / "none.out").string());
+  const test::Child none =
+      test::spawn({UNISON_COACH_BIN, "-p", std::to_string(port)}, {}, (dir / "none.out").string());
   const auto s3 = test::wait_for(none, std::chrono::seconds(20));
   ASSERT_TRUE(s3);
   EXPECT_EQ(WEXITSTATUS(*s3), 1);
@@ -160,23 +166,28 @@ TEST(CoachApp, ShortSynchMatchOnUnisonServer) {
   const int port = test::free_port_triple();
   ASSERT_GT(port, 0);
   const std::string src = UNISON_SOURCE_DIR;
-  for (const auto& [file, team, extra] : {std::tuple{"left.sh", "Unison", ""}, std::tuple{"right.sh", "Solo", " --strategy solo"}}) {
-    test::write_script(dir / file, std::string("#!/bin/sh\n") + "UNISON_PLAYER='" + UNISON_PLAYER_BIN + "' UNISON_COACH='" +
-                                       UNISON_COACH_BIN + "' UNISON_PID_DIR='" + (dir / "pids").string() + "' exec '" +
-                                       src + "/scripts/start-team.sh' -h 127.0.0.1 -p " + std::to_string(port) +
-                                       " -t " + team + extra + " --log-dir '" + (dir / "logs").string() + "' > '" +
-                                       (dir / team).string() + ".out' 2>&1\n");
+  for (const auto& [file, team, extra] :
+       {std::tuple{"left.sh", "Unison", ""}, std::tuple{"right.sh", "Solo", " --strategy solo"}}) {
+    test::write_script(dir / file, std::string("#!/bin/sh\n") + "UNISON_PLAYER='" + UNISON_PLAYER_BIN +
+                                       "' UNISON_COACH='" + UNISON_COACH_BIN + "' UNISON_PID_DIR='" +
+                                       (dir / "pids").string() + "' exec '" + src +
+                                       "/scripts/start-team.sh' -h 127.0.0.1 -p " + std::to_string(port) +
+                                       " -t " + team + extra + " --log-dir '" + (dir / "logs").string() +
+                                       "' > '" + (dir / team).string() + ".out' 2>&1\n");
   }
   const test::Child server = test::spawn(
       {unison_server_bin(), "server::synch_mode=true", "server::auto_mode=true", "server::half_time=10",
        "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false", "server::port=" + std::to_string(port),
        "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
-       "server::team_l_start=" + (dir / "left.sh").string(), "server::team_r_start=" + (dir / "right.sh").string(),
-       "server::game_log_dir=" + dir.string(), "server::text_log_dir=" + dir.string()},
+       "server::team_l_start=" + (dir / "left.sh").string(),
+       "server::team_r_start=" + (dir / "right.sh").string(), "server::game_log_dir=" + dir.string(),
+       "server::text_log_dir=" + dir.string()},
       {}, (dir / "server.out").string());
   const auto status = test::wait_for(server, std::chrono::minutes(3));
   if (!status) test::end_group(server);
-  std::system(("UNISON_PID_DIR='" + (dir / "pids").string() + "' '" + src + "/scripts/kill-team.sh' >/dev/null 2>&1").c_str());
+  std::system(
+      ("UNISON_PID_DIR='" + (dir / "pids").string() + "' '" + src + "/scripts/kill-team.sh' >/dev/null 2>&1")
+          .c_str());
   ASSERT_TRUE(status) << "unison-server did not finish the short match; see " << dir;
   fs::path rcg;
   for (const auto& e : fs::directory_iterator(dir))
@@ -188,7 +199,8 @@ TEST(CoachApp, ShortSynchMatchOnUnisonServer) {
   const std::regex player_re(R"(\(\((l|r) (\d+)\) (\d+) )");
   while (std::getline(in, line)) {
     if (line.rfind("(show ", 0) != 0) continue;
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), player_re); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), player_re); it != std::sregex_iterator();
+         ++it)
       types[(*it)[1].str() + " " + (*it)[2].str()] = std::stoi((*it)[3].str());
     break;  // the first show: after the kick-off assignment
   }
@@ -196,14 +208,18 @@ TEST(CoachApp, ShortSynchMatchOnUnisonServer) {
   for (const auto& [k, t] : types) (k[0] == 'l' ? l : r).insert(t);
   const auto coach_json = dir / "logs" / "Unison-coach.json";
   const bool coach_wrote = fs::exists(coach_json);
-  std::printf("unison-server short match: %zu players in the first show, distinct types l %zu r %zu, coach record %s\n",
-              types.size(), l.size(), r.size(), coach_wrote ? "written" : "missing");
+  std::printf(
+      "unison-server short match: %zu players in the first show, distinct types l %zu r %zu, coach record "
+      "%s\n",
+      types.size(), l.size(), r.size(), coach_wrote ? "written" : "missing");
   ASSERT_TRUE(coach_wrote) << "the coach made no assignment";
   if (l.size() == 1 && *l.begin() == 0) {
     const std::string team_out = test::read_text(dir / "Unison.out");
-    GTEST_SKIP() << "unison-server did not apply the coach's change_player_type (all types 0): not implemented there "
-                    "yet? coach output: "
-                 << team_out.substr(team_out.find("unison-coach") == std::string::npos ? 0 : team_out.find("unison-coach"), 600);
+    GTEST_SKIP()
+        << "unison-server did not apply the coach's change_player_type (all types 0): not implemented there "
+           "yet? coach output: "
+        << team_out.substr(
+               team_out.find("unison-coach") == std::string::npos ? 0 : team_out.find("unison-coach"), 600);
   }
   const auto j = nlohmann::json::parse(test::read_text(coach_json));
   int matched = 0;

@@ -2,10 +2,10 @@
 // Child processes for the app tests: fork + execve with extra environment, output to files, its
 // own process group (so a test can end exactly what it started), wait with a deadline.
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
-#include <netinet/in.h>
 #include <unistd.h>
 
 #include <chrono>

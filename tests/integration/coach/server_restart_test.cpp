@@ -25,10 +25,10 @@ struct ServerCmd {
 };
 
 std::optional<ServerCmd> server_command(int port, const fs::path& dir) {
-  const std::vector<std::string> ports = {"server::port=" + std::to_string(port),
-                                          "server::coach_port=" + std::to_string(port + 1),
-                                          "server::olcoach_port=" + std::to_string(port + 2),
-                                          "server::game_log_dir=" + dir.string(), "server::text_log_dir=" + dir.string()};
+  const std::vector<std::string> ports = {
+      "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+      "server::olcoach_port=" + std::to_string(port + 2), "server::game_log_dir=" + dir.string(),
+      "server::text_log_dir=" + dir.string()};
   if (fs::exists(unison_server_bin())) {
     ServerCmd c{{unison_server_bin()}, {}, "unison-server"};
     c.argv.insert(c.argv.end(), ports.begin(), ports.end());
@@ -36,7 +36,9 @@ std::optional<ServerCmd> server_command(int port, const fs::path& dir) {
   }
   const char* rcss = std::getenv("RCSSSERVER");
   if (rcss && *rcss && fs::exists(rcss)) {
-    ServerCmd c{{rcss}, {{"HOME", dir.string()}, {"LD_LIBRARY_PATH", fs::path(rcss).parent_path().string()}}, "rcssserver"};
+    ServerCmd c{{rcss},
+                {{"HOME", dir.string()}, {"LD_LIBRARY_PATH", fs::path(rcss).parent_path().string()}},
+                "rcssserver"};
     c.argv.insert(c.argv.end(), ports.begin(), ports.end());
     c.argv.push_back("server::keepaway_log_dir=" + dir.string());
     return c;
@@ -51,17 +53,20 @@ TEST(ServerRestart, PlayerAndCoachExitCleanlyWithAClearMessage) {
   const int port = test::free_port_triple();
   ASSERT_GT(port, 0);
   const auto cmd = server_command(port, dir);
-  if (!cmd) GTEST_SKIP() << "neither unison-server (" << unison_server_bin() << ") nor env RCSSSERVER: skipped";
+  if (!cmd)
+    GTEST_SKIP() << "neither unison-server (" << unison_server_bin() << ") nor env RCSSSERVER: skipped";
   const test::Child first = test::spawn(cmd->argv, cmd->env, (dir / "server1.out").string());
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   const std::string formations = std::string(UNISON_SOURCE_DIR) + "/formations";
-  const test::Child player = test::spawn({UNISON_PLAYER_BIN, "-h", "127.0.0.1", "-p", std::to_string(port), "-t",
-                                          "Restart", "-g", "--server-timeout", "2000", "--formations", formations},
-                                         {}, (dir / "player.out").string());
+  const test::Child player =
+      test::spawn({UNISON_PLAYER_BIN, "-h", "127.0.0.1", "-p", std::to_string(port), "-t", "Restart", "-g",
+                   "--server-timeout", "2000", "--formations", formations},
+                  {}, (dir / "player.out").string());
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const test::Child coach = test::spawn({UNISON_COACH_BIN, "-h", "127.0.0.1", "-p", std::to_string(port + 2), "-t",
-                                         "Restart", "--server-timeout", "2000", "--formations", formations},
-                                        {}, (dir / "coach.out").string());
+  const test::Child coach =
+      test::spawn({UNISON_COACH_BIN, "-h", "127.0.0.1", "-p", std::to_string(port + 2), "-t", "Restart",
+                   "--server-timeout", "2000", "--formations", formations},
+                  {}, (dir / "coach.out").string());
   // Connected and running for a while (longer than their silence timeout).
   std::this_thread::sleep_for(std::chrono::milliseconds(3000));
   const bool player_alive = !test::wait_for(player, std::chrono::milliseconds(0));
@@ -83,10 +88,11 @@ TEST(ServerRestart, PlayerAndCoachExitCleanlyWithAClearMessage) {
     const auto p = s.rfind(head);
     return p == std::string::npos ? std::string("(none)") : s.substr(p, s.find('\n', p) - p);
   };
-  std::printf("%s restarted: player alive before %d, exited after %.1f s: %s\n  coach alive before %d, exited after "
-              "%.1f s: %s\n",
-              cmd->name.c_str(), player_alive, player_s, last_line(pout, "unison-player").c_str(), coach_alive, coach_s,
-              last_line(cout, "unison-coach").c_str());
+  std::printf(
+      "%s restarted: player alive before %d, exited after %.1f s: %s\n  coach alive before %d, exited after "
+      "%.1f s: %s\n",
+      cmd->name.c_str(), player_alive, player_s, last_line(pout, "unison-player").c_str(), coach_alive,
+      coach_s, last_line(cout, "unison-coach").c_str());
   EXPECT_TRUE(player_alive) << pout;
   EXPECT_TRUE(coach_alive) << cout;
   EXPECT_TRUE(second_alive);

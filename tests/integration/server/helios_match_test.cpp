@@ -4,8 +4,8 @@
 // the rcg has 6000 cycles with both halves, all 22 players are on the field in every show after
 // the kick-off, and no client was given up (the server's summary line: "clients gone 0").
 // Prints the score and the wall time.
-#include <gtest/gtest.h>
 #include <fmt/core.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,8 +47,9 @@ struct ShowCheck : unison::logio::RcgVisitor {
 TEST(HeliosMatch, FullMatchWith22PlayersConnectedThroughout) {
   const char* env = std::getenv("HELIOS_BASE_DIR");
   if (!env || !fs::exists(fs::path(env) / "start.sh") || !fs::exists(fs::path(env) / "sample_player")) {
-    std::printf("helios match: skipped (HELIOS_BASE_DIR does not name a helios-base build with start.sh and "
-                "sample_player)\n");
+    std::printf(
+        "helios match: skipped (HELIOS_BASE_DIR does not name a helios-base build with start.sh and "
+        "sample_player)\n");
     GTEST_SKIP() << "HELIOS_BASE_DIR not set to a helios-base build";
   }
   const fs::path helios = fs::absolute(env);

@@ -28,8 +28,8 @@ namespace unison::test {
 
 class ScriptedClient {
  public:
-  ScriptedClient(std::string team, bool goalie, net::Endpoint server) : team_(std::move(team)), goalie_(goalie),
-                                                                         init_port_(std::move(server)) {}
+  ScriptedClient(std::string team, bool goalie, net::Endpoint server)
+      : team_(std::move(team)), goalie_(goalie), init_port_(std::move(server)) {}
 
   /// Sends (init) and waits for the reply; true when accepted.
   bool connect() {

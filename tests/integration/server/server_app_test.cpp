@@ -1,8 +1,8 @@
 // build/bin/unison-server as a process: --help, SIGINT during a match (logs complete, renamed
 // rcssserver-style, never cut), auto_mode starting team_l_start/team_r_start in their own
 // process groups and stopping them on exit.
-#include <gtest/gtest.h>
 #include <fmt/core.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -36,7 +36,8 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& out) {
 int wait_exit(pid_t pid, int timeout_s) {
   for (int i = 0; i < timeout_s * 100; ++i) {
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   kill(pid, SIGKILL);
@@ -78,13 +79,13 @@ TEST(ServerApp, SigintEndsWithCompleteRenamedLogsAndStopsTheTeams) {
   const std::string team_l = fmt::format("echo $$ > {}/l.pid; exec sleep 300", dir.string());
   const std::string team_r = fmt::format("echo $$ > {}/r.pid; exec sleep 300", dir.string());
   const int port = 17000 + ::getpid() % 2000;
-  const pid_t pid = spawn({UNISON_SERVER_BIN, fmt::format("server::port={}", port),
-                           fmt::format("server::coach_port={}", port + 1), fmt::format("server::olcoach_port={}", port + 2),
-                           "server::auto_mode=true", "server::team_l_start=" + team_l,
-                           "server::team_r_start=" + team_r, "server::game_log_dir=" + dir.string(),
-                           "server::text_log_dir=" + dir.string(), "server::game_log_dated=false",
-                           "server::text_log_dated=false"},
-                          dir / "stderr.txt");
+  const pid_t pid =
+      spawn({UNISON_SERVER_BIN, fmt::format("server::port={}", port),
+             fmt::format("server::coach_port={}", port + 1), fmt::format("server::olcoach_port={}", port + 2),
+             "server::auto_mode=true", "server::team_l_start=" + team_l, "server::team_r_start=" + team_r,
+             "server::game_log_dir=" + dir.string(), "server::text_log_dir=" + dir.string(),
+             "server::game_log_dated=false", "server::text_log_dated=false"},
+            dir / "stderr.txt");
   // team_r starts only after a left player connected: with no players only team_l runs.
   std::this_thread::sleep_for(std::chrono::milliseconds(800));
   ASSERT_TRUE(fs::exists(dir / "l.pid"));
@@ -95,7 +96,8 @@ TEST(ServerApp, SigintEndsWithCompleteRenamedLogsAndStopsTheTeams) {
   EXPECT_EQ(wait_exit(pid, 10), 0) << slurp(dir / "stderr.txt");
   // The team's process group got SIGINT (then SIGKILL): it is gone (or a zombie of init).
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const bool gone = kill(team_pid, 0) != 0 || slurp(fmt::format("/proc/{}/stat", team_pid)).find(" Z ") != std::string::npos;
+  const bool gone = kill(team_pid, 0) != 0 ||
+                    slurp(fmt::format("/proc/{}/stat", team_pid)).find(" Z ") != std::string::npos;
   EXPECT_TRUE(gone) << "team process " << team_pid << " survived the server";
   // Logs: renamed from incomplete.* to rcssserver's name (no right team: "null"), complete.
   EXPECT_FALSE(fs::exists(dir / "incomplete.rcg"));
@@ -116,8 +118,9 @@ TEST(ServerApp, SigintEndsWithCompleteRenamedLogsAndStopsTheTeams) {
   auto rs = unison::logio::read_rcl(rcl.string(), rc);
   ASSERT_TRUE(rs) << rs.error().message;
   EXPECT_FALSE(rs->last_line_cut);
-  std::printf("[ app ] SIGINT: exit 0, team_l process group stopped, %s complete (%zu lines, %zu player types)\n",
-              rcg.filename().c_str(), s->lines, s->player_types);
+  std::printf(
+      "[ app ] SIGINT: exit 0, team_l process group stopped, %s complete (%zu lines, %zu player types)\n",
+      rcg.filename().c_str(), s->lines, s->player_types);
   fs::remove_all(dir);
 }
 

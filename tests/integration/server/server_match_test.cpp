@@ -32,10 +32,10 @@ std::unique_ptr<net::Transport> udp(std::uint16_t port = 0) {
 }
 
 Options match_options(const fs::path& dir, int half_time_s, std::int64_t seed) {
-  std::vector<std::string> args = {"server::synch_mode=true",  "server::auto_mode=true",
-                                   "server::fullstate_l=true", "server::fullstate_r=true",
-                                   "server::kick_off_wait=10", "server::text_logging=true",
-                                   "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
+  std::vector<std::string> args = {"server::synch_mode=true",      "server::auto_mode=true",
+                                   "server::fullstate_l=true",     "server::fullstate_r=true",
+                                   "server::kick_off_wait=10",     "server::text_logging=true",
+                                   "server::nr_extra_halfs=0",     "server::penalty_shoot_outs=false",
                                    "server::game_log_dated=false", "server::text_log_dated=false"};
   args.push_back(fmt::format("server::half_time={}", half_time_s));
   args.push_back(fmt::format("server::game_log_dir={}", dir.string()));
@@ -68,7 +68,8 @@ MatchRun play_match(const Options& o, std::chrono::system_clock::time_point star
     ADD_FAILURE() << "cannot open the player port";
     return run;
   }
-  server::Server srv(o, std::move(port), [] { return Expected<std::unique_ptr<net::Transport>>(udp()); }, clock);
+  server::Server srv(
+      o, std::move(port), [] { return Expected<std::unique_ptr<net::Transport>>(udp()); }, clock);
   EXPECT_TRUE(srv.open_logs(start));
   const net::Endpoint ep = srv.player_endpoint();
   std::atomic<bool> abort{false};
@@ -228,7 +229,8 @@ TEST(ServerMatchIntegration, FullSynchMatchOf6000CyclesBetweenTwoScriptedTeams) 
     if (m.mode == PlayMode::AfterGoalLeft || m.mode == PlayMode::AfterGoalRight) goal_times.insert(m.time);
   int crossings = 0;
   for (const auto& [t, b] : facts.ball_at) {
-    if (std::fabs(b.x) <= Pitch::kHalfLength + o.server.ball_size || std::fabs(b.y) >= o.server.goal_width / 2.0)
+    if (std::fabs(b.x) <= Pitch::kHalfLength + o.server.ball_size ||
+        std::fabs(b.y) >= o.server.goal_width / 2.0)
       continue;
     ++crossings;
     EXPECT_TRUE(goal_times.count(t)) << "ball in the goal at " << t << " without a goal";
@@ -244,12 +246,13 @@ TEST(ServerMatchIntegration, FullSynchMatchOf6000CyclesBetweenTwoScriptedTeams) 
   EXPECT_EQ(run.stats.clients_gone, 0u);
   EXPECT_GE(run.min_thinks, 6000);
   EXPECT_EQ(run.clients_saw_time_over, 22);
-  std::printf("[ full match ] %zu shows, last time %d, %zu play-mode changes (%d illegal), score %d-%d (%d goals "
-              "checked against the ball), %llu datagrams, %llu synch timeouts, fewest thinks per client %d, "
-              "%.1f s wall\n",
-              summary->shows, summary->last_time, facts.modes.size(), illegal, run.score_l, run.score_r,
-              goals_checked, static_cast<unsigned long long>(run.stats.datagrams),
-              static_cast<unsigned long long>(run.stats.synch_timeouts), run.min_thinks, wall);
+  std::printf(
+      "[ full match ] %zu shows, last time %d, %zu play-mode changes (%d illegal), score %d-%d (%d goals "
+      "checked against the ball), %llu datagrams, %llu synch timeouts, fewest thinks per client %d, "
+      "%.1f s wall\n",
+      summary->shows, summary->last_time, facts.modes.size(), illegal, run.score_l, run.score_r,
+      goals_checked, static_cast<unsigned long long>(run.stats.datagrams),
+      static_cast<unsigned long long>(run.stats.synch_timeouts), run.min_thinks, wall);
   if (!std::getenv("UNISON_KEEP_LOGS")) fs::remove_all(dir);
 }
 
@@ -279,10 +282,11 @@ TEST(ServerMatchIntegration, SameSeedAndSameClientsGiveIdenticalRcgBytes) {
   EXPECT_EQ(bytes[0].size(), bytes[1].size());
   EXPECT_TRUE(bytes[0] == bytes[1]) << "same seed gave different rcg bytes";
   EXPECT_FALSE(bytes[0] == bytes[2]) << "another seed gave the same rcg";
-  std::printf("[ reproducibility ] 2 x 400-cycle matches on seed 7: %zu and %zu bytes, identical: %s (scores %s, "
-              "%s); seed 8: %zu bytes, differs: %s\n",
-              bytes[0].size(), bytes[1].size(), bytes[0] == bytes[1] ? "yes" : "no", scores[0].c_str(),
-              scores[1].c_str(), bytes[2].size(), bytes[0] != bytes[2] ? "yes" : "no");
+  std::printf(
+      "[ reproducibility ] 2 x 400-cycle matches on seed 7: %zu and %zu bytes, identical: %s (scores %s, "
+      "%s); seed 8: %zu bytes, differs: %s\n",
+      bytes[0].size(), bytes[1].size(), bytes[0] == bytes[1] ? "yes" : "no", scores[0].c_str(),
+      scores[1].c_str(), bytes[2].size(), bytes[0] != bytes[2] ? "yes" : "no");
   if (!std::getenv("UNISON_KEEP_LOGS")) fs::remove_all(base);
 }
 

@@ -10,7 +10,8 @@ std::optional<PlayerId> client_player(std::string_view client) {
   if (client.size() < 2 || (client[0] != 'l' && client[0] != 'r')) return std::nullopt;
   int unum = 0;
   const auto r = std::from_chars(client.data() + 1, client.data() + client.size(), unum);
-  if (r.ec != std::errc{} || r.ptr != client.data() + client.size() || unum < 1 || unum > 11) return std::nullopt;
+  if (r.ec != std::errc{} || r.ptr != client.data() + client.size() || unum < 1 || unum > 11)
+    return std::nullopt;
   return PlayerId{client[0] == 'l' ? Side::Left : Side::Right, static_cast<Unum>(unum)};
 }
 
@@ -53,7 +54,8 @@ Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path) {
       s.remove_prefix(static_cast<std::size_t>(r.ptr - s.data()) + 1);
     }
     const std::size_t sp = s.find(' ');
-    if (sp == std::string_view::npos || sp == 0) return unexpected("expected a client name and a datagram", where());
+    if (sp == std::string_view::npos || sp == 0)
+      return unexpected("expected a client name and a datagram", where());
     t.client = std::string(s.substr(0, sp));
     t.text = std::string(s.substr(sp + 1));
     out.push_back(std::move(t));

@@ -64,7 +64,8 @@ ServerReplay replay_on_server(const std::vector<TraceLine>& trace, const server:
   };
   server::Server server(
       options, bind(6000),
-      [&]() -> Expected<std::unique_ptr<net::Transport>> { return std::unique_ptr<net::Transport>(bind(0)); }, clock);
+      [&]() -> Expected<std::unique_ptr<net::Transport>> { return std::unique_ptr<net::Transport>(bind(0)); },
+      clock);
   server.set_trainer_port(bind(6001));
   struct Peer {
     std::unique_ptr<net::MemoryTransport> socket;
@@ -77,8 +78,8 @@ ServerReplay replay_on_server(const std::vector<TraceLine>& trace, const server:
     for (auto& [who, p] : peers)
       while (auto d = p.socket->try_receive()) {
         if (!p.server_port && d->from.port != 6000 && d->from.port != 6001) p.server_port = d->from;
-        out.received[who].push_back(ReplayedMessage{std::string(protocol::truncate_at_nul(d->data)), begin_seen,
-                                                    groups_after_begin});
+        out.received[who].push_back(
+            ReplayedMessage{std::string(protocol::truncate_at_nul(d->data)), begin_seen, groups_after_begin});
       }
   };
   for (const TraceLine& l : trace) {

@@ -70,8 +70,9 @@ TEST(MatchAccuracy, DecisionLogsAgainstTheRcg) {
       if (it == shows.by_time.end() || it->second.first != 1) continue;  // stoppage: ambiguous time
       const auto& show = it->second.second;
       const Side side = j["side"] == "l" ? Side::Left : Side::Right;
-      const auto me = std::find_if(show.players.begin(), show.players.end(),
-                                   [&](const auto& p) { return p.id == PlayerId{side, j["unum"].get<Unum>()}; });
+      const auto me = std::find_if(show.players.begin(), show.players.end(), [&](const auto& p) {
+        return p.id == PlayerId{side, j["unum"].get<Unum>()};
+      });
       if (me == show.players.end()) continue;
       ++records;
       const auto& s = j["self"];
@@ -87,12 +88,14 @@ TEST(MatchAccuracy, DecisionLogsAgainstTheRcg) {
       ball_vel.add(Vec2{b["vx"].get<double>(), b["vy"].get<double>()}.dist({show.ball.vx, show.ball.vy}));
     }
   }
-  std::printf("match %s: %zu decision logs, %ld play_on records compared with %zu shows\n"
-              "  self position error mean %.3f m p95 %.3f m; body error mean %.2f deg p95 %.2f deg\n"
-              "  ball (seen <= 3 cycles, %zu) position error mean %.3f m p95 %.3f m; within 20 m (%zu) mean %.3f m; "
-              "velocity error mean %.3f m/cycle\n",
-              rcg.c_str(), logs.size(), records, shows.by_time.size(), self.mean(), self.p95(), body.mean(), body.p95(),
-              ball.v.size(), ball.mean(), ball.p95(), ball_near.v.size(), ball_near.mean(), ball_vel.mean());
+  std::printf(
+      "match %s: %zu decision logs, %ld play_on records compared with %zu shows\n"
+      "  self position error mean %.3f m p95 %.3f m; body error mean %.2f deg p95 %.2f deg\n"
+      "  ball (seen <= 3 cycles, %zu) position error mean %.3f m p95 %.3f m; within 20 m (%zu) mean %.3f m; "
+      "velocity error mean %.3f m/cycle\n",
+      rcg.c_str(), logs.size(), records, shows.by_time.size(), self.mean(), self.p95(), body.mean(),
+      body.p95(), ball.v.size(), ball.mean(), ball.p95(), ball_near.v.size(), ball_near.mean(),
+      ball_vel.mean());
   ASSERT_GT(records, 1000);
   EXPECT_LE(self.mean(), 0.25);
   EXPECT_LE(self.p95(), 0.6);

@@ -28,7 +28,8 @@ std::vector<std::string> server_datagrams(const std::string& path) {
 }
 
 TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
-  const auto dgrams = server_datagrams(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/player.txt.gz");
+  const auto dgrams =
+      server_datagrams(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/player.txt.gz");
   ASSERT_GT(dgrams.size(), 1000u);
   auto formations = load_formation_set(std::string(UNISON_SOURCE_DIR) + "/formations");
   ASSERT_TRUE(formations) << formations.error().to_string();
@@ -80,10 +81,11 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   const RunSummary s = client.run();
   server.join();
 
-  std::printf("replayed %zu server datagrams + %d garbage: %d thinks, %d answered (%d ending in (done), %d extra "
-              "datagrams), client: %d decisions, %d datagrams received, %d dropped, synch %d; exit: %s\n",
-              dgrams.size(), garbage_sent, thinks, answers, done_last, multi, s.decisions, s.datagrams, s.garbage,
-              s.synch, s.exit_reason.c_str());
+  std::printf(
+      "replayed %zu server datagrams + %d garbage: %d thinks, %d answered (%d ending in (done), %d extra "
+      "datagrams), client: %d decisions, %d datagrams received, %d dropped, synch %d; exit: %s\n",
+      dgrams.size(), garbage_sent, thinks, answers, done_last, multi, s.decisions, s.datagrams, s.garbage,
+      s.synch, s.exit_reason.c_str());
   EXPECT_TRUE(s.synch);
   EXPECT_EQ(client.world().unum(), 11);
   EXPECT_EQ(answers, thinks);
@@ -101,14 +103,18 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
     const auto j = nlohmann::json::parse(line);
     ASSERT_TRUE(j.contains("self") && j.contains("ball") && j.contains("players") && j.contains("action"));
     // The schema of agent/decision-log.md, field by field.
-    ASSERT_TRUE(j["t"].is_number_integer() && j["unum"] == 11 && j["side"].is_string() && j["mode"].is_string());
+    ASSERT_TRUE(j["t"].is_number_integer() && j["unum"] == 11 && j["side"].is_string() &&
+                j["mode"].is_string());
     for (const char* k : {"x", "y", "vx", "vy", "body", "neck", "stamina", "effort", "sigma", "fix"})
       ASSERT_TRUE(j["self"][k].is_number()) << k << " in " << line;
     if (!j["ball"].is_null()) {
-      for (const char* k : {"x", "y", "vx", "vy", "age", "vel_age", "sigma"}) ASSERT_TRUE(j["ball"][k].is_number()) << k;
+      for (const char* k : {"x", "y", "vx", "vy", "age", "vel_age", "sigma"})
+        ASSERT_TRUE(j["ball"][k].is_number()) << k;
     }
-    for (const auto& p : j["players"]) ASSERT_TRUE(p["x"].is_number() && p["age"].is_number() && p["goalie"].is_boolean());
-    ASSERT_TRUE(j["reach"].is_object() && j["dead"].is_array() && j["stuck"].is_boolean() && j["comm"].is_boolean());
+    for (const auto& p : j["players"])
+      ASSERT_TRUE(p["x"].is_number() && p["age"].is_number() && p["goalie"].is_boolean());
+    ASSERT_TRUE(j["reach"].is_object() && j["dead"].is_array() && j["stuck"].is_boolean() &&
+                j["comm"].is_boolean());
     ASSERT_TRUE(j["target"].is_null() || (j["target"].is_array() && j["target"].size() == 2u));
     ASSERT_TRUE(j["commands"].is_string());
     if (!j["ball"].is_null()) ++with_ball;

@@ -84,7 +84,8 @@ Errors run(const Scenario& sc, std::uint64_t seed, WorldModel* out = nullptr) {
       wm.on_see(see);
       for (const auto& o : see.objects)
         if (o.name.kind == protocol::ObjectKind::Ball && o.dist && c >= sc.skip)
-          e.raw_pos.push_back((p.pos + Vec2::polar(*o.dist, p.body + p.neck + Angle::deg(o.dir))).dist(m.ball().pos));
+          e.raw_pos.push_back(
+              (p.pos + Vec2::polar(*o.dist, p.body + p.neck + Angle::deg(o.dir))).dist(m.ball().pos));
     }
     if (c < sc.skip) continue;
     const auto& b = wm.ball();
@@ -124,8 +125,8 @@ TEST(BallFilter, RollingBallNearWithDistChg) {
   sc.ball_vel = Vec2{0.2, 1.2};
   sc.cycles = 30;
   const Summary s = run_seeds(sc, 20);
-  std::printf("[ rolling near ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n, s.pos, s.raw,
-              s.vel);
+  std::printf("[ rolling near ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n, s.pos,
+              s.raw, s.vel);
   ASSERT_GT(s.n, 400u);
   EXPECT_LT(s.pos, 0.25);
   EXPECT_LT(s.pos, 0.6 * s.raw);
@@ -141,8 +142,8 @@ TEST(BallFilter, RollingBallFarWithoutVelocityIsFilteredFromSuccessivePositions)
   sc.cycles = 40;
   sc.skip = 10;
   const Summary s = run_seeds(sc, 20);
-  std::printf("[ rolling far ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n, s.pos, s.raw,
-              s.vel);
+  std::printf("[ rolling far ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n, s.pos,
+              s.raw, s.vel);
   ASSERT_GT(s.n, 400u);
   EXPECT_LT(s.pos, 0.5 * s.raw);
   EXPECT_LT(s.vel, 0.1);
@@ -158,8 +159,9 @@ TEST(BallFilter, StoppedBallFarIsAveragedAsTheObserverMoves) {
   sc.skip = 10;
   sc.before_step = [](int, server::Match&) -> std::optional<BodyCommand> { return Dash{60.0, 0.0}; };
   const Summary s = run_seeds(sc, 20);
-  std::printf("[ still far, observer walking ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n,
-              s.pos, s.raw, s.vel);
+  std::printf(
+      "[ still far, observer walking ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n,
+      s.pos, s.raw, s.vel);
   EXPECT_LT(s.pos, 0.8 * s.raw);
   EXPECT_LT(s.vel, 0.05);
 }
@@ -185,8 +187,10 @@ TEST(BallFilter, KickByAnotherIsDetectedAndTheVelocityReset) {
     resets += wm.ball().resets;
     for (std::size_t i = 20; i < e.vel.size(); ++i) after += e.vel[i], ++n_after;
   }
-  std::printf("[ kick by another ] %d resets over 20 runs; velocity error from 5 cycles after the kick %.3f m/cycle\n",
-              resets, after / n_after);
+  std::printf(
+      "[ kick by another ] %d resets over 20 runs; velocity error from 5 cycles after the kick %.3f "
+      "m/cycle\n",
+      resets, after / n_after);
   EXPECT_GE(resets, 20);
   EXPECT_LE(resets, 30);  // nearly no false alarms
   EXPECT_LT(after / n_after, 0.06);
@@ -213,8 +217,8 @@ TEST(BallFilter, KickOfAFarBallIsFollowedFromItsDisplacement) {
     for (std::size_t i = 8; i < 15 && i < e.vel.size(); ++i) before += e.vel[i], ++nb;
     for (std::size_t i = 26; i < e.vel.size(); ++i) after += e.vel[i], ++na;
   }
-  std::printf("[ far kick ] velocity error before the kick %.3f, from 10 cycles after it %.3f m/cycle\n", before / nb,
-              after / na);
+  std::printf("[ far kick ] velocity error before the kick %.3f, from 10 cycles after it %.3f m/cycle\n",
+              before / nb, after / na);
   EXPECT_LT(before / nb, 0.1);
   EXPECT_LT(after / na, 0.15);
 }
@@ -272,9 +276,10 @@ TEST(BallFilter, HeardBallIsWeakerEvidenceAndDoesNotCountAsSeen) {
   h.message = encode_say(say);
   wm.on_hear(h);
   const auto& b = wm.ball();
-  std::printf("[ heard ball ] estimate (%.2f, %.2f) v (%.2f, %.2f), pos_age %d heard_age %d info_age %d sigma %.2f\n",
-              b.state.pos.x, b.state.pos.y, b.state.vel.x, b.state.vel.y, b.pos_age, b.heard_age, b.info_age(),
-              b.pos_sigma);
+  std::printf(
+      "[ heard ball ] estimate (%.2f, %.2f) v (%.2f, %.2f), pos_age %d heard_age %d info_age %d sigma %.2f\n",
+      b.state.pos.x, b.state.pos.y, b.state.vel.x, b.state.vel.y, b.pos_age, b.heard_age, b.info_age(),
+      b.pos_sigma);
   EXPECT_EQ(b.pos_age, 5);
   EXPECT_EQ(b.heard_age, 1);
   EXPECT_EQ(b.info_age(), 1);
@@ -293,8 +298,8 @@ TEST(BallFilter, GaussianSeeProtocol19) {
   sc.cycles = 40;
   sc.skip = 10;
   const Summary s = run_seeds(sc, 20);
-  std::printf("[ v19 gaussian_see ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n, s.pos,
-              s.raw, s.vel);
+  std::printf("[ v19 gaussian_see ] %zu cycles: pos %.3f m (raw sighting %.3f m), vel %.3f m/cycle\n", s.n,
+              s.pos, s.raw, s.vel);
   EXPECT_LT(s.pos, s.raw);
   EXPECT_LT(s.vel, 0.1);
 }

@@ -17,7 +17,8 @@
 namespace unison::testing {
 
 /// The body command and turn_neck of one client datagram.
-inline std::pair<std::optional<BodyCommand>, std::optional<TurnNeck>> body_and_neck(std::string_view datagram) {
+inline std::pair<std::optional<BodyCommand>, std::optional<TurnNeck>> body_and_neck(
+    std::string_view datagram) {
   std::pair<std::optional<BodyCommand>, std::optional<TurnNeck>> out;
   auto cmds = protocol::parse_player_commands(datagram);
   if (!cmds) return out;

@@ -18,7 +18,9 @@ TEST(SayCodec, RoundTripWithinTheGrid) {
     }
     const std::string t = encode_say(s);
     ASSERT_LE(t.size(), 10u);
-    for (char c : t) ASSERT_TRUE(std::isalnum(static_cast<unsigned char>(c)) || std::string("-.+*/?<>_").find(c) != std::string::npos);
+    for (char c : t)
+      ASSERT_TRUE(std::isalnum(static_cast<unsigned char>(c)) ||
+                  std::string("-.+*/?<>_").find(c) != std::string::npos);
     const auto d = decode_say(t);
     ASSERT_TRUE(d) << t;
     EXPECT_LE(d->sender_pos.dist(s.sender_pos), 0.15);

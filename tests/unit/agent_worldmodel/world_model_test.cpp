@@ -43,19 +43,21 @@ ReplayCounts replay_transcript(const std::string& path, WorldModel& wm) {
 }
 
 TEST(WorldModelTranscript, EveryDatagramOfThePlayerAndGoalieTranscripts) {
-  for (const auto& [file, goalie, unum] : {std::tuple{"player.txt.gz", false, 11}, std::tuple{"goalie.txt.gz", true, 1}}) {
+  for (const auto& [file, goalie, unum] :
+       {std::tuple{"player.txt.gz", false, 11}, std::tuple{"goalie.txt.gz", true, 1}}) {
     WorldModel wm;
     wm.set_team_name("HELIOS_A");
     wm.set_identity(Side::Left, unum, goalie);
     const auto c = replay_transcript(kFix + "transcripts/" + file, wm);
-    std::printf("%s: %d server datagrams (%d used by the world model, %d unparsed), %d client datagrams; "
-                "sees %d sense_bodies %d hears %d; localized %d/%d; players tracked now %zu (created %d dropped %d); "
-                "mode %s score %d-%d; self (%.2f, %.2f) body %.1f\n",
-                file, c.server, c.used, c.garbage, c.client, wm.stats().sees, wm.stats().sense_bodies,
-                wm.stats().hears, wm.stats().localizations, wm.stats().sees, wm.players().size(),
-                wm.stats().players_created, wm.stats().players_dropped, std::string(to_string(wm.play_mode())).c_str(),
-                wm.our_score(), wm.opp_score(), wm.self().state.pos.x, wm.self().state.pos.y,
-                wm.self().state.body.deg());
+    std::printf(
+        "%s: %d server datagrams (%d used by the world model, %d unparsed), %d client datagrams; "
+        "sees %d sense_bodies %d hears %d; localized %d/%d; players tracked now %zu (created %d dropped %d); "
+        "mode %s score %d-%d; self (%.2f, %.2f) body %.1f\n",
+        file, c.server, c.used, c.garbage, c.client, wm.stats().sees, wm.stats().sense_bodies,
+        wm.stats().hears, wm.stats().localizations, wm.stats().sees, wm.players().size(),
+        wm.stats().players_created, wm.stats().players_dropped,
+        std::string(to_string(wm.play_mode())).c_str(), wm.our_score(), wm.opp_score(), wm.self().state.pos.x,
+        wm.self().state.pos.y, wm.self().state.body.deg());
     EXPECT_GT(c.server, 1000);
     EXPECT_GT(wm.stats().sees, 100);
     EXPECT_EQ(wm.unum(), unum);
@@ -91,8 +93,8 @@ TEST(WorldModelTranscript, TruncatedAndGarbageDatagramsAreDropped) {
     else
       ++dropped;
   }
-  std::printf("truncated/garbage datagrams fed %d, refused by the parser %d; model still at time %d\n", fed, dropped,
-              wm.time());
+  std::printf("truncated/garbage datagrams fed %d, refused by the parser %d; model still at time %d\n", fed,
+              dropped, wm.time());
   EXPECT_GT(dropped, fed / 2);
 }
 
@@ -121,8 +123,9 @@ struct ErrStats {
 ErrStats replay_golden(const std::string& run, const std::string& who, Side side, Unum unum, bool gaussian,
                        int version) {
   const auto main_lines = testing::read_lines(kFix + "golden/sensors/" + run + ".txt.gz");
-  const auto other_lines =
-      who == "l1" ? std::vector<std::string>{} : testing::read_lines(kFix + "golden/sensors/" + run + "_others.txt.gz");
+  const auto other_lines = who == "l1"
+                               ? std::vector<std::string>{}
+                               : testing::read_lines(kFix + "golden/sensors/" + run + "_others.txt.gz");
   std::map<Cycle, std::map<std::pair<char, int>, Truth>> truth;
   std::deque<std::pair<Cycle, std::string>> cmds;
   const std::string s_tag = "S> " + who + " ", c_tag = " " + who + " ";
@@ -138,7 +141,8 @@ ErrStats replay_golden(const std::string& run, const std::string& who, Side side
     } else if (l.rfind("C> ", 0) == 0) {
       const auto sp1 = l.find(' ', 3);
       const auto sp2 = l.find(' ', sp1 + 1);
-      if (l.substr(sp1, sp2 - sp1 + 1) == c_tag) cmds.emplace_back(std::stoi(l.substr(3, sp1 - 3)), l.substr(sp2 + 1));
+      if (l.substr(sp1, sp2 - sp1 + 1) == c_tag)
+        cmds.emplace_back(std::stoi(l.substr(3, sp1 - 3)), l.substr(sp2 + 1));
     }
   }
   WorldModelConfig cfg;
@@ -175,14 +179,16 @@ ErrStats replay_golden(const std::string& run, const std::string& who, Side side
     st.body.push_back(std::fabs(Angle::normalize_deg(wm.self().state.body.deg() - t.body)));
     const auto& b = wm.ball();
     if (b.known && b.pos_age <= 3) st.ball.push_back(b.state.pos.dist(t.ball));
-    if (b.known && b.pos_age <= 3 && b.seen_dist && *b.seen_dist <= 20.0) st.ball_near.push_back(b.state.pos.dist(t.ball));
+    if (b.known && b.pos_age <= 3 && b.seen_dist && *b.seen_dist <= 20.0)
+      st.ball_near.push_back(b.state.pos.dist(t.ball));
     if (b.known && b.vel_age == 0) st.ball_vel.push_back(b.state.vel.dist(t.ball_vel));
     if (std::getenv("WM_DEBUG"))
-      std::printf("DBG %s t=%d self err %.2f est (%.2f,%.2f) true (%.2f,%.2f) | ball age %d err %.2f est (%.2f,%.2f) "
-                  "true (%.2f,%.2f) vel est (%.2f,%.2f) true (%.2f,%.2f) sig %.2f\n",
-                  who.c_str(), wm.time(), st.self.back(), wm.self().state.pos.x, wm.self().state.pos.y, t.pos.x,
-                  t.pos.y, b.pos_age, b.state.pos.dist(t.ball), b.state.pos.x, b.state.pos.y, t.ball.x, t.ball.y,
-                  b.state.vel.x, b.state.vel.y, t.ball_vel.x, t.ball_vel.y, b.pos_sigma);
+      std::printf(
+          "DBG %s t=%d self err %.2f est (%.2f,%.2f) true (%.2f,%.2f) | ball age %d err %.2f est (%.2f,%.2f) "
+          "true (%.2f,%.2f) vel est (%.2f,%.2f) true (%.2f,%.2f) sig %.2f\n",
+          who.c_str(), wm.time(), st.self.back(), wm.self().state.pos.x, wm.self().state.pos.y, t.pos.x,
+          t.pos.y, b.pos_age, b.state.pos.dist(t.ball), b.state.pos.x, b.state.pos.y, t.ball.x, t.ball.y,
+          b.state.vel.x, b.state.vel.y, t.ball_vel.x, t.ball_vel.y, b.pos_sigma);
   }
   return st;
 }
@@ -202,11 +208,13 @@ TEST(WorldModelGolden, SelfAndBallErrorsAgainstFullstate) {
                         Case{"sensors_v18", "r2", Side::Right, 2, false, 18},
                         Case{"sensors_v19_gaussian", "r2", Side::Right, 2, true, 19}}) {
     const ErrStats st = replay_golden(c.run, c.who, c.side, c.unum, c.gaussian, c.version);
-    std::printf("%-22s %s: sees %zu self pos err mean %.3f p95 %.3f m, body err mean %.2f deg; ball (seen <= 3 "
-                "cycles) %zu: err mean %.3f p95 %.3f m (within 20 m: %zu, mean %.3f m); ball vel measured %zu: err mean %.3f m/cycle\n",
-                c.run, c.who, st.self.size(), ErrStats::mean(st.self), ErrStats::p95(st.self), ErrStats::mean(st.body),
-                st.ball.size(), ErrStats::mean(st.ball), ErrStats::p95(st.ball), st.ball_near.size(), ErrStats::mean(st.ball_near), st.ball_vel.size(),
-                ErrStats::mean(st.ball_vel));
+    std::printf(
+        "%-22s %s: sees %zu self pos err mean %.3f p95 %.3f m, body err mean %.2f deg; ball (seen <= 3 "
+        "cycles) %zu: err mean %.3f p95 %.3f m (within 20 m: %zu, mean %.3f m); ball vel measured %zu: err "
+        "mean %.3f m/cycle\n",
+        c.run, c.who, st.self.size(), ErrStats::mean(st.self), ErrStats::p95(st.self),
+        ErrStats::mean(st.body), st.ball.size(), ErrStats::mean(st.ball), ErrStats::p95(st.ball),
+        st.ball_near.size(), ErrStats::mean(st.ball_near), st.ball_vel.size(), ErrStats::mean(st.ball_vel));
     ASSERT_GT(st.self.size(), 150u);
     EXPECT_LT(ErrStats::mean(st.self), 0.25);
     EXPECT_LT(ErrStats::p95(st.self), 0.6);

@@ -18,14 +18,14 @@ struct Program {
   po::options_description desc{"test options"};
   Program() {
     desc.add_options()("help", "help")("team,t", po::value(&team)->default_value(team), "team")(
-        "port,p", po::value(&port)->default_value(port), "port")("goalie,g", po::bool_switch(&goalie), "goalie")(
-        "config", po::value(&config), "config file");
+        "port,p", po::value(&port)->default_value(port), "port")(
+        "goalie,g", po::bool_switch(&goalie), "goalie")("config", po::value(&config), "config file");
   }
   std::optional<int> run(std::vector<const char*> args) {
     args.insert(args.begin(), "prog");
     po::variables_map vm;
-    return parse({.program = "prog", .visible = &desc, .config_option = "config"}, static_cast<int>(args.size()),
-                 args.data(), vm);
+    return parse({.program = "prog", .visible = &desc, .config_option = "config"},
+                 static_cast<int>(args.size()), args.data(), vm);
   }
 };
 
@@ -76,8 +76,11 @@ TEST(CliParse, PositionalArgumentsAreRequiredWhenNamed) {
   hidden.add_options()("files", po::value(&files));
   po::positional_options_description pos;
   pos.add("files", -1);
-  const ParseSpec spec{
-      .program = "tool", .visible = &visible, .hidden = &hidden, .positional = &pos, .positional_name = "files"};
+  const ParseSpec spec{.program = "tool",
+                       .visible = &visible,
+                       .hidden = &hidden,
+                       .positional = &pos,
+                       .positional_name = "files"};
   std::vector<const char*> args{"tool", "a.rcg", "--json", "b.rcl"};
   po::variables_map vm;
   EXPECT_EQ(parse(spec, static_cast<int>(args.size()), args.data(), vm), std::nullopt);

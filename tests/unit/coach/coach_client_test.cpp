@@ -21,7 +21,8 @@ namespace {
 
 std::vector<std::string> server_datagrams() {
   std::vector<std::string> out;
-  auto r = logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/coach.txt.gz");
+  auto r =
+      logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/coach.txt.gz");
   if (!r) return out;
   while (auto l = r->next()) {
     if (l->rfind("S> ", 0) != 0) continue;
@@ -127,12 +128,13 @@ TEST(CoachClient, ReplayOfARealTranscriptAssignsTypesBeforeKickOff) {
   const CoachSummary s = coach.run();
   server.join();
 
-  std::printf("replayed %zu server datagrams + %d garbage: %d thinks, %d (done), %d (eye on), %d type changes "
-              "accepted, %d refused, %d other; coach: %d see_global, %d datagrams, %d dropped, %d warnings, "
-              "%d changes sent / %d confirmed, synch %d; exit: %s\n",
-              dgrams.size(), fs.garbage_sent, fs.thinks, fs.dones, fs.eye_on, static_cast<int>(fs.changes.size()),
-              fs.refused, fs.other, s.see_globals, s.datagrams, s.garbage, s.warnings, s.changes_sent, s.changes_ok,
-              s.synch, s.exit_reason.c_str());
+  std::printf(
+      "replayed %zu server datagrams + %d garbage: %d thinks, %d (done), %d (eye on), %d type changes "
+      "accepted, %d refused, %d other; coach: %d see_global, %d datagrams, %d dropped, %d warnings, "
+      "%d changes sent / %d confirmed, synch %d; exit: %s\n",
+      dgrams.size(), fs.garbage_sent, fs.thinks, fs.dones, fs.eye_on, static_cast<int>(fs.changes.size()),
+      fs.refused, fs.other, s.see_globals, s.datagrams, s.garbage, s.warnings, s.changes_sent, s.changes_ok,
+      s.synch, s.exit_reason.c_str());
   EXPECT_EQ(coach.side(), Side::Left);
   EXPECT_TRUE(s.synch);
   EXPECT_GE(fs.eye_on, 1);
@@ -199,8 +201,10 @@ TEST(CoachClient, WaitsForTheTeamThenAssignsLateComersAndRespectsRefusals) {
   stamina.extra_stamina = 90;
   stamina.dash_power_rate = 0.0052;
   stamina.player_decay = 0.45;
-  for (const auto& t : {PlayerType::default_type(sp), fast, stamina}) EXPECT_TRUE(feed(protocol::serialize(t, 18)));
-  const std::string players = R"(((p "T" 1 goalie) -50 0 0 0 0 0) ((p "T" 9) -1 -10 0 0 0 0) ((p "T" 10) -1 10 0 0 0 0) ((p "T" 11) -1 0 0 0 0 0) ((p "Other" 11) 1 0 0 0 0 0))";
+  for (const auto& t : {PlayerType::default_type(sp), fast, stamina})
+    EXPECT_TRUE(feed(protocol::serialize(t, 18)));
+  const std::string players =
+      R"(((p "T" 1 goalie) -50 0 0 0 0 0) ((p "T" 9) -1 -10 0 0 0 0) ((p "T" 10) -1 10 0 0 0 0) ((p "T" 11) -1 0 0 0 0 0) ((p "Other" 11) 1 0 0 0 0 0))";
   EXPECT_EQ(coach.side(), Side::Right);
   for (int i = 0; i < 2; ++i) EXPECT_TRUE(feed("(see_global 0 ((b) 0 0 0 0) " + players + ")"));
   EXPECT_FALSE(coach.assignment());  // waiting for the rest of the team
@@ -255,7 +259,8 @@ TEST(CoachClient, NeverCrashesOnAnyDatagramOfTheTranscriptsOrTheirMutations) {
   };
   int fed = 0, mutated = 0;
   for (const char* name : {"coach", "player", "goalie", "trainer"}) {
-    auto r = logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/" + name + ".txt.gz");
+    auto r = logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/" + name +
+                                     ".txt.gz");
     ASSERT_TRUE(r) << name;
     while (auto l = r->next()) {
       const auto close = l->find("] ");
@@ -278,9 +283,10 @@ TEST(CoachClient, NeverCrashesOnAnyDatagramOfTheTranscriptsOrTheirMutations) {
       }
     }
   }
-  std::printf("fed %d transcript datagrams and %d mutations: %d parsed, %d dropped as garbage, %d changes sent\n", fed,
-              mutated, coach.summary().datagrams - coach.summary().garbage, coach.summary().garbage,
-              coach.summary().changes_sent);
+  std::printf(
+      "fed %d transcript datagrams and %d mutations: %d parsed, %d dropped as garbage, %d changes sent\n",
+      fed, mutated, coach.summary().datagrams - coach.summary().garbage, coach.summary().garbage,
+      coach.summary().changes_sent);
   EXPECT_EQ(coach.summary().datagrams, fed + mutated);
   EXPECT_GT(coach.summary().garbage, 0);
 }

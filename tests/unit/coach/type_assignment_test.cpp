@@ -23,7 +23,8 @@ struct Recorded {
 
 Recorded recorded() {
   Recorded r;
-  auto in = logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/coach.txt.gz");
+  auto in =
+      logio::LineReader::open(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/transcripts/coach.txt.gz");
   if (!in) return r;
   while (auto l = in->next()) {
     const auto close = l->find("] ");
@@ -31,7 +32,8 @@ Recorded recorded() {
     const std::string_view text = l->substr(close + 2);
     if (l->rfind("C> ", 0) == 0 && text.rfind("(change_player_type ", 0) == 0) {
       int u = 0, t = 0;
-      if (std::sscanf(std::string(text).c_str(), "(change_player_type %d %d)", &u, &t) == 2) r.helios_choice[u] = t;
+      if (std::sscanf(std::string(text).c_str(), "(change_player_type %d %d)", &u, &t) == 2)
+        r.helios_choice[u] = t;
       continue;
     }
     if (l->rfind("S> ", 0) != 0) continue;
@@ -76,8 +78,9 @@ TEST(TypeProfile, FiguresOfTheRecordedTypesFollowTheDashModel) {
     ++checked;
   }
   const TypeProfile p0 = type_profile(r.types[0], r.sp);
-  std::printf("checked %d type profiles; type 0: top %.3f m/cycle, %d-cycle sprint %.2f m, held %.3f m/cycle\n",
-              checked, p0.real_speed_max, TypeProfile::kSprintCycles, p0.sprint_distance, p0.sustainable_speed);
+  std::printf(
+      "checked %d type profiles; type 0: top %.3f m/cycle, %d-cycle sprint %.2f m, held %.3f m/cycle\n",
+      checked, p0.real_speed_max, TypeProfile::kSprintCycles, p0.sprint_distance, p0.sustainable_speed);
   EXPECT_NEAR(p0.real_speed_max, 1.0, 1e-9);  // 100 * 0.006 * 1 / (1 - 0.4)
 }
 
@@ -92,9 +95,9 @@ TEST(RoleDemands, FromTheNormalFormation) {
   EXPECT_EQ(priorities.size(), 11u);
   EXPECT_EQ(roles[0].need, RoleNeed::KeepDefault);
   for (Unum u : {9, 10, 11}) EXPECT_EQ(roles[u - 1].need, RoleNeed::Speed) << u;
-  for (Unum u : {4, 5}) EXPECT_TRUE(roles[u - 1].wing) << u;       // side backs
+  for (Unum u : {4, 5}) EXPECT_TRUE(roles[u - 1].wing) << u;  // side backs
   for (Unum u : {4, 5}) EXPECT_EQ(roles[u - 1].need, RoleNeed::Speed) << u;
-  EXPECT_EQ(roles[5].need, RoleNeed::Stamina);                      // defensive half
+  EXPECT_EQ(roles[5].need, RoleNeed::Stamina);  // defensive half
   for (Unum u : {2, 3}) EXPECT_EQ(roles[u - 1].need, RoleNeed::Balanced) << u;
   // The centre forward picks first, the goalie last.
   EXPECT_EQ(roles[10].priority, 0);
@@ -115,7 +118,8 @@ TEST(AssignPlayerTypes, BeforeKickOffEveryFieldPlayerGetsAFittingDistinctType) {
   EXPECT_FALSE(rules.max_changes);  // free before the first kick-off
   const TeamTypes team = all_present();
   const TypeAssignment a = assign_player_types(r.types, r.sp, roles, rules, team);
-  ASSERT_TRUE(check_assignment(a, roles, rules, team, 18)) << check_assignment(a, roles, rules, team, 18).error().to_string();
+  ASSERT_TRUE(check_assignment(a, roles, rules, team, 18))
+      << check_assignment(a, roles, rules, team, 18).error().to_string();
   // allow_mult_default_type 0: the server would hand out the lowest free ids to anyone left
   // alone at kick-off, so all eleven are assigned, the goalie type 0 first (as helios-base does).
   ASSERT_EQ(a.changes.size(), 11u);
@@ -138,12 +142,13 @@ TEST(AssignPlayerTypes, BeforeKickOffEveryFieldPlayerGetsAFittingDistinctType) {
     const int t = a.types[role.unum - 1];
     const auto* p = s.profile(t);
     ASSERT_NE(p, nullptr);
-    std::printf("unum %2d %-15s %-9s -> type %2d (helios %2d): top %.3f sprint %.2f m held %.3f inc %.1f extra %.1f "
-                "score %.3f\n",
-                role.unum, role.name.c_str(), std::string(role_need_name(role.need)).c_str(), t,
-                r.helios_choice.count(role.unum) ? r.helios_choice.at(role.unum) : -1, p->real_speed_max,
-                p->sprint_distance, p->sustainable_speed, p->stamina_inc_max, p->extra_stamina,
-                a.scores[role.unum - 1]);
+    std::printf(
+        "unum %2d %-15s %-9s -> type %2d (helios %2d): top %.3f sprint %.2f m held %.3f inc %.1f extra %.1f "
+        "score %.3f\n",
+        role.unum, role.name.c_str(), std::string(role_need_name(role.need)).c_str(), t,
+        r.helios_choice.count(role.unum) ? r.helios_choice.at(role.unum) : -1, p->real_speed_max,
+        p->sprint_distance, p->sustainable_speed, p->stamina_inc_max, p->extra_stamina,
+        a.scores[role.unum - 1]);
     ours += a.scores[role.unum - 1];
     if (r.helios_choice.count(role.unum)) helios += s.score(r.helios_choice.at(role.unum), role.need);
     if (role.type == RoleType::Forward) {
@@ -154,9 +159,11 @@ TEST(AssignPlayerTypes, BeforeKickOffEveryFieldPlayerGetsAFittingDistinctType) {
   }
   ASSERT_GT(nfw, 0);
   ASSERT_GT(nmf, 0);
-  std::printf("forwards: mean speed score %.3f stamina %.3f; central midfielders: speed %.3f stamina %.3f; total role "
-              "score ours %.3f vs helios-base's choice %.3f\n",
-              fw_speed / nfw, fw_sta / nfw, mf_speed / nmf, mf_sta / nmf, ours, helios);
+  std::printf(
+      "forwards: mean speed score %.3f stamina %.3f; central midfielders: speed %.3f stamina %.3f; total "
+      "role "
+      "score ours %.3f vs helios-base's choice %.3f\n",
+      fw_speed / nfw, fw_sta / nfw, mf_speed / nmf, mf_sta / nmf, ours, helios);
   EXPECT_GT(fw_speed / nfw, mf_speed / nmf);
   EXPECT_GT(mf_sta / nmf, fw_sta / nfw);
   // The centre forward (first pick) gets the best speed-role type of all.
@@ -198,8 +205,8 @@ TEST(AssignPlayerTypes, RulesOfTheServerAreKept) {
   ++cases;
   // A type already used pt_max times after kick-off is not available any more.
   std::vector<int> used(18, 0);
-  const auto full = assign_player_types(r.types, r.sp, roles, substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff),
-                                        all_present());
+  const auto full = assign_player_types(
+      r.types, r.sp, roles, substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff), all_present());
   used[full.changes.front().type] = 1;
   rules = substitution_rules(r.pp, r.sp, 1200, PlayMode::FreeKickLeft, 0, used);
   a = assign_player_types(r.types, r.sp, roles, rules, all_present());
@@ -212,7 +219,7 @@ TEST(AssignPlayerTypes, RulesOfTheServerAreKept) {
 
   // Absent players and players already substituted are not touched; their types stay taken.
   TeamTypes team = all_present();
-  team.present[6] = false;       // unum 7 not connected
+  team.present[6] = false;         // unum 7 not connected
   team.type[10] = full.types[10];  // the centre forward already has the best speed type
   team.substituted[10] = true;
   rules = substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff);
@@ -246,12 +253,14 @@ TEST(AssignPlayerTypes, RulesOfTheServerAreKept) {
   TypeAssignment bad = full;
   bad.changes.push_back(TypeChange{1, 5, 0, 0});
   bad.types[0] = 5;
-  EXPECT_FALSE(check_assignment(bad, roles, substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff), all_present(), 18));
+  EXPECT_FALSE(check_assignment(bad, roles, substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff),
+                                all_present(), 18));
   bad = full;
   bad.types[2] = bad.types[3];
   for (auto& c : bad.changes)
     if (c.unum == 3) c.type = bad.types[3];
-  EXPECT_FALSE(check_assignment(bad, roles, substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff), all_present(), 18));
+  EXPECT_FALSE(check_assignment(bad, roles, substitution_rules(r.pp, r.sp, 0, PlayMode::BeforeKickOff),
+                                all_present(), 18));
   ++cases;
   std::printf("checked %d rule cases\n", cases);
 }
@@ -276,7 +285,8 @@ TEST(AssignPlayerTypes, DegenerateTablesDoNotBreakIt) {
   // With allow_mult_default_type identical types are not worth a change.
   PlayerParams mult;
   mult.allow_mult_default_type = true;
-  a = assign_player_types(same, sp, roles, substitution_rules(mult, sp, 0, PlayMode::BeforeKickOff), all_present());
+  a = assign_player_types(same, sp, roles, substitution_rules(mult, sp, 0, PlayMode::BeforeKickOff),
+                          all_present());
   EXPECT_TRUE(a.changes.empty());
   // No types at all.
   a = assign_player_types(std::span<const PlayerType>{}, sp, roles, rules, all_present());

@@ -131,8 +131,8 @@ TEST(GreedyVsOptimal, AgreeWhenEveryActionHasItsOwnCheapestRobot) {
     ASSERT_GE(gd.total + 1e-9, od.total);
     differ_random += std::fabs(gd.total - od.total) > 1e-9;
   }
-  std::printf("greedy == optimal on %d/%d structured cases; on random ones they differ in %d/%d\n", agreed, trials,
-              differ_random, trials);
+  std::printf("greedy == optimal on %d/%d structured cases; on random ones they differ in %d/%d\n", agreed,
+              trials, differ_random, trials);
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ TEST(MentalSimulation, SameInputsGiveTheSameAssignmentOnEveryAgent) {
     std::vector<Vec2> opps;
     for (int i = 0; i < 8; ++i) opps.push_back({x(rng), y(rng)});
     Vec2 ball{x(rng), y(rng)};
-    if (trial % 3 == 0) ball = t[static_cast<std::size_t>(2 + trial % 9)].state.pos + Vec2{0.3, 0.0};  // someone holds it
+    if (trial % 3 == 0)
+      ball = t[static_cast<std::size_t>(2 + trial % 9)].state.pos + Vec2{0.3, 0.0};  // someone holds it
     const Vec2 bv = trial % 3 == 0 ? Vec2{} : Vec2{v(rng), v(rng)};
     std::optional<TeamAssignment> first;
     std::optional<std::vector<Entry>> first_team;
@@ -51,8 +52,9 @@ TEST(MentalSimulation, SameInputsGiveTheSameAssignmentOnEveryAgent) {
         EXPECT_LE(a.ball_handlers().size(), 1u) << "trial " << trial;
         if (a.ball_handlers().size() > 1)
           for (const auto& e : a.entries)
-            std::printf("  %d %s cost %.2f pos %.1f %.1f ball %.1f %.1f\n", e.unum, std::string(task_name(e.task)).c_str(),
-                        e.cost.value_or(-1), own.mate(e.unum)->state.pos.x, own.mate(e.unum)->state.pos.y, ball.x, ball.y);
+            std::printf("  %d %s cost %.2f pos %.1f %.1f ball %.1f %.1f\n", e.unum,
+                        std::string(task_name(e.task)).c_str(), e.cost.value_or(-1),
+                        own.mate(e.unum)->state.pos.x, own.mate(e.unum)->state.pos.y, ball.x, ball.y);
         continue;
       }
       ASSERT_EQ(a.entries.size(), first->entries.size());
@@ -129,8 +131,8 @@ std::vector<Mate> two_chasers() {
   return {mate(1, {-49, 0}, 0, true), mate(4, {0, -5}, 90.0), mate(9, {0, 5.5}, -90.0)};
 }
 
-TeamDecision decide_for(Unum me, std::vector<Mate> t, const test::Env& env, const CostModel& m, Vec2 ball = {0, 0},
-                        Vec2 vel = {}) {
+TeamDecision decide_for(Unum me, std::vector<Mate> t, const test::Env& env, const CostModel& m,
+                        Vec2 ball = {0, 0}, Vec2 vel = {}) {
   (void)env;
   auto own = view(me, std::move(t), ball, vel);
   own.claims_on = true;

@@ -23,8 +23,8 @@ struct Env {
   ServerParams sp{};
   std::vector<PlayerType> types{PlayerType{}};
   predictor::Projector proj = [] {
-    auto p = predictor::Projector::load(std::string(UNISON_SOURCE_DIR) + "/learning/models/projector.nn", ServerParams{},
-                                        PlayerType{});
+    auto p = predictor::Projector::load(std::string(UNISON_SOURCE_DIR) + "/learning/models/projector.nn",
+                                        ServerParams{}, PlayerType{});
     if (!p) throw std::runtime_error(p.error().to_string());
     return std::move(*p);
   }();

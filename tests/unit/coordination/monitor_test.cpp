@@ -8,8 +8,8 @@ namespace unison::coordination {
 namespace {
 
 predictor::Dynamics load_delta() {
-  auto d = predictor::Dynamics::load(std::string(UNISON_SOURCE_DIR) + "/learning/models/dynamics.nn", ServerParams{},
-                                     PlayerType{});
+  auto d = predictor::Dynamics::load(std::string(UNISON_SOURCE_DIR) + "/learning/models/dynamics.nn",
+                                     ServerParams{}, PlayerType{});
   if (!d) throw std::runtime_error(d.error().to_string());
   return std::move(*d);
 }
@@ -39,8 +39,8 @@ TEST(StuckDetector, CommandedMotionThatDoesNotHappenMeansStuck) {
   }
   EXPECT_FALSE(s.stuck());
   EXPECT_EQ(free_cycles, StuckParams{}.cycles_to_free);
-  std::printf("stuck after %d cycles of blocked dashes, free after %d cycles of motion as Δ predicts\n", cycles,
-              free_cycles);
+  std::printf("stuck after %d cycles of blocked dashes, free after %d cycles of motion as Δ predicts\n",
+              cycles, free_cycles);
 }
 
 TEST(StuckDetector, NoCommandedMotionIsNoEvidence) {
@@ -67,7 +67,7 @@ TEST(DeadDetector, StillAndSilentIsDeadMovingAgainIsAlive) {
   long now = 0;
   for (; now < p.silent_cycles + 5; ++now) {
     d.tick();
-    d.observe_seen(5, {10.0, 3.0}, d.now());  // 5 stands still
+    d.observe_seen(5, {10.0, 3.0}, d.now());              // 5 stands still
     d.observe_seen(6, {10.0 + now * 0.3, 3.0}, d.now());  // 6 runs
     if (now % 20 == 0) d.observe_heard(7, d.now());       // 7 stands but talks
     d.observe_seen(7, {0.0, 0.0}, d.now());

@@ -14,8 +14,8 @@ using test::view;
 std::vector<Mate> team() {
   std::vector<Mate> t;
   t.push_back(mate(1, {-50.0, 0.0}, 0.0, true));
-  const Vec2 pos[10] = {{-35, -15}, {-35, -5}, {-35, 5}, {-35, 15}, {-20, -10},
-                        {-20, 10},  {-10, -20}, {-10, 20}, {-5, -5}, {-5, 5}};
+  const Vec2 pos[10] = {{-35, -15}, {-35, -5},  {-35, 5},  {-35, 15}, {-20, -10},
+                        {-20, 10},  {-10, -20}, {-10, 20}, {-5, -5},  {-5, 5}};
   for (int i = 0; i < 10; ++i) t.push_back(mate(static_cast<Unum>(i + 2), pos[i]));
   return t;
 }
@@ -43,8 +43,8 @@ TEST_F(Soccer, HolderNearGoalShootsAndNobodyElseGoesToTheBall) {
 
 TEST_F(Soccer, PassGoesToTheOpenReceiverWhoDecidesReceivePass) {
   auto t = team();
-  t[6].state.pos = {0.0, 0.0};     // 7 holds the ball at the centre
-  t[10].state.pos = {15.0, 5.0};   // 11 is ahead, free
+  t[6].state.pos = {0.0, 0.0};    // 7 holds the ball at the centre
+  t[10].state.pos = {15.0, 5.0};  // 11 is ahead, free
   const auto v = view(7, t, {0.4, 0.0}, {}, {{3.0, -8.0}, {30.0, 20.0}});
   const auto m = env.model();
   const auto a = assign_team(v, m, test::formations(), p);
@@ -180,7 +180,8 @@ TEST_F(Soccer, Eq8DetourAroundAnAssignedTarget) {
   EXPECT_DOUBLE_EQ(m.cycles_avoiding(r, t, off_path, 2.0), direct);
   const double around = m.cycles_avoiding(r, t, on_path, 2.0);
   EXPECT_GT(around, direct);
-  std::printf("P direct %.2f cycles, via the intermediate state beside the obstacle %.2f cycles\n", direct, around);
+  std::printf("P direct %.2f cycles, via the intermediate state beside the obstacle %.2f cycles\n", direct,
+              around);
 }
 
 TEST_F(Soccer, InterceptSearchMatchesTheProjector) {
@@ -196,8 +197,8 @@ TEST_F(Soccer, InterceptSearchMatchesTheProjector) {
   ASSERT_TRUE(coming);
   EXPECT_LT(coming->cycles, still->cycles);
   EXPECT_LT(coming->point.x, 10.0);
-  std::printf("intercept: still ball %.2f cycles, incoming %.2f cycles at x=%.2f\n", still->cycles, coming->cycles,
-              coming->point.x);
+  std::printf("intercept: still ball %.2f cycles, incoming %.2f cycles at x=%.2f\n", still->cycles,
+              coming->cycles, coming->point.x);
 }
 
 TEST_F(Soccer, OptimalAssignmentIsNoWorseAndKeepsOneBallHandler) {
@@ -217,13 +218,16 @@ TEST_F(Soccer, OptimalAssignmentIsNoWorseAndKeepsOneBallHandler) {
     with_ball += ball_handlers(o);
     ++cases;
   }
-  std::printf("greedy vs optimal on %d situations: optimal total <= greedy; optimal sends someone to the ball in %d\n",
-              cases, with_ball);
+  std::printf(
+      "greedy vs optimal on %d situations: optimal total <= greedy; optimal sends someone to the ball in "
+      "%d\n",
+      cases, with_ball);
 }
 
 TEST_F(Soccer, TaskNames) {
-  for (Task t : {Task::Shoot2Goal, Task::Pass2Player, Task::Dribble, Task::ReceivePass, Task::Go2Ball, Task::Offer4Pass,
-                 Task::GoHome, Task::ClearBall, Task::GetUnstuck, Task::Block, Task::Mark, Task::Goalie, Task::SetPlay}) {
+  for (Task t : {Task::Shoot2Goal, Task::Pass2Player, Task::Dribble, Task::ReceivePass, Task::Go2Ball,
+                 Task::Offer4Pass, Task::GoHome, Task::ClearBall, Task::GetUnstuck, Task::Block, Task::Mark,
+                 Task::Goalie, Task::SetPlay}) {
     auto back = parse_task(task_name(t));
     ASSERT_TRUE(back);
     EXPECT_EQ(*back, t);

@@ -18,7 +18,8 @@ bool is_delaunay(const DelaunayTriangulation& dt) {
                   (a.length2() * (c.x - b.x) + b.length2() * (a.x - c.x) + c.length2() * (b.x - a.x)) / d};
     const double r = cc.dist(a);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (static_cast<int>(i) == t.v[0] || static_cast<int>(i) == t.v[1] || static_cast<int>(i) == t.v[2]) continue;
+      if (static_cast<int>(i) == t.v[0] || static_cast<int>(i) == t.v[1] || static_cast<int>(i) == t.v[2])
+        continue;
       if (cc.dist(p[i]) < r - 1e-7 * (1.0 + r)) return false;
     }
   }
@@ -50,7 +51,8 @@ TEST(Delaunay, CocircularGridAndCollinearHullPoints) {
     for (int ny : {2, 3, 5, 7}) {
       std::vector<Vec2> pts;
       for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < ny; ++j) pts.push_back({-52.5 + 105.0 * i / (nx - 1), -34.0 + 68.0 * j / (ny - 1)});
+        for (int j = 0; j < ny; ++j)
+          pts.push_back({-52.5 + 105.0 * i / (nx - 1), -34.0 + 68.0 * j / (ny - 1)});
       auto dt = DelaunayTriangulation::build(pts);
       ASSERT_TRUE(dt) << nx << "x" << ny << ": " << dt.error().to_string();
       EXPECT_EQ(dt->triangles().size(), static_cast<std::size_t>(2 * (nx - 1) * (ny - 1)));

@@ -143,7 +143,8 @@ TEST(Formation, ShippedFilesLoadAndStayOnThePitch) {
         // Goalie stays near its goal, field players are distinct.
         EXPECT_LT(h[0].x, -40.0);
         for (int a = 0; a < kMaxPlayers; ++a)
-          for (int b = a + 1; b < kMaxPlayers; ++b) EXPECT_GT(h[a].dist(h[b]), 1.0) << formation_file_name(sit);
+          for (int b = a + 1; b < kMaxPlayers; ++b)
+            EXPECT_GT(h[a].dist(h[b]), 1.0) << formation_file_name(sit);
       }
     }
   }
@@ -179,23 +180,34 @@ void expect_error(const std::string& text, const std::string& where, const std::
 TEST(Formation, BadFilesNameFileAndLine) {
   const std::string good = small_file();
   // Line numbers: 1 comment, 2 header, 3 name, 4 symmetry, 5..15 roles, 16..21 samples.
-  expect_error(patched(good, "unison-formation 1", "unison-formation 2"), "bad.conf:2", "unsupported format version 2");
-  expect_error(patched(good, "unison-formation 1", "formation 1"), "bad.conf:2", "expected 'unison-formation 1'");
-  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 12 OffensiveHalfL MF 8"), "bad.conf:11", "unknown role number '12'");
-  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 7 OffensiveHalfL XX 8"), "bad.conf:11", "unknown role type 'XX'");
-  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 6 OffensiveHalfL MF 8"), "bad.conf:11", "role 6 already defined on line 10");
-  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 7 OffensiveHalfL MF 9"), "bad.conf:11", "role 7 mirrors role 9");
-  expect_error(patched(good, "role 7 OffensiveHalfL MF 8\n", ""), "bad.conf:15", "sample before role 7 is defined");
-  expect_error(patched(good, "sample 0.000000 0.000000 -> -50.000000", "sample 0.000000 0.000000 -> -5O.000000"), "bad.conf:17",
-               "bad number '-5O.000000'");
-  expect_error(patched(good, "sample 0.000000 0.000000 -> -50.000000 0.000000", "sample 0.000000 0.000000 -> -50.000000"), "bad.conf:17",
-               "expected 25 fields, got 24");
+  expect_error(patched(good, "unison-formation 1", "unison-formation 2"), "bad.conf:2",
+               "unsupported format version 2");
+  expect_error(patched(good, "unison-formation 1", "formation 1"), "bad.conf:2",
+               "expected 'unison-formation 1'");
+  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 12 OffensiveHalfL MF 8"), "bad.conf:11",
+               "unknown role number '12'");
+  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 7 OffensiveHalfL XX 8"), "bad.conf:11",
+               "unknown role type 'XX'");
+  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 6 OffensiveHalfL MF 8"), "bad.conf:11",
+               "role 6 already defined on line 10");
+  expect_error(patched(good, "role 7 OffensiveHalfL MF 8", "role 7 OffensiveHalfL MF 9"), "bad.conf:11",
+               "role 7 mirrors role 9");
+  expect_error(patched(good, "role 7 OffensiveHalfL MF 8\n", ""), "bad.conf:15",
+               "sample before role 7 is defined");
+  expect_error(
+      patched(good, "sample 0.000000 0.000000 -> -50.000000", "sample 0.000000 0.000000 -> -5O.000000"),
+      "bad.conf:17", "bad number '-5O.000000'");
+  expect_error(patched(good, "sample 0.000000 0.000000 -> -50.000000 0.000000",
+                       "sample 0.000000 0.000000 -> -50.000000"),
+               "bad.conf:17", "expected 25 fields, got 24");
   expect_error(good + row(0, 0), "bad.conf:22", "duplicate sample: ball (0, 0) already given on line 17");
   expect_error(good + row(-30, -30), "bad.conf:22", "is the mirror of the sample on line 19");
-  expect_error(patched(good, "sample 0.000000 0.000000 -> -50.000000", "sample 0.000000 0.000000 -> -60.000000"), "bad.conf:17",
-               "home of role 1 (-60, 0) is off the pitch");
-  expect_error(patched(good, "-50.000000 0.000000 -40.000000 -7.000000", "-50.000000 0.000000 -40.000000 -7.500000"), "bad.conf:17",
-               "not mirror-symmetric");
+  expect_error(
+      patched(good, "sample 0.000000 0.000000 -> -50.000000", "sample 0.000000 0.000000 -> -60.000000"),
+      "bad.conf:17", "home of role 1 (-60, 0) is off the pitch");
+  expect_error(
+      patched(good, "-50.000000 0.000000 -40.000000 -7.000000", "-50.000000 0.000000 -40.000000 -7.500000"),
+      "bad.conf:17", "not mirror-symmetric");
   expect_error(good + "kick 1 2\n", "bad.conf:22", "unknown statement 'kick'");
   {
     std::string few = "unison-formation 1\nsymmetry none\n";

@@ -80,16 +80,18 @@ TEST(Trainer, IRpropLearnsSinTimesX) {
   ASSERT_TRUE(r.has_value()) << r.error().to_string();
   const double test_mae = mean_absolute_error(r->model, s.test);
   const double const_mae = constant_predictor_mae(s.train, s.test);
-  std::printf("[learning] sin(x1)*x2: %ld train / %ld val / %ld test patterns, %d epochs (best %d): "
-              "MAE train %.4f val %.4f test %.4f vs constant predictor %.4f\n",
-              static_cast<long>(s.train.size()), static_cast<long>(s.validation.size()),
-              static_cast<long>(s.test.size()), r->epochs_run, r->best_epoch, r->train_mae, r->validation_mae,
-              test_mae, const_mae);
+  std::printf(
+      "[learning] sin(x1)*x2: %ld train / %ld val / %ld test patterns, %d epochs (best %d): "
+      "MAE train %.4f val %.4f test %.4f vs constant predictor %.4f\n",
+      static_cast<long>(s.train.size()), static_cast<long>(s.validation.size()),
+      static_cast<long>(s.test.size()), r->epochs_run, r->best_epoch, r->train_mae, r->validation_mae,
+      test_mae, const_mae);
   EXPECT_LT(test_mae, 0.1 * const_mae);
   EXPECT_EQ(r->model.kind, "toy");
   EXPECT_EQ(r->model.feature_set, "sinx-v1");
   // The training loss decreased overall.
-  EXPECT_LT(r->history[static_cast<std::size_t>(r->best_epoch)].train_loss, 0.05 * r->history.front().train_loss);
+  EXPECT_LT(r->history[static_cast<std::size_t>(r->best_epoch)].train_loss,
+            0.05 * r->history.front().train_loss);
 }
 
 TEST(Trainer, EarlyStoppingRestoresTheBestValidationWeights) {
@@ -113,9 +115,10 @@ TEST(Trainer, EarlyStoppingRestoresTheBestValidationWeights) {
   for (const EpochRecord& e : h) {
     if (e.validation_mae < best) best = e.validation_mae, best_epoch = e.epoch;
   }
-  std::printf("[learning] early stopping: %d epochs, best validation MAE %.4f at epoch %d, last %.4f, "
-              "restored model %.4f\n",
-              r->epochs_run, best, best_epoch, h.back().validation_mae, r->validation_mae);
+  std::printf(
+      "[learning] early stopping: %d epochs, best validation MAE %.4f at epoch %d, last %.4f, "
+      "restored model %.4f\n",
+      r->epochs_run, best, best_epoch, h.back().validation_mae, r->validation_mae);
   EXPECT_EQ(r->best_epoch, best_epoch);
   EXPECT_LT(r->epochs_run, cfg.max_epochs + 1);  // stopped by patience
   EXPECT_EQ(h.back().epoch - best_epoch, cfg.patience);

@@ -76,9 +76,10 @@ void check_capture(const std::string& rel, int version, std::size_t expected_sho
   EXPECT_EQ(capacities, players);
   EXPECT_EQ(focus_points, version >= 5 ? players : 0u);
   EXPECT_EQ(change_focus, version >= 5 ? players : 0u);
-  std::printf("%s: dispinit v%d, %zu server datagrams, %zu shows (%zu players, %zu with (f ..)) parsed, "
-              "%zu re-serialized byte-exact\n",
-              rel.c_str(), version, cap.server_datagrams, cap.shows.size(), players, attention, exact);
+  std::printf(
+      "%s: dispinit v%d, %zu server datagrams, %zu shows (%zu players, %zu with (f ..)) parsed, "
+      "%zu re-serialized byte-exact\n",
+      rel.c_str(), version, cap.server_datagrams, cap.shows.size(), players, attention, exact);
 }
 
 }  // namespace
@@ -138,7 +139,8 @@ TEST(Monitor, VersionConversionAndDefaults) {
   p.capacity = 130600;
   s.players.push_back(p);
   EXPECT_EQ(serialize_show(s),
-            "(show 7 ((b) 0 0 0 0) ((r 3) 0 0 0 0 0 0 0 0 1.5 -2 (v h 90) (s 0 0 0 130600) (c 0 0 0 0 0 0 0 0 0 0 0)))");
+            "(show 7 ((b) 0 0 0 0) ((r 3) 0 0 0 0 0 0 0 0 1.5 -2 (v h 90) (s 0 0 0 130600) (c 0 0 0 0 0 0 0 "
+            "0 0 0 0)))");
   auto parsed = parse_show(serialize_show(s));
   ASSERT_TRUE(parsed.has_value()) << parsed.error().to_string();
   EXPECT_EQ(*parsed, s);
@@ -189,7 +191,8 @@ TEST(Monitor, ErrorsNameTheProblemAndNeverCrash) {
   ASSERT_FALSE(cut.has_value());
   EXPECT_NE(cut.error().message.find("show: expected"), std::string::npos) << cut.error().message;
   EXPECT_NE(cut.error().message.find("at offset"), std::string::npos);
-  auto bad_state = parse_show("(show 1 ((b) 0 0 0 0) ((l 1) 0 0xZZ 0 0 0 0 0 0 (v h 90) (s 1 1 1) (c 0 0 0 0 0 0 0 0 0 0 0)))");
+  auto bad_state = parse_show(
+      "(show 1 ((b) 0 0 0 0) ((l 1) 0 0xZZ 0 0 0 0 0 0 (v h 90) (s 1 1 1) (c 0 0 0 0 0 0 0 0 0 0 0)))");
   ASSERT_FALSE(bad_state.has_value());
   EXPECT_NE(bad_state.error().message.find("0xZZ"), std::string::npos);
   // Every prefix, and seeded random byte damage, of a real show: an error or a show, never a crash.

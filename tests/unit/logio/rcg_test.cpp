@@ -41,11 +41,13 @@ struct Collector : RcgVisitor {
   }
   std::optional<ServerParams> server_params;
   std::vector<PlayerType> types;
-  void on_server_param(std::string_view t, const Expected<protocol::ServerParamMsg>& p, std::size_t) override {
+  void on_server_param(std::string_view t, const Expected<protocol::ServerParamMsg>& p,
+                       std::size_t) override {
     header_record(t, p);
     if (p) server_params = p->params;
   }
-  void on_player_param(std::string_view t, const Expected<protocol::PlayerParamMsg>& p, std::size_t) override {
+  void on_player_param(std::string_view t, const Expected<protocol::PlayerParamMsg>& p,
+                       std::size_t) override {
     header_record(t, p);
   }
   void on_player_type(std::string_view t, const Expected<protocol::PlayerTypeMsg>& p, std::size_t) override {
@@ -138,11 +140,12 @@ TEST(Rcg, HeliosMatchReadsCompletely) {
     }
   }
   EXPECT_EQ(players, 6619u * 22u);
-  std::printf("HELIOS rcg v6: %zu lines, %zu shows (%zu player entries, %zu with the kick bit), %zu playmodes, "
-              "%zu team lines, %zu msg, final %s %d-%d %s\n",
-              sum->lines, sum->shows, players, kicks, sum->playmodes, sum->teams, sum->msgs,
-              sum->last_team->teams.left.c_str(), sum->last_team->teams.score_l, sum->last_team->teams.score_r,
-              sum->last_team->teams.right.c_str());
+  std::printf(
+      "HELIOS rcg v6: %zu lines, %zu shows (%zu player entries, %zu with the kick bit), %zu playmodes, "
+      "%zu team lines, %zu msg, final %s %d-%d %s\n",
+      sum->lines, sum->shows, players, kicks, sum->playmodes, sum->teams, sum->msgs,
+      sum->last_team->teams.left.c_str(), sum->last_team->teams.score_l, sum->last_team->teams.score_r,
+      sum->last_team->teams.right.c_str());
   // Every show re-serializes to the server's bytes and the copy reads back to equal records.
   rewrite_and_compare(path, Compression::None, c);
   rewrite_and_compare(path, Compression::Gzip, c);
@@ -176,8 +179,9 @@ TEST(Rcg, CompetitionLogV5ReadsCompletely) {
   std::printf("competition header: %zu of 20 parsed by core/protocol%s%s\n", c.header_parsed,
               c.header_errors.empty() ? "" : "; first error: ",
               c.header_errors.empty() ? "" : c.header_errors.front().substr(0, 120).c_str());
-  std::printf("competition rcg v5: %zu shows, %zu playmodes, %zu player entries pointing, final %d-%d\n", sum->shows,
-              sum->playmodes, pointing, sum->last_team->teams.score_l, sum->last_team->teams.score_r);
+  std::printf("competition rcg v5: %zu shows, %zu playmodes, %zu player entries pointing, final %d-%d\n",
+              sum->shows, sum->playmodes, pointing, sum->last_team->teams.score_l,
+              sum->last_team->teams.score_r);
   rewrite_and_compare(path, Compression::Gzip, c);
   // Also through a std::istream (gzip detected from the bytes).
   std::ifstream in(path, std::ios::binary);
@@ -219,9 +223,10 @@ TEST(Rcg, GoldenLogsReadAndRewriteExactly) {
   for (const auto& w : bad_where) std::printf("  cut show line: %s\n", w.c_str());
   EXPECT_EQ(shows, 11747u - 2u);  // 11747 "(show" lines, of which the 2 cut ones are not shows
   EXPECT_EQ(playmodes, 121u);
-  std::printf("golden rcg: %zu files, %zu shows, %zu playmodes, %zu team, %zu msg lines, %zu cut lines; all "
-              "rewritten byte-exact\n",
-              files, shows, playmodes, teams, msgs, bad);
+  std::printf(
+      "golden rcg: %zu files, %zu shows, %zu playmodes, %zu team, %zu msg lines, %zu cut lines; all "
+      "rewritten byte-exact\n",
+      files, shows, playmodes, teams, msgs, bad);
 }
 
 TEST(Rcg, TruncatedAndCorruptGzipNameFileAndLine) {
@@ -239,7 +244,8 @@ TEST(Rcg, TruncatedAndCorruptGzipNameFileAndLine) {
   std::printf("cut gzip: %s (after %zu shows)\n", r.error().to_string().c_str(), c.shows.size());
   // Damaged bytes in the middle (deflate data or the CRC fails).
   std::string damaged = original;
-  for (std::size_t i = damaged.size() / 3; i < damaged.size() / 3 + 64; ++i) damaged[i] = static_cast<char>(~damaged[i]);
+  for (std::size_t i = damaged.size() / 3; i < damaged.size() / 3 + 64; ++i)
+    damaged[i] = static_cast<char>(~damaged[i]);
   const std::string bad = (dir / "damaged.rcg.gz").string();
   write_bytes(bad, damaged);
   Collector c2;
@@ -273,10 +279,11 @@ TEST(Rcg, TruncatedAndCorruptGzipNameFileAndLine) {
 TEST(Rcg, BadLinesStopOrAreSkipped) {
   const auto dir = temp_dir();
   const std::string path = (dir / "bad.rcg").string();
-  write_bytes(path,
-              "ULG5\n(playmode 1 kick_off_l)\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x9 -34 0 0 0 163.655 0 (v h 180) "
-              "(s 8000 1 1 130600) (c 0 0 293 0 1 294 1 0 0 0 0)))\n(show 2 ((b) 0 0 x 0))\n"
-              "(team_graphic_l (0 0 \"8 8 1 1\"))\n(team 2 A B 0 0)\n");
+  write_bytes(
+      path,
+      "ULG5\n(playmode 1 kick_off_l)\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x9 -34 0 0 0 163.655 0 (v h 180) "
+      "(s 8000 1 1 130600) (c 0 0 293 0 1 294 1 0 0 0 0)))\n(show 2 ((b) 0 0 x 0))\n"
+      "(team_graphic_l (0 0 \"8 8 1 1\"))\n(team 2 A B 0 0)\n");
   Collector strict;
   auto r = read_rcg(path, strict);
   ASSERT_FALSE(r.has_value());

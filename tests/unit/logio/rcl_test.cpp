@@ -62,13 +62,15 @@ TEST(Rcl, HeliosMatchReadsCompletely) {
   EXPECT_EQ(first.unum, 1);
   EXPECT_EQ(first.message, "(init HELIOS_A (version 18) (goalie))");
   std::size_t goals = 0;
-  for (const auto& r : k.records) goals += r.kind == RclKind::Referee && r.message.rfind("goal_", 0) == 0 &&
-                                           r.message.rfind("goal_kick", 0) != 0;
+  for (const auto& r : k.records)
+    goals += r.kind == RclKind::Referee && r.message.rfind("goal_", 0) == 0 &&
+             r.message.rfind("goal_kick", 0) != 0;
   EXPECT_EQ(goals, 4u);  // 2-2
-  std::printf("HELIOS rcl: %zu lines, %zu records: %zu recv (%zu players, %zu online coaches), %zu referee "
-              "(%zu goals), last time %d\n",
-              sum->lines, sum->records, sum->recv, sum->from_players, sum->from_online_coaches, sum->referee, goals,
-              sum->last_time);
+  std::printf(
+      "HELIOS rcl: %zu lines, %zu records: %zu recv (%zu players, %zu online coaches), %zu referee "
+      "(%zu goals), last time %d\n",
+      sum->lines, sum->records, sum->recv, sum->from_players, sum->from_online_coaches, sum->referee, goals,
+      sum->last_time);
   rewrite_and_compare(path, k.records, Compression::Gzip);
 }
 
@@ -98,9 +100,10 @@ TEST(Rcl, GoldenLogsWithMultiLineMessages) {
   EXPECT_EQ(continuation, 3u);  // "(turn_neck\n5)\n" sent by the errors run
   EXPECT_EQ(trainer, 13020u);
   EXPECT_EQ(cut, 3u);  // E3a, E3b, E3h: the server crashed on an oversized datagram mid-line
-  std::printf("golden rcl: %zu files, %zu records, %zu continuation lines, %zu trainer, %zu online coach, "
-              "%zu referee, %zu files with a cut last line; all rewritten byte-exact\n",
-              files, records, continuation, trainer, coaches, referee, cut);
+  std::printf(
+      "golden rcl: %zu files, %zu records, %zu continuation lines, %zu trainer, %zu online coach, "
+      "%zu referee, %zu files with a cut last line; all rewritten byte-exact\n",
+      files, records, continuation, trainer, coaches, referee, cut);
 }
 
 TEST(Rcl, ParseForms) {

@@ -28,7 +28,8 @@ TEST(TextFile, GzipRoundTripDetectedByMagicNotName) {
   const std::string plain_named_gz = (dir / "really_plain.gz").string();
   std::string big;
   for (int i = 0; i < 100000; ++i) big += "line " + std::to_string(i) + " \x01\x02 binary\r\n";
-  for (auto [path, c] : {std::pair{gz_named_txt, Compression::Gzip}, std::pair{plain_named_gz, Compression::None}}) {
+  for (auto [path, c] :
+       {std::pair{gz_named_txt, Compression::Gzip}, std::pair{plain_named_gz, Compression::None}}) {
     {
       auto w = TextWriter::open(path, c, 9);
       ASSERT_TRUE(w.has_value());

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +15,6 @@
 #include <sstream>
 #include <string>
 #include <tuple>
-#include <algorithm>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,8 +31,10 @@ using namespace unison::logstats;
 namespace {
 
 const std::string kFixtures = UNISON_FIXTURES_DIR;
-const std::string kHeliosRcg = kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
-const std::string kHeliosRcl = kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcl.gz";
+const std::string kHeliosRcg =
+    kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
+const std::string kHeliosRcl =
+    kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcl.gz";
 const std::string kCyrusRcg = kFixtures + "/competition/20190314135110-CYRUS_0-vs-HELIOS2018_1.rcg.gz";
 
 // ------------------------------------------------------------ the reference: raw text scanning
@@ -96,7 +98,8 @@ Raw scan(const std::string& rcg, const std::string& rcl) {
         char side = 0;
         int unum = 0, type = 0;
         RawPlayer pl;
-        if (std::sscanf(line.c_str() + p, "((%c %d) %d %x %lf %lf", &side, &unum, &type, &pl.state, &pl.x, &pl.y) == 6)
+        if (std::sscanf(line.c_str() + p, "((%c %d) %d %x %lf %lf", &side, &unum, &type, &pl.state, &pl.x,
+                        &pl.y) == 6)
           s.players[{side, unum}] = pl;
       }
       raw.shows.push_back(std::move(s));
@@ -154,7 +157,8 @@ std::vector<RefTouch> reference_kicks(const Raw& raw, int* unconfirmed) {
       ++*unconfirmed;
       continue;
     }
-    if (!out.empty() && out.back().show == cursor && out.back().side == c.side && out.back().unum == c.unum) continue;
+    if (!out.empty() && out.back().show == cursor && out.back().side == c.side && out.back().unum == c.unum)
+      continue;
     out.push_back({cursor, c.side, c.unum});
   }
   return out;
@@ -176,7 +180,8 @@ std::vector<RefTouch> reference_first_bits(const Raw& raw, unsigned bit, unsigne
     for (const auto& [id, p] : raw.shows[i].players) {
       const auto prev = raw.shows[i - 1].players.find(id);
       const unsigned before = prev == raw.shows[i - 1].players.end() ? 0 : prev->second.state;
-      if ((p.state & bit) && !(p.state & fault) && !(before & (bit | fault))) out.push_back({i, id.first, id.second});
+      if ((p.state & bit) && !(p.state & fault) && !(before & (bit | fault)))
+        out.push_back({i, id.first, id.second});
     }
   return out;
 }
@@ -195,7 +200,8 @@ struct RefFigures {
 ///    the one before B in play_on, A not a shot (the shot test is the library's is_shot, itself
 ///    checked on hand cases below); and loganalyzer3's rule: consecutive kicks by one side,
 ///    different players, no play-mode change between them.
-RefFigures reference_figures(const Raw& raw, std::vector<RefTouch> touches, const std::vector<RefTouch>& kicks) {
+RefFigures reference_figures(const Raw& raw, std::vector<RefTouch> touches,
+                             const std::vector<RefTouch>& kicks) {
   // Touches of one step in player order (l1..l11, r1..r11), as the library orders them.
   std::sort(touches.begin(), touches.end(), [](const RefTouch& a, const RefTouch& b) {
     return std::tuple(a.show, a.side, a.unum) < std::tuple(b.show, b.side, b.unum);
@@ -209,9 +215,12 @@ RefFigures reference_figures(const Raw& raw, std::vector<RefTouch> touches, cons
     if (i > 0 && raw.shows[i].mode != raw.shows[i - 1].mode) dom = 'n';
     bool l = false, r = false;
     for (; ti < touches.size() && touches[ti].show == i; ++ti) (touches[ti].side == 'l' ? l : r) = true;
-    if (l && r) dom = 'n';
-    else if (l) dom = 'l';
-    else if (r) dom = 'r';
+    if (l && r)
+      dom = 'n';
+    else if (l)
+      dom = 'l';
+    else if (r)
+      dom = 'r';
     if (!raw.shows[i].play_on) continue;
     ++f.play_on;
     if (dom == 'l') ++f.poss_l;
@@ -243,7 +252,8 @@ RefFigures reference_figures(const Raw& raw, std::vector<RefTouch> touches, cons
     const auto& a = kicks[i];
     const auto& b = kicks[i + 1];
     bool changed = false;
-    for (std::size_t s = a.show; s < b.show; ++s) changed = changed || raw.shows[s + 1].mode != raw.shows[s].mode;
+    for (std::size_t s = a.show; s < b.show; ++s)
+      changed = changed || raw.shows[s + 1].mode != raw.shows[s].mode;
     if (!changed && a.side == b.side && a.unum != b.unum) (a.side == 'l' ? f.la3_passes_l : f.la3_passes_r)++;
   }
   return f;
@@ -266,9 +276,12 @@ std::pair<int, int> reference_shots(const Raw& raw, std::vector<RefTouch> touche
     bool hit = false;
     for (std::size_t s = a.show; s < next && s < a.show + 40 && !hit; ++s) {
       const auto& sh = raw.shows[s];
-      if (sh.mode == goal) hit = true;
-      else if (s > a.show && sh.mode != raw.shows[s - 1].mode) break;
-      else hit = std::abs(sh.bx - gx) < 2.0 && std::abs(sh.by) <= 7.01 + 1.5;
+      if (sh.mode == goal)
+        hit = true;
+      else if (s > a.show && sh.mode != raw.shows[s - 1].mode)
+        break;
+      else
+        hit = std::abs(sh.bx - gx) < 2.0 && std::abs(sh.by) <= 7.01 + 1.5;
     }
     if (hit) (a.side == 'l' ? l : r)++;
   }
@@ -301,11 +314,13 @@ int count_touches(const std::vector<Touch>& t, TouchKind kind, Side side) {
 void print_figures(const char* what, const MatchStats& s) {
   for (Side side : {Side::Left, Side::Right}) {
     const auto& t = s.team(side);
-    std::printf("[%s] %-10s goals %d  possession %.1f%%  kicks %d  passes %d ok / %d failed (f/b/l/r %d/%d/%d/%d)  "
-                "shots %d (%d scored)  tackles %d/%d  dribbles %d  interceptions %d  area entries %d\n",
-                what, t.name.c_str(), t.goals, s.possession(side), t.kicks, t.passes_ok, t.passes_failed,
-                t.passes_by_direction[0], t.passes_by_direction[1], t.passes_by_direction[2], t.passes_by_direction[3],
-                t.shots, t.shots_scored, t.tackles_ok, t.tackles, t.dribbles, t.interceptions, t.penalty_area_entries);
+    std::printf(
+        "[%s] %-10s goals %d  possession %.1f%%  kicks %d  passes %d ok / %d failed (f/b/l/r %d/%d/%d/%d)  "
+        "shots %d (%d scored)  tackles %d/%d  dribbles %d  interceptions %d  area entries %d\n",
+        what, t.name.c_str(), t.goals, s.possession(side), t.kicks, t.passes_ok, t.passes_failed,
+        t.passes_by_direction[0], t.passes_by_direction[1], t.passes_by_direction[2],
+        t.passes_by_direction[3], t.shots, t.shots_scored, t.tackles_ok, t.tackles, t.dribbles,
+        t.interceptions, t.penalty_area_entries);
   }
 }
 
@@ -337,8 +352,9 @@ TEST(LogstatsHelios, TeamsScoreAndAgainstReferenceCounts) {
   const auto kicks = reference_kicks(raw, &unconfirmed);
   int kick_commands = 0;
   for (const auto& c : raw.commands) kick_commands += c.message.find("(kick ") != std::string::npos;
-  std::printf("[HELIOS] rcl kick commands %d, confirmed by the next show's kick bit %zu, not executed/faulted %d\n",
-              kick_commands, kicks.size(), unconfirmed);
+  std::printf(
+      "[HELIOS] rcl kick commands %d, confirmed by the next show's kick bit %zu, not executed/faulted %d\n",
+      kick_commands, kicks.size(), unconfirmed);
   // Every kick the rcl shows must be confirmed by a show, and every show's kick bit must have a
   // command behind it: both sources tell the same story on the real server.
   const auto bits = reference_kick_bits(raw);
@@ -363,17 +379,18 @@ TEST(LogstatsHelios, TeamsScoreAndAgainstReferenceCounts) {
   EXPECT_EQ(s.teams[1].possession_cycles, ref.poss_r);
   EXPECT_EQ(s.teams[0].passes_ok, ref.passes_l);
   EXPECT_EQ(s.teams[1].passes_ok, ref.passes_r);
-  std::printf("[HELIOS] reference: kicks %d/%d, tackles %d/%d, possession %d/%d of %d play_on shows, "
-              "passes %d/%d; loganalyzer3 countPass rule %d/%d\n",
-              ref.kicks_l, ref.kicks_r, ref_tackles_l, ref_tackles_r, ref.poss_l, ref.poss_r, ref.play_on, ref.passes_l,
-              ref.passes_r, ref.la3_passes_l, ref.la3_passes_r);
+  std::printf(
+      "[HELIOS] reference: kicks %d/%d, tackles %d/%d, possession %d/%d of %d play_on shows, "
+      "passes %d/%d; loganalyzer3 countPass rule %d/%d\n",
+      ref.kicks_l, ref.kicks_r, ref_tackles_l, ref_tackles_r, ref.poss_l, ref.poss_r, ref.play_on,
+      ref.passes_l, ref.passes_r, ref.la3_passes_l, ref.la3_passes_r);
   // loganalyzer3's rule counts kicks only and no shots; it must land near the library's figure.
   EXPECT_NEAR(s.teams[0].passes_ok, ref.la3_passes_l, 0.15 * ref.la3_passes_l + 3);
   EXPECT_NEAR(s.teams[1].passes_ok, ref.la3_passes_r, 0.15 * ref.la3_passes_r + 3);
 
   const auto [ref_shots_l, ref_shots_r] = reference_shots(raw, all);
-  std::printf("[HELIOS] shots %d/%d, reference from the ball's path %d/%d\n", s.teams[0].shots, s.teams[1].shots,
-              ref_shots_l, ref_shots_r);
+  std::printf("[HELIOS] shots %d/%d, reference from the ball's path %d/%d\n", s.teams[0].shots,
+              s.teams[1].shots, ref_shots_l, ref_shots_r);
   EXPECT_NEAR(s.teams[0].shots, ref_shots_l, 2);
   EXPECT_NEAR(s.teams[1].shots, ref_shots_r, 2);
   // Shots: every goal ends a Shoot event with success (no own goals in this match).
@@ -390,15 +407,18 @@ TEST(LogstatsHelios, TeamsScoreAndAgainstReferenceCounts) {
   EXPECT_EQ(s.teams[0].offsides + s.teams[1].offsides, 0);
   EXPECT_TRUE(s.teams[0].disconnected.empty());
   EXPECT_TRUE(s.teams[1].disconnected.empty());
-  EXPECT_NEAR(s.possession(Side::Left) + s.possession(Side::Right) + 100.0 * s.neutral_cycles / s.play_on_cycles,
-              100.0, 1e-9);
+  EXPECT_NEAR(
+      s.possession(Side::Left) + s.possession(Side::Right) + 100.0 * s.neutral_cycles / s.play_on_cycles,
+      100.0, 1e-9);
 }
 
 TEST(LogstatsHelios, StateBitsAloneGiveTheSameTouches) {
   const Analysed with = analyse(kHeliosRcg, kHeliosRcl, true);
   const Analysed without = analyse(kHeliosRcg, {}, false);
   print_figures("HELIOS bits", without.stats);
-  auto key = [](const Touch& t) { return std::tuple(t.frame, t.player, static_cast<int>(t.kind), t.success); };
+  auto key = [](const Touch& t) {
+    return std::tuple(t.frame, t.player, static_cast<int>(t.kind), t.success);
+  };
   std::vector<std::tuple<std::size_t, PlayerId, int, bool>> a, b;
   for (const auto& t : with.touches) a.push_back(key(t));
   for (const auto& t : without.touches) b.push_back(key(t));
@@ -428,10 +448,11 @@ TEST(LogstatsCompetition, PartialV5LogWithoutRcl) {
   for (auto v : {reference_first_bits(raw, 0x1000, 0x2000), reference_first_bits(raw, 0x10, 0x20)})
     all.insert(all.end(), v.begin(), v.end());
   const RefFigures ref = reference_figures(raw, all, kicks);
-  std::printf("[CYRUS] reference: kicks %d/%d, possession %d/%d of %d play_on shows, passes %d/%d; "
-              "loganalyzer3 rule %d/%d\n",
-              ref.kicks_l, ref.kicks_r, ref.poss_l, ref.poss_r, ref.play_on, ref.passes_l, ref.passes_r,
-              ref.la3_passes_l, ref.la3_passes_r);
+  std::printf(
+      "[CYRUS] reference: kicks %d/%d, possession %d/%d of %d play_on shows, passes %d/%d; "
+      "loganalyzer3 rule %d/%d\n",
+      ref.kicks_l, ref.kicks_r, ref.poss_l, ref.poss_r, ref.play_on, ref.passes_l, ref.passes_r,
+      ref.la3_passes_l, ref.la3_passes_r);
   EXPECT_EQ(s.teams[0].kicks, ref.kicks_l);
   EXPECT_EQ(s.teams[1].kicks, ref.kicks_r);
   EXPECT_EQ(s.play_on_cycles, ref.play_on);
@@ -441,8 +462,8 @@ TEST(LogstatsCompetition, PartialV5LogWithoutRcl) {
   EXPECT_EQ(s.teams[1].passes_ok, ref.passes_r);
   EXPECT_EQ(s.teams[1].shots_scored, 1);
   const auto [ref_shots_l, ref_shots_r] = reference_shots(raw, all);
-  std::printf("[CYRUS] shots %d/%d, reference from the ball's path %d/%d\n", s.teams[0].shots, s.teams[1].shots,
-              ref_shots_l, ref_shots_r);
+  std::printf("[CYRUS] shots %d/%d, reference from the ball's path %d/%d\n", s.teams[0].shots,
+              s.teams[1].shots, ref_shots_l, ref_shots_r);
   EXPECT_NEAR(s.teams[0].shots, ref_shots_l, 1);
   EXPECT_NEAR(s.teams[1].shots, ref_shots_r, 1);
   // CYRUS players 10, 9 and 11 leave the field (state 0) in this recording.
@@ -490,11 +511,12 @@ TEST(LogstatsOutput, CsvJsonSvg) {
   EXPECT_TRUE(t.ends_with("</svg>\n"));
   std::size_t arrows = 0;
   for (auto p = t.find("<title>"); p != std::string::npos; p = t.find("<title>", p + 1)) ++arrows;
-  EXPECT_EQ(static_cast<int>(arrows), a.stats.teams[0].passes + a.stats.teams[1].passes + a.stats.teams[0].shots +
-                                          a.stats.teams[1].shots);
+  EXPECT_EQ(static_cast<int>(arrows), a.stats.teams[0].passes + a.stats.teams[1].passes +
+                                          a.stats.teams[0].shots + a.stats.teams[1].shots);
   EXPECT_NE(t.find("<polyline"), std::string::npos);
   std::ofstream(temp_path("helios.svg")) << t;
-  std::printf("[SVG] %zu bytes, %zu arrows, written to %s\n", t.size(), arrows, temp_path("helios.svg").c_str());
+  std::printf("[SVG] %zu bytes, %zu arrows, written to %s\n", t.size(), arrows,
+              temp_path("helios.svg").c_str());
 }
 
 // ------------------------------------------------------------ bad input
@@ -518,7 +540,8 @@ TEST(LogstatsBadInput, TruncatedCorruptForeignNameFileAndLine) {
   {
     auto lines = read_lines(kCyrusRcg);
     std::ofstream o(bad);
-    for (std::size_t i = 0; i < 200 && i < lines.size(); ++i) o << (i == 39 ? "(show 7 ((b) 1 2 x" : lines[i]) << "\n";
+    for (std::size_t i = 0; i < 200 && i < lines.size(); ++i)
+      o << (i == 39 ? "(show 7 ((b) 1 2 x" : lines[i]) << "\n";
   }
   g = load_game(bad);
   ASSERT_FALSE(g);
@@ -573,12 +596,13 @@ TEST(LogstatsBadInput, BatchGoesOnAndFails) {
     std::ofstream(cut, std::ios::binary) << bytes;
   }
   const std::string err = temp_path("batch.err"), out = temp_path("batch.out");
-  const std::string cmd = std::string(UNISON_LOGSTATS_BIN) + " " + cut + " " + kFixtures + "/README.md " + kCyrusRcg +
-                          " > " + out + " 2> " + err;
+  const std::string cmd = std::string(UNISON_LOGSTATS_BIN) + " " + cut + " " + kFixtures + "/README.md " +
+                          kCyrusRcg + " > " + out + " 2> " + err;
   const int rc = std::system(cmd.c_str());
   EXPECT_NE(rc, 0);
   std::ifstream e(err), o(out);
-  const std::string errs((std::istreambuf_iterator<char>(e)), {}), outs((std::istreambuf_iterator<char>(o)), {});
+  const std::string errs((std::istreambuf_iterator<char>(e)), {}),
+      outs((std::istreambuf_iterator<char>(o)), {});
   std::printf("[batch] exit %d, stderr:\n%s", rc, errs.c_str());
   EXPECT_NE(errs.find(cut + ":"), std::string::npos);
   EXPECT_NE(errs.find("README.md:1"), std::string::npos);
@@ -605,7 +629,8 @@ GameLog hand_game(int n) {
   return g;
 }
 
-void kick(GameLog& g, std::size_t frame, Side side, Unum unum, double bx, double by, double vx = 1, double vy = 0) {
+void kick(GameLog& g, std::size_t frame, Side side, Unum unum, double bx, double by, double vx = 1,
+          double vy = 0) {
   g.frames[frame].players[static_cast<std::size_t>(slot_of(side, unum))].state |= 0x2;
   g.frames[frame - 1].ball = {bx, by, 0, 0};
   g.frames[frame].ball = {bx + vx, by + vy, vx, vy};
@@ -615,11 +640,11 @@ void kick(GameLog& g, std::size_t frame, Side side, Unum unum, double bx, double
 
 TEST(LogstatsHand, EventsKnownByConstruction) {
   GameLog g = hand_game(60);
-  kick(g, 2, Side::Left, 7, 0, 0);          // L7 -> L9: pass forward (+x)
-  kick(g, 6, Side::Left, 9, 10, 0, 0, -1);  // L9 -> L9 5 m on: dribble
-  kick(g, 10, Side::Left, 9, 10, -5);       // L9 -> R4: failed pass, interception by R4
-  kick(g, 14, Side::Right, 4, 20, -5, 2, 0);  // R4 (attacks -x) -> R5 at +x: back pass
-  kick(g, 18, Side::Right, 5, 25, -5, -3, 0);  // R5 -> R6: forward pass (77.5 m from goal: no shot)
+  kick(g, 2, Side::Left, 7, 0, 0);               // L7 -> L9: pass forward (+x)
+  kick(g, 6, Side::Left, 9, 10, 0, 0, -1);       // L9 -> L9 5 m on: dribble
+  kick(g, 10, Side::Left, 9, 10, -5);            // L9 -> R4: failed pass, interception by R4
+  kick(g, 14, Side::Right, 4, 20, -5, 2, 0);     // R4 (attacks -x) -> R5 at +x: back pass
+  kick(g, 18, Side::Right, 5, 25, -5, -3, 0);    // R5 -> R6: forward pass (77.5 m from goal: no shot)
   kick(g, 22, Side::Right, 6, -30, 0, -2.5, 0);  // R6 shoots from 22.5 m: goal at frame 30
   for (std::size_t k = 30; k < 40; ++k) g.frames[k].mode = PlayMode::AfterGoalRight;
   for (std::size_t k = 40; k < 45; ++k) g.frames[k].mode = PlayMode::KickOffLeft;
@@ -632,13 +657,14 @@ TEST(LogstatsHand, EventsKnownByConstruction) {
   const auto ev = extract_events(g, touches);
   std::vector<std::string> got;
   for (const auto& e : ev)
-    got.push_back(std::string(to_string(e.type)) + " " + side_char(e.from.side) + std::to_string(e.from.unum) + ">" +
-                  side_char(e.to.side) + std::to_string(e.to.unum) + (e.success ? " ok" : " fail") +
+    got.push_back(std::string(to_string(e.type)) + " " + side_char(e.from.side) +
+                  std::to_string(e.from.unum) + ">" + side_char(e.to.side) + std::to_string(e.to.unum) +
+                  (e.success ? " ok" : " fail") +
                   (e.type == EventType::Pass ? std::string(" ") + std::string(to_string(e.direction)) : ""));
   const std::vector<std::string> want = {
-      "Pass l7>l9 ok front",      "Dribble l9>l9 ok",       "Pass l9>r4 fail front", "Interception r4>l9 ok",
-      "Pass r4>r5 ok back",       "Pass r5>r6 ok front",    "Shoot r6>n-1 ok",       "MultiTouch l10>l10 ok",
-      "OutOfBounds l10>n-1 fail",
+      "Pass l7>l9 ok front",   "Dribble l9>l9 ok",      "Pass l9>r4 fail front",
+      "Interception r4>l9 ok", "Pass r4>r5 ok back",    "Pass r5>r6 ok front",
+      "Shoot r6>n-1 ok",       "MultiTouch l10>l10 ok", "OutOfBounds l10>n-1 fail",
   };
   EXPECT_EQ(got, want);
   const auto s = compute_stats(g, touches, ev);
@@ -682,10 +708,10 @@ TEST(LogstatsHand, DirectionAndShotGeometry) {
   EXPECT_EQ(direction_of(Side::Right, 0, 0, 1, 10), Direction::Left);
   EXPECT_TRUE(is_shot(Side::Left, 35, 0, 2.5, 0));
   EXPECT_TRUE(is_shot(Side::Left, 35, 5, 2.5, 0));
-  EXPECT_FALSE(is_shot(Side::Left, 35, 0, -2.5, 0));       // away from the goal
-  EXPECT_FALSE(is_shot(Side::Left, 35, 0, 2.5, 2.5));      // wide
-  EXPECT_FALSE(is_shot(Side::Left, 0, 0, 2.7, 0));         // 52 m out
-  EXPECT_FALSE(is_shot(Side::Left, 45, 0, 0.6, 0));        // a dribble touch
+  EXPECT_FALSE(is_shot(Side::Left, 35, 0, -2.5, 0));   // away from the goal
+  EXPECT_FALSE(is_shot(Side::Left, 35, 0, 2.5, 2.5));  // wide
+  EXPECT_FALSE(is_shot(Side::Left, 0, 0, 2.7, 0));     // 52 m out
+  EXPECT_FALSE(is_shot(Side::Left, 45, 0, 0.6, 0));    // a dribble touch
   EXPECT_TRUE(is_shot(Side::Right, -35, 0, -2.5, 0.3));
   EXPECT_FALSE(is_shot(Side::Right, -35, 0, 2.5, 0));
   // Reach under decay 0.94: 1.3 m/cycle covers 21.7 m, not 25.

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <string>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -41,7 +41,8 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
     while (auto line = in->next()) {
       out << *line << "\n";
       if (line->starts_with("(show ") && ++shows == 10) out << "(msg 10 1 \"(comm_breakdown 10 250)\")\n";
-      if (shows == 1200 && line->starts_with("(show ")) out << "(msg 1200 1 \"(comm_breakdown 1200 1201)\")\n";
+      if (shows == 1200 && line->starts_with("(show "))
+        out << "(msg 1200 1 \"(comm_breakdown 1200 1201)\")\n";
     }
   }
   auto with_bd = load_game((dir / "game.rcg").string());
@@ -68,14 +69,15 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
       double body = p.body - 3.0;
       if (body < -180) body += 360;
       f << "{\"t\":" << fr.time << ",\"mode\":\"play_on\",\"side\":\"l\",\"unum\":7,\"self\":{\"x\":" << p.x
-        << ",\"y\":" << p.y - 0.5 << ",\"vx\":0,\"vy\":0,\"body\":" << body << "},\"ball\":{\"x\":"
-        << fr.ball.x + (sees ? 0.2 : 9.0) << ",\"y\":" << fr.ball.y << ",\"vx\":" << fr.ball.vx << ",\"vy\":"
-        << fr.ball.vy + 0.1 << ",\"age\":" << (sees ? 1 : 8) << "}}\n";
+        << ",\"y\":" << p.y - 0.5 << ",\"vx\":0,\"vy\":0,\"body\":" << body
+        << "},\"ball\":{\"x\":" << fr.ball.x + (sees ? 0.2 : 9.0) << ",\"y\":" << fr.ball.y
+        << ",\"vx\":" << fr.ball.vx << ",\"vy\":" << fr.ball.vy + 0.1 << ",\"age\":" << (sees ? 1 : 8)
+        << "}}\n";
     }
   }
   const fs::path out = dir / "out.json";
-  const std::string cmd = std::string(UNISON_LOGSTATS_BIN) + " " + kHeliosRcg + " --wm-error --json --decisions " +
-                          dir.string() + " > " + out.string();
+  const std::string cmd = std::string(UNISON_LOGSTATS_BIN) + " " + kHeliosRcg +
+                          " --wm-error --json --decisions " + dir.string() + " > " + out.string();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
@@ -91,7 +93,9 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
   const auto records = w["records"].get<double>();
   EXPECT_GT(records, 0.95 * static_cast<double>(written));
   EXPECT_NEAR(w["ball_pos_m"]["n"].get<double>() / records, 0.75, 0.02);
-  std::printf("[wm-app] %zu records written (%zu with the ball seen), %.0f compared: self %.4f m, body p95 %.4f deg\n",
-              written, seen, records, w["self_pos_m"]["mean"].get<double>(), w["body_deg"]["p95"].get<double>());
+  std::printf(
+      "[wm-app] %zu records written (%zu with the ball seen), %.0f compared: self %.4f m, body p95 %.4f "
+      "deg\n",
+      written, seen, records, w["self_pos_m"]["mean"].get<double>(), w["body_deg"]["p95"].get<double>());
   fs::remove_all(dir);
 }

@@ -98,8 +98,8 @@ struct Stats {
 
 // One observer message (fullstate or see) of `client` ("l1".."l6"); `post_y` is the goal-post
 // flag |y| to check against (the table's by default; a negative control uses 7.32).
-void process(const std::string& client, const protocol::ServerMessage& msg, std::map<std::string, TruePose>& poses,
-             Stats& st, double post_y) {
+void process(const std::string& client, const protocol::ServerMessage& msg,
+             std::map<std::string, TruePose>& poses, Stats& st, double post_y) {
   if (const auto* fs = std::get_if<protocol::Fullstate>(&msg)) {
     const auto id = test_support::client_player(client);
     for (const protocol::FullstatePlayer& p : fs->players) {
@@ -158,8 +158,8 @@ void process(const std::string& client, const protocol::ServerMessage& msg, std:
     ++st.flag_sightings[std::string(lm.name)];
     if (rd > 1.0 || ra > 1.0) ++st.failures;
     if (std::max(rd, ra) > std::max(st.worst_dist_ratio, st.worst_dir_ratio)) {
-      st.worst = name + " t=" + std::to_string(t) + " seen " + std::to_string(seen_dist) + "/" + std::to_string(seen_dir) +
-                 " expected " + std::to_string(dist) + "/" + std::to_string(dir);
+      st.worst = name + " t=" + std::to_string(t) + " seen " + std::to_string(seen_dist) + "/" +
+                 std::to_string(seen_dir) + " expected " + std::to_string(dist) + "/" + std::to_string(dir);
     }
     st.worst_dist_ratio = std::max(st.worst_dist_ratio, rd);
     st.worst_dir_ratio = std::max(st.worst_dir_ratio, ra);
@@ -193,10 +193,11 @@ TEST(Pitch, FlagPositionsMatchRealServerSightings) {
   const Stats st = check_recordings(7.01);
   int sightings = 0;
   for (const auto& [name, n] : st.flag_sightings) sightings += n;
-  std::printf("[pitch] checked %zu of %d flags in %d sightings, %d line sightings; failures %d; "
-              "worst error/tolerance: dist %.3f dir %.3f (%s)\n",
-              st.flag_sightings.size(), kNumFlags, sightings, st.line_sightings, st.failures,
-              st.worst_dist_ratio, st.worst_dir_ratio, st.worst.c_str());
+  std::printf(
+      "[pitch] checked %zu of %d flags in %d sightings, %d line sightings; failures %d; "
+      "worst error/tolerance: dist %.3f dir %.3f (%s)\n",
+      st.flag_sightings.size(), kNumFlags, sightings, st.line_sightings, st.failures, st.worst_dist_ratio,
+      st.worst_dir_ratio, st.worst.c_str());
   std::string unseen;
   for (const Landmark& f : flags()) {
     if (!st.flag_sightings.count(std::string(f.name))) unseen += " (" + std::string(f.name) + ")";

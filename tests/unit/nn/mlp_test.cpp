@@ -65,8 +65,8 @@ TEST(Mlp, BackpropMatchesFiniteDifferences) {
         const double fd = (lp - lm) / (2 * h);
         const double err = std::abs(fd - grad(i)) / std::max(1e-3, std::abs(fd) + std::abs(grad(i)));
         worst = std::max(worst, err);
-        EXPECT_LT(err, 1e-5) << to_string(hidden) << "/" << to_string(out) << " parameter " << i << " fd " << fd
-                             << " backprop " << grad(i);
+        EXPECT_LT(err, 1e-5) << to_string(hidden) << "/" << to_string(out) << " parameter " << i << " fd "
+                             << fd << " backprop " << grad(i);
         ++checked;
       }
     }
@@ -170,8 +170,8 @@ TEST(MlpModel, SaveLoadRoundTripIsExact) {
   SeededRng rng(99);
   for (int k = 0; k < 20; ++k) {
     const int in = static_cast<int>(rng.uniform_int(1, 8)), hid = static_cast<int>(rng.uniform_int(1, 9));
-    MlpModel r = MlpModel::identity("dynamics", "dyn-v2",
-                                    make_net({in, hid, 2}, {Activation::Logistic, Activation::Tanh}, 100 + k));
+    MlpModel r = MlpModel::identity(
+        "dynamics", "dyn-v2", make_net({in, hid, 2}, {Activation::Logistic, Activation::Tanh}, 100 + k));
     for (Eigen::Index i = 0; i < r.net.num_parameters(); ++i) r.net.parameters()(i) = rng.normal(0.0, 1e3);
     auto t = parse_model(to_text(r));
     ASSERT_TRUE(t.has_value()) << t.error().to_string();
@@ -224,7 +224,8 @@ TEST(MlpModel, CorruptFilesGiveErrorsNamingTheLine) {
     const std::string path = "models/p.mlp";
     auto r = parse_model(with_line(good, c.line, c.replacement), path);
     ASSERT_FALSE(r.has_value()) << c.replacement;
-    EXPECT_EQ(r.error().where, path + ":" + std::to_string(c.line)) << c.replacement << ": " << r.error().to_string();
+    EXPECT_EQ(r.error().where, path + ":" + std::to_string(c.line))
+        << c.replacement << ": " << r.error().to_string();
     EXPECT_NE(r.error().message.find(c.message_part), std::string::npos) << r.error().to_string();
     ++checked;
   }
@@ -242,7 +243,8 @@ TEST(MlpModel, CorruptFilesGiveErrorsNamingTheLine) {
   auto missing = load_model("/nonexistent/dir/x.mlp");
   ASSERT_FALSE(missing.has_value());
   EXPECT_EQ(missing.error().where, "/nonexistent/dir/x.mlp");
-  std::printf("[nn] %d corrupt-line cases + truncated/trailing/missing all rejected with file:line\n", checked);
+  std::printf("[nn] %d corrupt-line cases + truncated/trailing/missing all rejected with file:line\n",
+              checked);
 }
 
 TEST(MlpModel, CommentsAndBlankLinesAreAllowed) {

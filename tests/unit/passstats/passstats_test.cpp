@@ -5,18 +5,18 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <tuple>
-#include <unistd.h>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,11 +37,14 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kFixtures = UNISON_FIXTURES_DIR;
-const std::string kHeliosRcg = kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
-const std::string kHeliosRcl = kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcl.gz";
+const std::string kHeliosRcg =
+    kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
+const std::string kHeliosRcl =
+    kFixtures + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcl.gz";
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("unison_passstats_test_" + std::to_string(::getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("unison_passstats_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -67,7 +70,8 @@ struct Plan {
   bool free(Unum u, Cycle t) const { return !slots.count({u, t}); }
   void set(Unum u, Cycle t, const std::string& task, int partner = 0) { slots[{u, t}] = {task, partner}; }
   /// One file per player, a record for every t in [t0, t1] (`filler` where nothing was set).
-  void write(const fs::path& dir, const std::string& team, Cycle t0, Cycle t1, const std::string& filler = "gohome") const {
+  void write(const fs::path& dir, const std::string& team, Cycle t0, Cycle t1,
+             const std::string& filler = "gohome") const {
     for (Unum u = 1; u <= kMaxPlayers; ++u) {
       std::ofstream f(dir / (team + "-" + std::to_string(u) + ".jsonl"));
       for (Cycle t = t0; t <= t1; ++t) {
@@ -75,11 +79,14 @@ struct Plan {
         const std::string task = it == slots.end() ? filler : it->second.first;
         const int partner = it == slots.end() ? 0 : it->second.second;
         f << "{\"t\":" << t << ",\"mode\":\"play_on\",\"side\":\"" << side_char(side) << "\",\"unum\":" << u
-          << ",\"strategy\":\"paper\",\"comm\":true,\"action\":\"x\",\"task\":\"" << task << "\",\"partner\":"
-          << (partner ? std::to_string(partner) : "null");
-        if (const auto s = stuck.find({u, t}); s != stuck.end()) f << ",\"stuck\":" << (s->second ? "true" : "false");
-        if (const auto a = assignment.find({u, t}); a != assignment.end()) f << ",\"assignment\":" << a->second;
-        f << ",\"players\":[{\"side\":\"l\",\"unum\":3,\"x\":1,\"y\":2,\"age\":0}],\"commands\":\"(turn 0)\"}\n";
+          << ",\"strategy\":\"paper\",\"comm\":true,\"action\":\"x\",\"task\":\"" << task
+          << "\",\"partner\":" << (partner ? std::to_string(partner) : "null");
+        if (const auto s = stuck.find({u, t}); s != stuck.end())
+          f << ",\"stuck\":" << (s->second ? "true" : "false");
+        if (const auto a = assignment.find({u, t}); a != assignment.end())
+          f << ",\"assignment\":" << a->second;
+        f << ",\"players\":[{\"side\":\"l\",\"unum\":3,\"x\":1,\"y\":2,\"age\":0}],\"commands\":\"(turn "
+             "0)\"}\n";
       }
     }
   }
@@ -142,7 +149,8 @@ TEST(PassMatchHelios, QuotientKnownByConstruction) {
     const Cycle t = p.time1;
     ++want.passes;
     // Selected: at least 4 cycles from the team's neighbouring passes, so no two constructions touch.
-    const bool sep = (i == 0 || t - passes[i - 1].time1 >= 4) && (i + 1 == passes.size() || passes[i + 1].time1 - t >= 4);
+    const bool sep =
+        (i == 0 || t - passes[i - 1].time1 >= 4) && (i + 1 == passes.size() || passes[i + 1].time1 - t >= 4);
     if (!sep) {
       ++want.unplanned;  // the passer's record at t is the filler (gohome)
       continue;
@@ -166,19 +174,37 @@ TEST(PassMatchHelios, QuotientKnownByConstruction) {
     want.planned_bd += bd;
     bool matched = false;
     switch (sc) {
-      case Scenario::AtT: plan.set(r, t, "receive_pass", a); matched = true; break;
-      case Scenario::AtTMinus1: plan.set(r, t - 1, "receive_pass", a); matched = true; break;
-      case Scenario::AtTPlus1: plan.set(r, t + 1, "receive_pass", a); matched = true; break;
-      case Scenario::AtTPlus2: plan.set(r, t + 2, "receive_pass", a); ++want.nobody; break;
+      case Scenario::AtT:
+        plan.set(r, t, "receive_pass", a);
+        matched = true;
+        break;
+      case Scenario::AtTMinus1:
+        plan.set(r, t - 1, "receive_pass", a);
+        matched = true;
+        break;
+      case Scenario::AtTPlus1:
+        plan.set(r, t + 1, "receive_pass", a);
+        matched = true;
+        break;
+      case Scenario::AtTPlus2:
+        plan.set(r, t + 2, "receive_pass", a);
+        ++want.nobody;
+        break;
       case Scenario::Nobody: ++want.nobody; break;
-      case Scenario::Other: plan.set(o, t, "receive_pass", a); ++want.other; break;
+      case Scenario::Other:
+        plan.set(o, t, "receive_pass", a);
+        ++want.other;
+        break;
       case Scenario::Both:
         plan.set(r, t, "receive_pass", a);
         plan.set(o, t + 1, "receive_pass", a);
         matched = true;
         ++want.several;
         break;
-      case Scenario::WrongPasser: plan.set(r, t, "receive_pass", o); ++want.nobody; break;
+      case Scenario::WrongPasser:
+        plan.set(r, t, "receive_pass", o);
+        ++want.nobody;
+        break;
       case Scenario::Dribble: break;
     }
     want.matched += matched;
@@ -211,11 +237,13 @@ TEST(PassMatchHelios, QuotientKnownByConstruction) {
   EXPECT_LT(want.planned_bd, want.planned);
   EXPECT_EQ(g.teams[1].logs, 0);  // no logs of HELIOS_B: no figures for it
   EXPECT_EQ(g.teams[1].pass.passes, 0);
-  std::printf("[helios] %ld left passes (%ld completed), %d constructed: planned %ld, matched %ld (%.1f%%), nobody %ld, "
-              "other %ld, several %ld, unplanned %ld; in the breakdown window %ld/%ld\n",
-              L.pass.passes, L.pass.completed, selected, L.pass.planned, L.pass.matched, 100 * L.pass.quotient(),
-              L.pass.nobody, L.pass.other_expected, L.pass.several, L.pass.unplanned, L.pass.matched_breakdown,
-              L.pass.planned_breakdown);
+  std::printf(
+      "[helios] %ld left passes (%ld completed), %d constructed: planned %ld, matched %ld (%.1f%%), nobody "
+      "%ld, "
+      "other %ld, several %ld, unplanned %ld; in the breakdown window %ld/%ld\n",
+      L.pass.passes, L.pass.completed, selected, L.pass.planned, L.pass.matched, 100 * L.pass.quotient(),
+      L.pass.nobody, L.pass.other_expected, L.pass.several, L.pass.unplanned, L.pass.matched_breakdown,
+      L.pass.planned_breakdown);
   // Every play_on cycle had a record (gohome) for all 11: no ball handling at all, except the
   // constructed pass2player / dribble cycles, each one cycle long.
   EXPECT_EQ(L.go.missing, 0);
@@ -271,7 +299,8 @@ TEST(Go2BallHand, SharesRunsAndStuckKnownByConstruction) {
   for (int t = 63; t < 70; ++t) plan.set(2, t, "clear_ball");
   for (int t = 70; t < 100; ++t) plan.set(3, t, "go2ball");
   for (int t = 90; t < 100; ++t) plan.stuck[{3, t}] = true;
-  for (int t = 95; t < 100; ++t) plan.assignment[{5, t}] = R"([{"unum":3,"task":"go2ball","partner":null,"cost":4}])";
+  for (int t = 95; t < 100; ++t)
+    plan.assignment[{5, t}] = R"([{"unum":3,"task":"go2ball","partner":null,"cost":4}])";
   for (int t = 97; t < 100; ++t) plan.set(6, t, "go2ball");
   const fs::path dir = temp_dir("go2ball");
   plan.write(dir, "L", 0, 99, "offer4pass");
@@ -301,8 +330,9 @@ TEST(Go2BallHand, SharesRunsAndStuckKnownByConstruction) {
   const auto j = to_json(teams[0]);
   EXPECT_NEAR(j["go2ball"]["mean_run_s"].get<double>(), 8.8 / 7, 1e-9);
   EXPECT_NEAR(j["go2ball"]["stuck_chosen_share"].get<double>(), 5.0 / 90, 1e-12);
-  std::printf("[go2ball] 90 play_on cycles: handling 0/1/>1 = %ld/%ld/%ld, %ld runs mean %.3f s, stuck chosen %ld\n",
-              s.handling[0], s.handling[1], s.handling[2], s.runs, 0.1 * s.run_cycles / s.runs, s.stuck_chosen);
+  std::printf(
+      "[go2ball] 90 play_on cycles: handling 0/1/>1 = %ld/%ld/%ld, %ld runs mean %.3f s, stuck chosen %ld\n",
+      s.handling[0], s.handling[1], s.handling[2], s.runs, 0.1 * s.run_cycles / s.runs, s.stuck_chosen);
 }
 
 TEST(PassMatchHand, EdgeCasesAndBreakdownWindow) {
@@ -323,7 +353,7 @@ TEST(PassMatchHand, EdgeCasesAndBreakdownWindow) {
     if (e.type == EventType::Pass) times.push_back(e.time1);
   ASSERT_EQ(times, (std::vector<Cycle>{1, 5, 9}));
   Plan plan;
-  plan.set(7, 1, "pass2player", 9);   // expected by both 9 (t=2) and 11 (t=0): matched, several
+  plan.set(7, 1, "pass2player", 9);  // expected by both 9 (t=2) and 11 (t=0): matched, several
   plan.set(9, 2, "receive_pass", 7);
   plan.set(11, 0, "receive_pass", 7);
   plan.set(9, 5, "pass2player", 10);  // in the breakdown: 10 expects L8's pass instead -> nobody
@@ -411,8 +441,8 @@ TEST(PassstatsFiles, BreakdownsFromTheRcgAndBadLines) {
   fs::create_directories(bad);
   std::ofstream(bad / "x.rcg") << "ULG5\n(show garbage\n";
   const fs::path out = run / "out.json", err = run / "err.txt";
-  const std::string cmd = std::string(UNISON_PASSSTATS_BIN) + " --json " + run.string() + " > " + out.string() +
-                          " 2> " + err.string();
+  const std::string cmd = std::string(UNISON_PASSSTATS_BIN) + " --json " + run.string() + " > " +
+                          out.string() + " 2> " + err.string();
   const int rc = std::system(cmd.c_str());
   EXPECT_NE(rc, 0);
   const std::string errs = slurp(err);
@@ -472,8 +502,9 @@ TEST(WmError, AgainstTheRcgGroundTruth) {
       if (fr.mode != PlayMode::PlayOn) continue;
       const auto& p = fr.players[static_cast<std::size_t>(slot_of(Side::Left, 5))];
       const bool even = fr.time % 2 == 0;
-      f << "{\"t\":" << fr.time << ",\"mode\":\"play_on\",\"side\":\"l\",\"unum\":5,\"version\":19,\"self\":{\"x\":"
-        << p.x + 0.3 << ",\"y\":" << p.y << ",\"vx\":0,\"vy\":0,\"body\":" << p.body + (p.body > 175 ? -350 : 10)
+      f << "{\"t\":" << fr.time
+        << ",\"mode\":\"play_on\",\"side\":\"l\",\"unum\":5,\"version\":19,\"self\":{\"x\":" << p.x + 0.3
+        << ",\"y\":" << p.y << ",\"vx\":0,\"vy\":0,\"body\":" << p.body + (p.body > 175 ? -350 : 10)
         << "},\"ball\":{\"x\":" << fr.ball.x << ",\"y\":" << fr.ball.y + 1.0 << ",\"vx\":" << fr.ball.vx
         << ",\"vy\":" << fr.ball.vy << ",\"age\":" << (even ? 0 : 5) << "}}\n";
     }
@@ -516,14 +547,17 @@ TEST(Summary, MeanCiWilsonAndTQuantiles) {
 
 TEST(Summary, RunTableAndTheProgram) {
   const fs::path run = temp_dir("runsum");
-  const std::vector<std::tuple<int, int, bool>> scores{{3, 1, true}, {0, 0, true}, {1, 2, true}, {4, 0, true}, {0, 0, false}};
+  const std::vector<std::tuple<int, int, bool>> scores{
+      {3, 1, true}, {0, 0, true}, {1, 2, true}, {4, 0, true}, {0, 0, false}};
   for (std::size_t i = 0; i < scores.size(); ++i) {
     const auto [l, r, ok] = scores[i];
     const fs::path d = run / fmt_dir(i);
     fs::create_directories(d);
     nlohmann::json j{{"dir", d.string()}, {"ok", ok}, {"seed", 10 + i}, {"wall_s", 60.0}};
-    if (ok) j.update({{"teams", {"Unison", "Solo"}}, {"score", {l, r}}, {"cycles", 6000}});
-    else j["error"] = "unison-server failed";
+    if (ok)
+      j.update({{"teams", {"Unison", "Solo"}}, {"score", {l, r}}, {"cycles", 6000}});
+    else
+      j["error"] = "unison-server failed";
     std::ofstream(d / "summary.json") << j.dump();
   }
   std::ofstream(run / "summary.json") << R"({"games": [], "played": 0})";  // the run's own: skipped
@@ -545,7 +579,8 @@ TEST(Summary, RunTableAndTheProgram) {
   EXPECT_EQ(s.cycles, 24000);
   EXPECT_EQ(s.left, "Unison");
   const std::string out = (run / "out.txt").string(), js = (run / "run.json").string();
-  const int rc = std::system((std::string(UNISON_RUNSUMMARY_BIN) + " " + run.string() + " --write " + js + " > " + out).c_str());
+  const int rc = std::system(
+      (std::string(UNISON_RUNSUMMARY_BIN) + " " + run.string() + " --write " + js + " > " + out).c_str());
   EXPECT_EQ(rc, 0);
   const std::string text = slurp(out);
   std::printf("[runsummary]\n%s", text.c_str());
@@ -557,7 +592,8 @@ TEST(Summary, RunTableAndTheProgram) {
   EXPECT_EQ(j["games"].size(), 5u);
   // A broken summary.json is an error naming the file; the others still count.
   std::ofstream(run / "003" / "summary.json") << "{\"teams\": [\"a\"";
-  const int rc2 = std::system((std::string(UNISON_RUNSUMMARY_BIN) + " " + run.string() + " > " + out + " 2>&1").c_str());
+  const int rc2 =
+      std::system((std::string(UNISON_RUNSUMMARY_BIN) + " " + run.string() + " > " + out + " 2>&1").c_str());
   EXPECT_NE(rc2, 0);
   EXPECT_NE(slurp(out).find("003/summary.json"), std::string::npos);
 }

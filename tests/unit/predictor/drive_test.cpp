@@ -48,7 +48,8 @@ TEST_F(Fixture, TargetBehindNeedsTurnsAndMoreTime) {
   ZeroNoiseRng rng;
   const auto ahead = run(standing_at({0, 0}, Angle{}, sp), TargetState{{10, 0}, Angle{}, 0.0}, rng);
   const auto behind = run(standing_at({0, 0}, Angle{}, sp), TargetState{{-10, 0}, Angle::deg(180), 0.0}, rng);
-  const auto turn_at_end = run(standing_at({0, 0}, Angle{}, sp), TargetState{{10, 0}, Angle::deg(180), 0.0}, rng);
+  const auto turn_at_end =
+      run(standing_at({0, 0}, Angle{}, sp), TargetState{{10, 0}, Angle::deg(180), 0.0}, rng);
   ASSERT_TRUE(ahead.reached && behind.reached && turn_at_end.reached);
   EXPECT_GT(behind.cycles(), ahead.cycles());
   EXPECT_GT(turn_at_end.cycles(), ahead.cycles());
@@ -58,7 +59,8 @@ TEST_F(Fixture, TargetBehindNeedsTurnsAndMoreTime) {
 
 TEST_F(Fixture, MovingTargetsAreReachedWithTheirSpeedAndOrientation) {
   ZeroNoiseRng rng;
-  const TargetState targets[] = {{{15, 0}, Angle{}, 0.3}, {{10, 10}, Angle{}, 0.25}, {{-5, 8}, Angle::deg(-90), 0.2}};
+  const TargetState targets[] = {
+      {{15, 0}, Angle{}, 0.3}, {{10, 10}, Angle{}, 0.25}, {{-5, 8}, Angle::deg(-90), 0.2}};
   for (const TargetState& t : targets) {
     const auto ep = run(standing_at({0, 0}, Angle{}, sp), t, rng);
     ASSERT_TRUE(ep.reached) << t.pos.x << "," << t.pos.y;
@@ -67,8 +69,8 @@ TEST_F(Fixture, MovingTargetsAreReachedWithTheirSpeedAndOrientation) {
     EXPECT_GE(end.vel.dot(Vec2::polar(1.0, t.body)), t.speed - DriveParams{}.speed_tolerance);
     EXPECT_LE(std::fabs((end.body - t.body).deg()), DriveParams{}.angle_tolerance_deg);
     EXPECT_LT(end.pos.dist(t.pos), 1.0);
-    std::printf("[drive] moving target (%.0f, %.0f) %.0f deg %.2f m/cycle: %d cycles, end speed %.2f\n", t.pos.x,
-                t.pos.y, t.body.deg(), t.speed, ep.cycles(), end.vel.length());
+    std::printf("[drive] moving target (%.0f, %.0f) %.0f deg %.2f m/cycle: %d cycles, end speed %.2f\n",
+                t.pos.x, t.pos.y, t.body.deg(), t.speed, ep.cycles(), end.vel.length());
   }
 }
 
@@ -90,8 +92,9 @@ TEST_F(Fixture, RandomEpisodesWithServerNoiseReachTheirTargets) {
   }
   EXPECT_GE(reached, n * 99 / 100);
   EXPECT_GT(moving, n / 3);
-  std::printf("[drive] %d random episodes with player_rand %.2f (%d moving targets): %d reached, mean %.1f cycles\n", n,
-              sp.player_rand, moving, reached, cycles / std::max(1, reached));
+  std::printf(
+      "[drive] %d random episodes with player_rand %.2f (%d moving targets): %d reached, mean %.1f cycles\n",
+      n, sp.player_rand, moving, reached, cycles / std::max(1, reached));
 }
 
 }  // namespace

@@ -38,9 +38,11 @@ TEST(DynamicsFeatures, EncodeTheCommand) {
 TEST(DynamicsFeatures, TargetsRoundTrip) {
   SeededRng rng(4);
   for (int i = 0; i < 200; ++i) {
-    const MotionState a{{rng.uniform(-50, 50), rng.uniform(-30, 30)}, {rng.uniform(-1, 1), rng.uniform(-1, 1)},
+    const MotionState a{{rng.uniform(-50, 50), rng.uniform(-30, 30)},
+                        {rng.uniform(-1, 1), rng.uniform(-1, 1)},
                         Angle::deg(rng.uniform(-180, 180))};
-    const MotionState b{a.pos + Vec2{rng.uniform(-1, 1), rng.uniform(-1, 1)}, {rng.uniform(-1, 1), rng.uniform(-1, 1)},
+    const MotionState b{a.pos + Vec2{rng.uniform(-1, 1), rng.uniform(-1, 1)},
+                        {rng.uniform(-1, 1), rng.uniform(-1, 1)},
                         a.body + Angle::deg(rng.uniform(-170, 170))};
     const MotionState c = apply_dynamics_outputs(a, dynamics_targets(a, b));
     EXPECT_NEAR(c.pos.dist(b.pos), 0.0, 1e-9);
@@ -81,7 +83,8 @@ TEST(Dynamics, SmallTrainingLearns) {
 TEST(Dynamics, RefusesAFeatureSetMismatch) {
   const ServerParams sp;
   const PlayerType type = PlayerType::default_type(sp);
-  auto net = Mlp::create({kDynamicsNumFeatures, 4, kDynamicsNumOutputs}, {Activation::Tanh, Activation::Linear});
+  auto net =
+      Mlp::create({kDynamicsNumFeatures, 4, kDynamicsNumOutputs}, {Activation::Tanh, Activation::Linear});
   MlpModel m = MlpModel::identity(std::string(kDynamicsKind), "dyn-v0", std::move(*net));
   auto bad = Dynamics::from_model(m, sp, type);
   ASSERT_FALSE(bad);
@@ -121,8 +124,10 @@ TEST(Dynamics, ShippedWeightsPredictCoreSim) {
     pos_err += pred.pos.dist(w.players[0].pos);
     body_err += std::fabs((pred.body - w.players[0].body).deg());
   }
-  std::printf("[dynamics] shipped weights vs noise-free core/sim, %d random commands: position error %.3f m, "
-              "body error %.2f deg (mean)\n", n, pos_err / n, body_err / n);
+  std::printf(
+      "[dynamics] shipped weights vs noise-free core/sim, %d random commands: position error %.3f m, "
+      "body error %.2f deg (mean)\n",
+      n, pos_err / n, body_err / n);
   EXPECT_LT(pos_err / n, 0.1);
   EXPECT_LT(body_err / n, 5.0);
 }

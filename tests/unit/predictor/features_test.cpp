@@ -37,9 +37,11 @@ TEST(ProjectorFeatures, InvariantToMovingAndRotatingTheScene) {
   SeededRng rng(7);
   int checked = 0;
   for (int i = 0; i < 500; ++i) {
-    const MotionState s{{rng.uniform(-50, 50), rng.uniform(-30, 30)}, {rng.uniform(-1, 1), rng.uniform(-1, 1)},
+    const MotionState s{{rng.uniform(-50, 50), rng.uniform(-30, 30)},
+                        {rng.uniform(-1, 1), rng.uniform(-1, 1)},
                         Angle::deg(rng.uniform(-180, 180))};
-    const TargetState t{{rng.uniform(-50, 50), rng.uniform(-30, 30)}, Angle::deg(rng.uniform(-180, 180)),
+    const TargetState t{{rng.uniform(-50, 50), rng.uniform(-30, 30)},
+                        Angle::deg(rng.uniform(-180, 180)),
                         rng.uniform(0, 0.4)};
     const Angle r = Angle::deg(rng.uniform(-180, 180));
     const Vec2 shift{rng.uniform(-20, 20), rng.uniform(-20, 20)};
@@ -91,7 +93,8 @@ TEST(ProjectorFeatures, GeneratorStoresProjectorFeaturesOfRecordedStates) {
         ++starts;
         first = false;
       }
-      const auto f = projector_features(MotionState::of(ep.states[static_cast<std::size_t>(k)]), ep.target, type, sp);
+      const auto f =
+          projector_features(MotionState::of(ep.states[static_cast<std::size_t>(k)]), ep.target, type, sp);
       for (int j = 0; j < kProjectorNumFeatures; ++j) ASSERT_EQ(d.x(row, j), f[static_cast<std::size_t>(j)]);
       ++patterns;
       ++row;
@@ -99,8 +102,9 @@ TEST(ProjectorFeatures, GeneratorStoresProjectorFeaturesOfRecordedStates) {
   }
   EXPECT_EQ(row, d.size());
   EXPECT_GE(starts, 38);
-  std::printf("[features] %d patterns of 40 episodes: stored features == projector_features(recorded state)\n",
-              patterns);
+  std::printf(
+      "[features] %d patterns of 40 episodes: stored features == projector_features(recorded state)\n",
+      patterns);
 }
 
 TEST(ProjectorData, ParallelGenerationDoesNotDependOnThreads) {
@@ -115,8 +119,8 @@ TEST(ProjectorData, ParallelGenerationDoesNotDependOnThreads) {
   EXPECT_EQ(a.y, b.y);
   EXPECT_EQ(a.episode, b.episode);
   EXPECT_EQ(s1.episodes, s2.episodes);
-  std::printf("[data] %ld patterns from %ld episodes identical on 1 and 2 threads\n", static_cast<long>(a.size()),
-              static_cast<long>(s1.episodes));
+  std::printf("[data] %ld patterns from %ld episodes identical on 1 and 2 threads\n",
+              static_cast<long>(a.size()), static_cast<long>(s1.episodes));
 }
 
 }  // namespace

@@ -25,8 +25,8 @@ double median(const Eigen::MatrixXd& y) {
 TEST(Projector, SmallTrainingLearnsWellBelowAConstantPredictor) {
   const ServerParams sp;
   const PlayerType type = PlayerType::default_type(sp);
-  const Dataset all = generate_patterns([&] { return std::make_unique<ProjectorEpisodeGenerator>(sp, type); }, 5000,
-                                        42, 2);
+  const Dataset all =
+      generate_patterns([&] { return std::make_unique<ProjectorEpisodeGenerator>(sp, type); }, 5000, 42, 2);
   SeededRng split_rng(43);
   const DatasetSplit s = split_by_episode(all, 0.7, 0.15, split_rng);
   TrainerConfig cfg;
@@ -40,9 +40,10 @@ TEST(Projector, SmallTrainingLearnsWellBelowAConstantPredictor) {
   ASSERT_TRUE(res) << res.error().to_string();
   const double test_mae = mean_absolute_error(res->model, s.test);
   const double const_mae = (s.test.y.array() - median(s.train.y)).abs().mean();
-  std::printf("[projector] small training: %ld/%ld/%ld patterns, %d epochs, test MAE %.3f cycles vs constant %.3f\n",
-              static_cast<long>(s.train.size()), static_cast<long>(s.validation.size()),
-              static_cast<long>(s.test.size()), res->epochs_run, test_mae, const_mae);
+  std::printf(
+      "[projector] small training: %ld/%ld/%ld patterns, %d epochs, test MAE %.3f cycles vs constant %.3f\n",
+      static_cast<long>(s.train.size()), static_cast<long>(s.validation.size()),
+      static_cast<long>(s.test.size()), res->epochs_run, test_mae, const_mae);
   EXPECT_LT(test_mae, 0.4 * const_mae);
   EXPECT_LT(test_mae, 3.0);
   // The trained model is accepted by the Projector and predicts what mean_absolute_error measured.
@@ -54,8 +55,8 @@ TEST(Projector, SmallTrainingLearnsWellBelowAConstantPredictor) {
 TEST(Projector, ThreadedGradientAgreesWithOneThread) {
   const ServerParams sp;
   const PlayerType type = PlayerType::default_type(sp);
-  const Dataset all = generate_patterns([&] { return std::make_unique<ProjectorEpisodeGenerator>(sp, type); }, 3000,
-                                        8, 2);
+  const Dataset all =
+      generate_patterns([&] { return std::make_unique<ProjectorEpisodeGenerator>(sp, type); }, 3000, 8, 2);
   SeededRng split_rng(9);
   const DatasetSplit s = split_by_episode(all, 0.7, 0.15, split_rng);
   TrainerConfig cfg;
@@ -67,7 +68,8 @@ TEST(Projector, ThreadedGradientAgreesWithOneThread) {
   ASSERT_TRUE(one && three);
   ASSERT_EQ(one->history.size(), three->history.size());
   for (std::size_t i = 0; i < one->history.size(); ++i) {
-    EXPECT_NEAR(one->history[i].train_loss, three->history[i].train_loss, 1e-9 * one->history[i].train_loss) << i;
+    EXPECT_NEAR(one->history[i].train_loss, three->history[i].train_loss, 1e-9 * one->history[i].train_loss)
+        << i;
   }
   std::printf("[projector] %zu epochs: 1-thread and 3-thread losses agree to 1e-9\n", one->history.size());
 }
@@ -80,7 +82,8 @@ TEST(Projector, RefusesAFeatureSetMismatch) {
   MlpModel m = MlpModel::identity(std::string(kProjectorKind), "proj-v0", std::move(*net));
   auto bad = Projector::from_model(m, sp, type);
   ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().to_string().find("feature set mismatch"), std::string::npos) << bad.error().to_string();
+  EXPECT_NE(bad.error().to_string().find("feature set mismatch"), std::string::npos)
+      << bad.error().to_string();
   EXPECT_NE(bad.error().to_string().find("proj-v0"), std::string::npos);
 
   // Through a file: the error names the file.
@@ -97,9 +100,9 @@ TEST(Projector, RefusesAFeatureSetMismatch) {
   m.kind = std::string(kProjectorKind);
   EXPECT_TRUE(Projector::from_model(m, sp, type));
   auto wide = Mlp::create({kProjectorNumFeatures + 1, 4, 1}, {Activation::Tanh, Activation::Linear});
-  EXPECT_FALSE(Projector::from_model(MlpModel::identity(std::string(kProjectorKind),
-                                                        std::string(kProjectorFeatureSet), std::move(*wide)),
-                                     sp, type));
+  EXPECT_FALSE(Projector::from_model(
+      MlpModel::identity(std::string(kProjectorKind), std::string(kProjectorFeatureSet), std::move(*wide)),
+      sp, type));
 }
 
 class Shipped : public ::testing::Test {
@@ -135,8 +138,8 @@ TEST_F(Shipped, TenMetreStraightRunMatchesCoreSim) {
   }
   const double sim_mean = sum / runs;
   const double p = projector->cycles_to_reach(MotionState::of(s), t);
-  std::printf("[projector] 10 m straight run: P = %.2f cycles, core/sim with noise %.2f (mean of %d)\n", p, sim_mean,
-              runs);
+  std::printf("[projector] 10 m straight run: P = %.2f cycles, core/sim with noise %.2f (mean of %d)\n", p,
+              sim_mean, runs);
   // Known bias: P over-estimates runs from rest straight at the target by 1-2 cycles (starts at
   // rest are rare among the patterns, and the no-turn case is a step the net smooths).
   EXPECT_NEAR(p, sim_mean, 3.0);
@@ -173,7 +176,8 @@ TEST_F(Shipped, ErrorOnFreshEpisodes) {
     ++n;
   }
   const double mae = abs_err / n;
-  std::printf("[projector] shipped weights on %d fresh episodes (start states only): MAE %.3f cycles\n", n, mae);
+  std::printf("[projector] shipped weights on %d fresh episodes (start states only): MAE %.3f cycles\n", n,
+              mae);
   EXPECT_LT(mae, 2.5);
 }
 

@@ -113,7 +113,8 @@ SenseBody random_sense_body(Gen& g) {
   b.speed = g.d();
   b.speed_dir = g.d();
   b.head_angle = g.d();
-  for (int* c : {&b.kick, &b.dash, &b.turn, &b.say, &b.turn_neck, &b.catch_count, &b.move, &b.change_view}) *c = g.i(0, 9999);
+  for (int* c : {&b.kick, &b.dash, &b.turn, &b.say, &b.turn_neck, &b.catch_count, &b.move, &b.change_view})
+    *c = g.i(0, 9999);
   if (g.b()) b.change_focus = g.i(0, 999);
   b.arm = ArmState{g.i(0, 5), g.i(0, 20), g.d(), g.d(), g.i(0, 99)};
   if (g.b()) b.focus_target = PlayerId{g.b() ? Side::Left : Side::Right, g.i(1, 11)};
@@ -221,9 +222,11 @@ TEST(RandomRoundTrip, ServerMessages) {
     expect_server_round_trip(random_hear(g), hear);
     expect_server_round_trip(random_see_global(g), sg);
     expect_server_round_trip(InitReply{Side::Left, g.i(1, 11), "before_kick_off"}, other);
-    expect_server_round_trip(InitReply{g.b() ? std::optional<Side>(Side::Right) : std::nullopt, std::nullopt, "ok"}, other);
+    expect_server_round_trip(
+        InitReply{g.b() ? std::optional<Side>(Side::Right) : std::nullopt, std::nullopt, "ok"}, other);
     expect_server_round_trip(ReconnectReply{g.b() ? Side::Left : Side::Right, "play_on"}, other);
-    expect_server_round_trip(ChangePlayerType{g.i(1, 11), g.b() ? std::optional<int>(g.i(0, 17)) : std::nullopt}, other);
+    expect_server_round_trip(
+        ChangePlayerType{g.i(1, 11), g.b() ? std::optional<int>(g.i(0, 17)) : std::nullopt}, other);
     expect_server_round_trip(Score{g.i(0, 6000), g.i(0, 9), g.i(0, 9)}, other);
     expect_server_round_trip(ClangVer{g.word(), g.i(1, 11), g.b(), g.i(1, 8), g.i(1, 8)}, other);
     expect_server_round_trip(Ok{"change_player_type", std::to_string(g.i(1, 11)) + " 3"}, other);
@@ -246,8 +249,10 @@ TEST(RandomRoundTrip, ServerMessages) {
     pp.params.random_seed = g.i(-1, 2000000000);
     expect_server_round_trip(pp, other);
   }
-  std::printf("random server round trips: see %d, sense_body %d, fullstate %d, hear %d, see_global/ok look %d, other %d\n",
-              see, sb, fs, hear, sg, other);
+  std::printf(
+      "random server round trips: see %d, sense_body %d, fullstate %d, hear %d, see_global/ok look %d, other "
+      "%d\n",
+      see, sb, fs, hear, sg, other);
 }
 
 PlayerCommand random_player_command(Gen& g) {
@@ -273,7 +278,9 @@ PlayerCommand random_player_command(Gen& g) {
     case 8: return Catch{g.d()};
     case 9: return Move{g.d(), g.d()};
     case 10: return Say{g.msg(), true};
-    case 11: return ChangeView{static_cast<ViewWidth>(g.i(0, 2)), g.b() ? std::optional<ViewQuality>(ViewQuality::Low) : std::nullopt};
+    case 11:
+      return ChangeView{static_cast<ViewWidth>(g.i(0, 2)),
+                        g.b() ? std::optional<ViewQuality>(ViewQuality::Low) : std::nullopt};
     case 12: return ChangeFocus{g.d(), g.d()};
     case 13: return g.b() ? AttentionTo{} : AttentionTo{std::string(g.b() ? "our" : "opp"), g.i(1, 11)};
     case 14: return g.b() ? PointTo{} : PointTo{g.d(), g.d()};
@@ -296,10 +303,15 @@ PlayerCommand random_player_command(Gen& g) {
 
 CoachCommand random_coach_command(Gen& g, CoachKind kind) {
   switch (g.i(0, 15)) {
-    case 0: return CoachInit{kind == CoachKind::Online ? std::optional<std::string>(g.word()) : std::nullopt, std::string("18")};
+    case 0:
+      return CoachInit{kind == CoachKind::Online ? std::optional<std::string>(g.word()) : std::nullopt,
+                       std::string("18")};
     case 1: return Done{};
     case 2: return Bye{};
-    case 3: return CoachChangePlayerType{kind == CoachKind::Trainer ? std::optional<std::string>("HELIOS_A") : std::nullopt, g.i(1, 11), g.i(0, 17)};
+    case 3:
+      return CoachChangePlayerType{
+          kind == CoachKind::Trainer ? std::optional<std::string>("HELIOS_A") : std::nullopt, g.i(1, 11),
+          g.i(0, 17)};
     case 4: return CoachSay{g.b() ? "(freeform \"(pt -OD--------)\")" : "\"hello\""};
     case 5: return Eye{g.b()};
     case 6: {
@@ -357,8 +369,9 @@ TEST(RandomRoundTrip, ClientCommands) {
 // reproduces them byte for byte (and a v18 trainer/player list with version 18, see the golden test).
 TEST(Params, MonitorAndRcgListsAreReproduced) {
   int checked = 0;
-  for (const std::string file : {"/rcssserver-19/monitor/monitor-v5.txt", "/rcssserver-19/monitor/monitor-v4.txt",
-                                 "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz"}) {
+  for (const std::string file :
+       {"/rcssserver-19/monitor/monitor-v5.txt", "/rcssserver-19/monitor/monitor-v4.txt",
+        "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz"}) {
     int lines = 0;
     ASSERT_TRUE(testing::for_each_line(std::string(UNISON_FIXTURES_DIR) + file, [&](const std::string& line) {
       if (++lines > 40) return;
@@ -395,7 +408,8 @@ TEST(Params, MonitorAndRcgListsAreReproduced) {
 TEST(Errors, NameTheOffendingTokenAndPosition) {
   EXPECT_EQ(parse_player_commands("(dash abc)").error().message, "expected a power at offset 6, got 'abc'");
   EXPECT_EQ(parse_player_commands("(turn 10)(fly 3)").error().message, "unknown command 'fly' at offset 10");
-  EXPECT_EQ(parse_player_commands("(kick 10)").error().message, "expected a direction at offset 8, got end of list");
+  EXPECT_EQ(parse_player_commands("(kick 10)").error().message,
+            "expected a direction at offset 8, got end of list");
   EXPECT_EQ(parse_server_message("(see 1 ((f c) 1 2 3 4 5))").error().message,
             "expected 1, 2, 3, 4, 6 or 7 numbers after the object name at offset 7, got '((f c) 1 2 3 4 5)'");
   EXPECT_EQ(parse_server_message("(sense_body 3 (view_mode high huge))").error().message,
@@ -417,7 +431,8 @@ TEST(Errors, FuzzerFindingsAreRefused) {
   // A fullstate must have the six sections rcssserver always writes.
   EXPECT_EQ(parse_server_message("(fullstate 0 )").error().message,
             "expected (pmode ...) in the fullstate at offset 13, got end of list");
-  EXPECT_FALSE(parse_server_message("(fullstate 0 (pmode play_on) (vmode high normal) (count) (score 0 0) ((b) 0 0 0 0))"));
+  EXPECT_FALSE(parse_server_message(
+      "(fullstate 0 (pmode play_on) (vmode high normal) (count) (score 0 0) ((b) 0 0 0 0))"));
   // A team name is an atom; a quoted string is not a team name.
   EXPECT_FALSE(parse_player_commands("(reconnect \"0 (Qode(0306gh \" 3)"));
   EXPECT_FALSE(parse_player_commands("(init \"A B\" (version 18))"));
@@ -429,11 +444,15 @@ TEST(Truncation, EveryPrefixOfRealMessagesIsRefusedOrParsed) {
   // Every prefix of a real see / sense_body / fullstate either fails cleanly or parses.
   int n = 0;
   const std::string see =
-      "(see 0 ((f c) 49.4 48) ((f c t) 33.1 5 0 0) ((b) 3.3 12 0 0) ((p \"HELIOS_B\" 3) 10.2 -5 0 0 180 170 k) ((l r) 36.1 -86))";
+      "(see 0 ((f c) 49.4 48) ((f c t) 33.1 5 0 0) ((b) 3.3 12 0 0) ((p \"HELIOS_B\" 3) 10.2 -5 0 0 180 170 "
+      "k) ((l r) 36.1 -86))";
   const std::string sb =
-      "(sense_body 0 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) "
-      "(say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) (change_focus 0) (arm (movable 0) (expires 0) (target 0 0) "
-      "(count 0)) (focus (target none) (count 0)) (tackle (expires 0) (count 0)) (collision none) (foul (charged 0) (card "
+      "(sense_body 0 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) "
+      "(dash 0) (turn 0) "
+      "(say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) (change_focus 0) (arm (movable 0) (expires "
+      "0) (target 0 0) "
+      "(count 0)) (focus (target none) (count 0)) (tackle (expires 0) (count 0)) (collision none) (foul "
+      "(charged 0) (card "
       "none)) (focus_point 0 0))";
   for (const std::string* s : {&see, &sb}) {
     for (std::size_t k = 0; k < s->size(); ++k) {

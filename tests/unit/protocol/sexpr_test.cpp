@@ -31,7 +31,8 @@ TEST(Lexer, StopsAtNul) {
 TEST(SExprTree, Errors) {
   EXPECT_EQ(parse_sexpr("(a b))").error().message, "unexpected ')' at offset 5");
   EXPECT_EQ(parse_sexpr("(say \"abc").error().message, "unterminated string at offset 5");
-  EXPECT_EQ(parse_sexpr("((a)(b").error().message, "unbalanced: 2 '(' not closed at end (first open at offset 0)");
+  EXPECT_EQ(parse_sexpr("((a)(b").error().message,
+            "unbalanced: 2 '(' not closed at end (first open at offset 0)");
   std::string deep(200, '(');
   EXPECT_FALSE(parse_sexpr(deep));
 }

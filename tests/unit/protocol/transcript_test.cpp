@@ -62,7 +62,8 @@ struct Checker {
       ++byte_exact;
     } else {
       ++not_byte_exact;
-      fail(where, "serialized text differs\n  real: " + trimmed.substr(0, 400) + "\n  ours: " + back.substr(0, 400));
+      fail(where,
+           "serialized text differs\n  real: " + trimmed.substr(0, 400) + "\n  ours: " + back.substr(0, 400));
     }
     ++counts["S " + std::string(kind_name(*m))];
   }
@@ -84,10 +85,12 @@ struct Checker {
       }
       for (const auto& c : *cmds) ++counts["C " + std::string(kind_name(c))];
     } else {
-      auto cmds = parse_coach_commands(text, who == Client::Trainer ? CoachKind::Trainer : CoachKind::Online, version);
+      auto cmds = parse_coach_commands(text, who == Client::Trainer ? CoachKind::Trainer : CoachKind::Online,
+                                       version);
       if (!cmds) return fail(where, "parse: " + cmds.error().message + "\n  " + text);
       const std::string back = to_string(*cmds);
-      auto again = parse_coach_commands(back, who == Client::Trainer ? CoachKind::Trainer : CoachKind::Online, version);
+      auto again = parse_coach_commands(back, who == Client::Trainer ? CoachKind::Trainer : CoachKind::Online,
+                                        version);
       if (!again || !(*again == *cmds)) return fail(where, "round trip differs: " + back);
       if (back == text) {
         ++byte_exact;
@@ -181,7 +184,8 @@ TEST(GoldenTraces, EveryDatagramRoundTrips) {
     while (fgets(buf, sizeof buf, ls) != nullptr) {
       std::string n = buf;
       if (!n.empty() && n.back() == '\n') n.pop_back();
-      if ((n.size() > 4 && n.substr(n.size() - 4) == ".txt") || (n.size() > 7 && n.substr(n.size() - 7) == ".txt.gz")) {
+      if ((n.size() > 4 && n.substr(n.size() - 4) == ".txt") ||
+          (n.size() > 7 && n.substr(n.size() - 7) == ".txt.gz")) {
         if (n != "README.txt") names.push_back(n);
       }
     }

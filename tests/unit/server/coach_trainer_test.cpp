@@ -36,8 +36,16 @@ std::string unescape(std::string_view s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '\\' && i + 1 < s.size()) {
-      if (s[i + 1] == '\\') { out += '\\'; ++i; continue; }
-      if (s[i + 1] == 'n') { out += '\n'; ++i; continue; }
+      if (s[i + 1] == '\\') {
+        out += '\\';
+        ++i;
+        continue;
+      }
+      if (s[i + 1] == 'n') {
+        out += '\n';
+        ++i;
+        continue;
+      }
       if (s[i + 1] == 'x' && i + 3 < s.size()) {
         out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
         i += 3;
@@ -201,7 +209,8 @@ struct Tally {
 };
 
 /// Replays one run; `compare(label)` says which probes are compared.
-Tally replay_run(const RecordedRun& run, const std::function<bool(const Probe&)>& compare, bool mask_look_body) {
+Tally replay_run(const RecordedRun& run, const std::function<bool(const Probe&)>& compare,
+                 bool mask_look_body) {
   Tally t;
   Replay r(options_of(run.cmd));
   for (const Probe& p : run.probes) {
@@ -251,8 +260,8 @@ Tally replay_run(const RecordedRun& run, const std::function<bool(const Probe&)>
           ok = wk_a == wk_b && (!wk_a || a[i].port == b[i].port);
         }
         if (!ok)
-          t.mismatches.push_back(run.name + " " + p.label + " on " + n + ": want [" + wa.substr(0, 160) + "] got [" +
-                                 gb.substr(0, 160) + "]");
+          t.mismatches.push_back(run.name + " " + p.label + " on " + n + ": want [" + wa.substr(0, 160) +
+                                 "] got [" + gb.substr(0, 160) + "]");
       }
     }
   }
@@ -270,7 +279,8 @@ TEST(Trainer, ErrorsReplayOfTrainerRunsMatchesRcssserver) {
   for (const char* name : {"E2a_trainer_init_quirks", "E2b_trainer_coach_mode"}) {
     const RecordedRun* run = find_run(runs, name);
     ASSERT_NE(run, nullptr) << name;
-    const Tally t = replay_run(*run, [](const Probe&) { return true; }, false);
+    const Tally t = replay_run(
+        *run, [](const Probe&) { return true; }, false);
     for (const auto& m : t.mismatches) ADD_FAILURE() << m;
     std::printf("%s: %d probes replayed, %d datagrams compared, %zu mismatches, %d skipped\n", name, t.probes,
                 t.datagrams, t.mismatches.size(), t.skipped);
@@ -285,8 +295,8 @@ TEST(OnlineCoach, ErrorsReplayOfCoachProbesMatchesRcssserver) {
   const Tally t = replay_run(
       *run, [](const Probe& p) { return p.label.find("online coach") != std::string::npos; }, true);
   for (const auto& m : t.mismatches) ADD_FAILURE() << m;
-  std::printf("E1 online coach: %d probes replayed, %d datagrams compared, %zu mismatches, %d skipped\n", t.probes,
-              t.datagrams, t.mismatches.size(), t.skipped);
+  std::printf("E1 online coach: %d probes replayed, %d datagrams compared, %zu mismatches, %d skipped\n",
+              t.probes, t.datagrams, t.mismatches.size(), t.skipped);
   EXPECT_GE(t.probes, 20);
 }
 
@@ -318,13 +328,17 @@ TEST(CoachView, SeeGlobalMatchesTheRecordedTrainerView) {
   p.pos = {0.6, 0};
   p.vel = {0.24, 0};
   p.body = Angle::deg(-92.7);
-  EXPECT_EQ(serialize_global_view(m, true, 18),
-            "(ok look 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) -45 -30 0 0) ((p \"GoldL\" 1) 0.6 0 0.24 0 -92 0))");
+  EXPECT_EQ(
+      serialize_global_view(m, true, 18),
+      "(ok look 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) -45 -30 0 0) ((p \"GoldL\" 1) 0.6 0 0.24 0 -92 0))");
   p.last.kicked = true;
-  EXPECT_NE(serialize_global_view(m, false, 18).find(" -92 0 k))"), std::string::npos) << "see_global marks kicks";
-  EXPECT_EQ(serialize_global_view(m, true, 18).find(" k)"), std::string::npos) << "(look) does not (v8 serializer)";
+  EXPECT_NE(serialize_global_view(m, false, 18).find(" -92 0 k))"), std::string::npos)
+      << "see_global marks kicks";
+  EXPECT_EQ(serialize_global_view(m, true, 18).find(" k)"), std::string::npos)
+      << "(look) does not (v8 serializer)";
   EXPECT_EQ(serialize_global_view(m, true, 3),
-            "(ok look 0 ((goal r) 52.5 0) ((goal l) -52.5 0) ((ball) -45 -30 0 0) ((player GoldL 1) 0.6 0 -92 0 0.24 0))");
+            "(ok look 0 ((goal r) 52.5 0) ((goal l) -52.5 0) ((ball) -45 -30 0 0) ((player GoldL 1) 0.6 0 "
+            "-92 0 0.24 0))");
 }
 
 TEST(Substitution, OnlineCoachRulesInRcssserversOrder) {
@@ -333,10 +347,12 @@ TEST(Substitution, OnlineCoachRulesInRcssserversOrder) {
   TypeBook book;
   for (Unum u = 1; u <= 11; ++u) book.add_player(u);
   EXPECT_EQ(book.on_field(-1), 11);
-  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::PlayOn, 0, 3, 2), "(warning cannot_sub_while_playon)");
+  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::PlayOn, 0, 3, 2),
+            "(warning cannot_sub_while_playon)");
   EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::BeforeKickOff, 0, 3, 99),
             "(error out_of_range_player_type)");
-  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::BeforeKickOff, 0, 12, 1), "(warning no_such_player)");
+  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::BeforeKickOff, 0, 12, 1),
+            "(warning no_such_player)");
   EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::BeforeKickOff, 0, 3, 2), std::nullopt);
   book.substitute(3, 2, 0);
   EXPECT_EQ(book.subs(), 0) << "free before the kick-off";
@@ -351,10 +367,12 @@ TEST(Substitution, OnlineCoachRulesInRcssserversOrder) {
   EXPECT_EQ(changes[1], (std::pair<Unum, int>{4, 3}));
   EXPECT_EQ(book.used(0), 1);
   // After the kick-off every substitution counts; pt_max caps the uses of a type.
-  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::KickInLeft, 100, 5, 1), "(warning no_left_of_that_type)");
+  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::KickInLeft, 100, 5, 1),
+            "(warning no_left_of_that_type)");
   for (int i = 0; i < 3; ++i) book.substitute(5, 12 + i, 100);
   EXPECT_EQ(book.subs(), 3);
-  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::KickInLeft, 100, 5, 16), "(warning no_subs_left)");
+  EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::KickInLeft, 100, 5, 16),
+            "(warning no_subs_left)");
   EXPECT_EQ(online_substitution_refusal(book, pp, sp, PlayMode::KickInLeft, 8000, 5, 16),
             "(warning cannot_sub_while_penalty_shootouts)");
   pp.allow_mult_default_type = true;
@@ -405,7 +423,9 @@ TEST(Trainer, SynchModePlacementsAndModeChangesAsTheGoldenHarness) {
   o.server.fullstate_l = true;
   o.server.player_rand = 0.0;  // noise off, as the golden physics runs
   SynchRig r(o);
-  auto send_to = [](net::MemoryTransport& t, net::Endpoint to, const std::string& s) { (void)t.send(to, s + '\0'); };
+  auto send_to = [](net::MemoryTransport& t, net::Endpoint to, const std::string& s) {
+    (void)t.send(to, s + '\0');
+  };
   send_to(*r.trainer, {"127.0.0.1", 6001}, "(init (version 18))");
   r.server->poll();
   auto init = SynchRig::drain(*r.trainer);
@@ -431,7 +451,8 @@ TEST(Trainer, SynchModePlacementsAndModeChangesAsTheGoldenHarness) {
   // Setup cycle as in dash_p100_d0.txt.
   EXPECT_EQ(ask("(move (ball) -45 -30 0 0 0)"), std::vector<std::string>{"(ok move)"});
   EXPECT_EQ(ask("(move (player GoldL 1) 0 0 0 0 0)"), std::vector<std::string>{"(ok move)"});
-  EXPECT_EQ(ask("(change_mode play_on)"), (std::vector<std::string>{"(hear referee 0 play_on)", "(ok change_mode)"}));
+  EXPECT_EQ(ask("(change_mode play_on)"),
+            (std::vector<std::string>{"(hear referee 0 play_on)", "(ok change_mode)"}));
   auto heard = SynchRig::drain(*r.player);
   bool player_heard = false;
   for (auto& d : heard) player_heard |= SynchRig::text(d) == "(hear 0 referee play_on)";
@@ -446,8 +467,9 @@ TEST(Trainer, SynchModePlacementsAndModeChangesAsTheGoldenHarness) {
   r.server->send_sensors(true);
   auto tmsgs = SynchRig::drain(*r.trainer);
   ASSERT_GE(tmsgs.size(), 2u);
-  EXPECT_EQ(SynchRig::text(tmsgs[tmsgs.size() - 2]),
-            "(see_global 1 ((g r) 52.5 0) ((g l) -52.5 0) ((b) -45 -30 0 0) ((p \"GoldL\" 1) 0.6 0 0.24 0 0 0))");
+  EXPECT_EQ(
+      SynchRig::text(tmsgs[tmsgs.size() - 2]),
+      "(see_global 1 ((g r) 52.5 0) ((g l) -52.5 0) ((b) -45 -30 0 0) ((p \"GoldL\" 1) 0.6 0 0.24 0 0 0))");
   EXPECT_EQ(SynchRig::text(tmsgs.back()), "(think)");
   // check_ball, team_names, recover, start
   EXPECT_EQ(ask("(check_ball)"), std::vector<std::string>{"(ok check_ball 1 in_field)"});
@@ -459,7 +481,9 @@ TEST(Trainer, SynchModePlacementsAndModeChangesAsTheGoldenHarness) {
 TEST(OnlineCoach, SubstitutionsAreBroadcastAndSeeGlobalComesEveryCycle) {
   Options o;
   SynchRig r(o);
-  auto send_to = [](net::MemoryTransport& t, net::Endpoint to, const std::string& s) { (void)t.send(to, s + '\0'); };
+  auto send_to = [](net::MemoryTransport& t, net::Endpoint to, const std::string& s) {
+    (void)t.send(to, s + '\0');
+  };
   send_to(*r.player, {"127.0.0.1", 6000}, "(init HELIOS_A (version 18))");
   r.server->poll();
   auto pinit = SynchRig::drain(*r.player);
@@ -501,7 +525,8 @@ TEST(OnlineCoach, SubstitutionsAreBroadcastAndSeeGlobalComesEveryCycle) {
   ASSERT_GE(c.size(), 2u);
   EXPECT_TRUE(SynchRig::text(c[c.size() - 2]).starts_with("(see_global 0 ((g r) 52.5 0)"));
   bool heard = false;
-  for (auto& d : SynchRig::drain(*r.player)) heard |= SynchRig::text(d) == "(hear 0 online_coach_left (freeform \"hi\"))";
+  for (auto& d : SynchRig::drain(*r.player))
+    heard |= SynchRig::text(d) == "(hear 0 online_coach_left (freeform \"hi\"))";
   EXPECT_TRUE(heard);
   // A silent coach with its eye on delays the cycle until the timeout, then is given up.
   for (int i = 0; i < 3; ++i) {

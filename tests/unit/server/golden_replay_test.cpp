@@ -5,7 +5,8 @@
 // The replay (test_support::replay_on_server) follows the harness's lockstep
 // (golden/physics/README.txt): every client datagram of the trace is sent in trace order; a
 // trainer (done) closes a cycle: the (done)s are taken, the queued player commands run in player
-// order after the trainer's placements, one step, then the next cycle's sensors. Compared, per player, from the setup cycle
+// order after the trainer's placements, one step, then the next cycle's sensors. Compared, per player, from
+// the setup cycle
 // ("# BEGIN scenario") on:
 //  - every (fullstate ...) in order: time, play mode, score, ball and every player's position,
 //    velocity, body, neck, stamina, effort, recovery, capacity, the k/t markers and the receiver's
@@ -60,8 +61,8 @@ bool close_deg(double want, double got) {
   return std::fabs(d) <= 1e-5 * std::fabs(want) + 1e-6;
 }
 
-void compare_fullstate(const protocol::Fullstate& want, const protocol::Fullstate& got, const std::string& where,
-                       Counts& c) {
+void compare_fullstate(const protocol::Fullstate& want, const protocol::Fullstate& got,
+                       const std::string& where, Counts& c) {
   auto bad = [&](const std::string& what, double w, double g) {
     if (c.mismatches.size() < 12) c.mismatches.push_back(fmt_mismatch(where, what, w, g));
   };
@@ -73,7 +74,8 @@ void compare_fullstate(const protocol::Fullstate& want, const protocol::Fullstat
   num("time", want.time, got.time);
   ++c.values;
   if (want.play_mode != got.play_mode)
-    if (c.mismatches.size() < 12) c.mismatches.push_back(where + ": pmode " + want.play_mode + " vs " + got.play_mode);
+    if (c.mismatches.size() < 12)
+      c.mismatches.push_back(where + ": pmode " + want.play_mode + " vs " + got.play_mode);
   num("score_l", want.score_left, got.score_left);
   num("score_r", want.score_right, got.score_right);
   num("ball x", want.ball_x, got.ball_x);
@@ -84,9 +86,9 @@ void compare_fullstate(const protocol::Fullstate& want, const protocol::Fullstat
     num("count " + std::to_string(i), want.counts[i], got.counts[i]);
   num("players", static_cast<double>(want.players.size()), static_cast<double>(got.players.size()));
   for (const auto& wp : want.players) {
-    const auto it = std::find_if(got.players.begin(), got.players.end(), [&](const protocol::FullstatePlayer& g) {
-      return g.side == wp.side && g.unum == wp.unum;
-    });
+    const auto it = std::find_if(
+        got.players.begin(), got.players.end(),
+        [&](const protocol::FullstatePlayer& g) { return g.side == wp.side && g.unum == wp.unum; });
     const std::string who = std::string(1, side_char(wp.side)) + std::to_string(wp.unum) + " ";
     if (it == got.players.end()) {
       bad(who + "missing", 1, 0);
@@ -142,7 +144,8 @@ Scenario replay(const std::string& path) {
     const std::string& who = l.client;
     const std::string& msg = l.text;
     if (msg.starts_with("(fullstate ")) want_fs[who].push_back(msg);
-    if (msg.starts_with("(hear ") && msg.find("referee") != std::string::npos && msg.find('"') == std::string::npos)
+    if (msg.starts_with("(hear ") && msg.find("referee") != std::string::npos &&
+        msg.find('"') == std::string::npos)
       want_hear[who].push_back(msg);
   }
 
@@ -181,13 +184,14 @@ Scenario replay(const std::string& path) {
     for (std::size_t i = 0; i < n; ++i) {
       auto a = protocol::parse_server_message(w[i], 18);
       auto b = protocol::parse_server_message(p.got_fs[i], 18);
-      if (!a || !b || !std::holds_alternative<protocol::Fullstate>(*a) || !std::holds_alternative<protocol::Fullstate>(*b)) {
+      if (!a || !b || !std::holds_alternative<protocol::Fullstate>(*a) ||
+          !std::holds_alternative<protocol::Fullstate>(*b)) {
         sc.counts.mismatches.push_back(who + ": unreadable fullstate " + std::to_string(i));
         continue;
       }
       compare_fullstate(std::get<protocol::Fullstate>(*a), std::get<protocol::Fullstate>(*b),
-                        who + " fullstate #" + std::to_string(i) + " (T=" +
-                            std::to_string(std::get<protocol::Fullstate>(*a).time) + ")",
+                        who + " fullstate #" + std::to_string(i) +
+                            " (T=" + std::to_string(std::get<protocol::Fullstate>(*a).time) + ")",
                         sc.counts);
     }
   }
@@ -198,7 +202,8 @@ Scenario replay(const std::string& path) {
       std::string a, b;
       for (const auto& x : w) a += x + " ";
       for (const auto& x : p.got_hear) b += x + " ";
-      sc.counts.mismatches.push_back(who + " referee hears: want [" + a.substr(0, 300) + "] got [" + b.substr(0, 300) + "]");
+      sc.counts.mismatches.push_back(who + " referee hears: want [" + a.substr(0, 300) + "] got [" +
+                                     b.substr(0, 300) + "]");
     } else {
       sc.counts.hears += static_cast<int>(w.size());
     }
@@ -223,8 +228,8 @@ void run_dir(const std::string& dir) {
     hears += sc.counts.hears;
     const bool ok = sc.error.empty() && sc.counts.mismatches.empty();
     const auto k = kKnown.find(sc.name);
-    std::printf("  %-40s %4d cycles %4d fullstates %6d values %3d hears: %s\n", sc.name.c_str(), sc.counts.cycles,
-                sc.counts.fullstates, sc.counts.values, sc.counts.hears,
+    std::printf("  %-40s %4d cycles %4d fullstates %6d values %3d hears: %s\n", sc.name.c_str(),
+                sc.counts.cycles, sc.counts.fullstates, sc.counts.values, sc.counts.hears,
                 ok ? "identical" : (k != kKnown.end() ? "known difference" : "MISMATCH"));
     if (ok) {
       ++exact;
@@ -240,9 +245,10 @@ void run_dir(const std::string& dir) {
       ADD_FAILURE() << dir << "/" << sc.name << " differs from the recording";
     }
   }
-  std::printf("golden %s: %zu scenarios, %d identical, %d known differences, %d mismatching; %d fullstates, %d "
-              "values, %d referee hears compared\n",
-              dir.c_str(), files.size(), exact, known, failed, fullstates, values, hears);
+  std::printf(
+      "golden %s: %zu scenarios, %d identical, %d known differences, %d mismatching; %d fullstates, %d "
+      "values, %d referee hears compared\n",
+      dir.c_str(), files.size(), exact, known, failed, fullstates, values, hears);
 }
 
 TEST(GoldenReplay, PhysicsScenariosAsTheRealServer) { run_dir("physics"); }

@@ -29,9 +29,10 @@ TEST(Options, DefaultsAreRcssserversAndOurs) {
 }
 
 TEST(Options, RcssserverSyntax) {
-  auto o = parse({"server::synch_mode=true", "server::auto_mode=on", "server::half_time=5",
-                  "server::team_l_start=./start.sh -t A", "player::random_seed=42", "mini::seed=7",
-                  "--server::nr_extra_halfs", "0", "--mini::comm_drop=0.25", "server::game_log_dir='/tmp/x y'"});
+  auto o =
+      parse({"server::synch_mode=true", "server::auto_mode=on", "server::half_time=5",
+             "server::team_l_start=./start.sh -t A", "player::random_seed=42", "mini::seed=7",
+             "--server::nr_extra_halfs", "0", "--mini::comm_drop=0.25", "server::game_log_dir='/tmp/x y'"});
   ASSERT_TRUE(o) << o.error().to_string();
   EXPECT_TRUE(o->server.synch_mode);
   EXPECT_TRUE(o->server.auto_mode);
@@ -52,9 +53,12 @@ TEST(Options, EveryTableFieldIsAnOption) {
     using T = std::decay_t<decltype(field)>;
     std::string full = std::string(group) + "::" + std::string(name);
     std::string value;
-    if constexpr (std::is_same_v<T, bool>) value = field ? "false" : "true";
-    else if constexpr (std::is_same_v<T, std::string>) value = "offside";  // SPEC §0.1: a string, not a bool
-    else value = "3";
+    if constexpr (std::is_same_v<T, bool>)
+      value = field ? "false" : "true";
+    else if constexpr (std::is_same_v<T, std::string>)
+      value = "offside";  // SPEC §0.1: a string, not a bool
+    else
+      value = "3";
     auto r = set_option(o, full, value, "test");
     ASSERT_TRUE(r) << full << ": " << r.error().to_string();
     auto back = get_option(o, full);
@@ -84,8 +88,8 @@ TEST(Options, Errors) {
   EXPECT_NE(bad_bool.error().to_string().find("not a boolean"), std::string::npos);
   EXPECT_FALSE(parse({"server::ball_decay=nan"}));
   EXPECT_FALSE(parse({"server::port=6000x"}));
-  EXPECT_FALSE(parse({"synch_mode=true"}));  // no group
-  EXPECT_FALSE(parse({"server::synch_mode"}));  // no value
+  EXPECT_FALSE(parse({"synch_mode=true"}));      // no group
+  EXPECT_FALSE(parse({"server::synch_mode"}));   // no value
   EXPECT_FALSE(parse({"mini::comm_drop=1.5"}));  // validate()
   EXPECT_FALSE(parse({"server::game_log_version=3"}));
   EXPECT_FALSE(parse({"--config"}));

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "unison/protocol/client_messages.hpp"
-#include "unison/test_support/fixture_trace.hpp"
 #include "unison/server/match.hpp"
 #include "unison/server/options.hpp"
 #include "unison/server/referee.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 
 namespace unison::server {
 namespace {
@@ -44,15 +44,16 @@ struct Logged {
 };
 std::string show(const std::vector<Logged>& v) {
   std::string s;
-  for (const auto& e : v) s += std::to_string(e.time) + "," + std::to_string(e.stoppage) + " " + e.what + "\n";
+  for (const auto& e : v)
+    s += std::to_string(e.time) + "," + std::to_string(e.stoppage) + " " + e.what + "\n";
   return s;
 }
 
 /// One recorded scenario, replayed.
 struct Replay {
-  std::vector<Logged> referee;   ///< our events (heard ones: what the rcl has)
-  std::vector<Logged> playmodes; ///< our play mode after each step, on change (stoppage unused)
-  std::map<Cycle, Vec2> ball;    ///< our ball after each step that ended at time T (last one)
+  std::vector<Logged> referee;    ///< our events (heard ones: what the rcl has)
+  std::vector<Logged> playmodes;  ///< our play mode after each step, on change (stoppage unused)
+  std::map<Cycle, Vec2> ball;     ///< our ball after each step that ended at time T (last one)
   int steps = 0;
 };
 
@@ -135,7 +136,8 @@ Replay replay(const std::string& scenario, int pre_steps) {
                           std::is_same_v<T, Tackle> || std::is_same_v<T, Catch> || std::is_same_v<T, Move>) {
               const auto res = m.apply_command(it->second, BodyCommand{x});
               if constexpr (std::is_same_v<T, Move>) {
-                if (res.move && res.move->moved && m.mode() == PlayMode::BeforeKickOff) m.resolve_collisions();
+                if (res.move && res.move->moved && m.mode() == PlayMode::BeforeKickOff)
+                  m.resolve_collisions();
               }
             } else if constexpr (std::is_same_v<T, TurnNeck>) {
               m.apply_command(it->second, x);
@@ -248,19 +250,22 @@ TEST_P(RefereeGolden, DecisionsAndPlayModesMatchRcssserver) {
     ++ball_checked;
     if (it->second.dist(b) > 2e-4) {
       ++ball_bad;
-      ADD_FAILURE() << name << " ball at " << t << ": ours (" << it->second.x << "," << it->second.y << ") rcg ("
-                    << b.x << "," << b.y << ")";
+      ADD_FAILURE() << name << " ball at " << t << ": ours (" << it->second.x << "," << it->second.y
+                    << ") rcg (" << b.x << "," << b.y << ")";
       if (ball_bad > 3) break;
     }
   }
-  std::printf("referee golden %-26s %zu referee messages, %zu playmode lines, %d ball positions compared (%d steps)\n",
-              name.c_str(), want.referee.size(), want.playmodes.size(), ball_checked, got.steps);
+  std::printf(
+      "referee golden %-26s %zu referee messages, %zu playmode lines, %d ball positions compared (%d "
+      "steps)\n",
+      name.c_str(), want.referee.size(), want.playmodes.size(), ball_checked, got.steps);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, RefereeGolden,
-                         ::testing::Values("kick_in", "corner_kick", "goal_kick", "goal_l", "goal_r", "offside",
-                                           "back_pass", "free_kick_fault", "catch_fault", "goalie_catch_free_kick",
-                                           "drop_ball_setplay_timeout", "kickoff_start", "half_time_time_over",
+                         ::testing::Values("kick_in", "corner_kick", "goal_kick", "goal_l", "goal_r",
+                                           "offside", "back_pass", "free_kick_fault", "catch_fault",
+                                           "goalie_catch_free_kick", "drop_ball_setplay_timeout",
+                                           "kickoff_start", "half_time_time_over",
                                            "out_untouched_touchline"));
 
 }  // namespace

@@ -627,8 +627,8 @@ TEST(RefereePenalty, ShootOutStartsWhenDrawnAndEndsWithAWinner) {
   EXPECT_EQ(kicks_seen, 2 * (sp.pen_nr_kicks + sp.pen_max_extra_kicks) + 1);
   EXPECT_EQ(s.count("penalty_draw"), 1);
   EXPECT_EQ(m.team(Side::Left).pen_miss + m.team(Side::Right).pen_miss, kicks_seen);
-  std::printf("penalty: %d kicks missed by idle teams, goal x=%.1f, %d referee messages\n", kicks_seen, goal_x,
-              static_cast<int>(s.msgs.size()));
+  std::printf("penalty: %d kicks missed by idle teams, goal x=%.1f, %d referee messages\n", kicks_seen,
+              goal_x, static_cast<int>(s.msgs.size()));
 }
 
 TEST(RefereePenalty, KicksScoreAndDecide) {
@@ -682,8 +682,8 @@ TEST(RefereePenalty, KicksScoreAndDecide) {
   EXPECT_EQ(m.team(Side::Left).pen_score + m.team(Side::Right).pen_miss, 3);
   EXPECT_EQ(s.count("penalty_winner_l"), 1);
   EXPECT_EQ(s.count("penalty_score_l"), left_kicks);
-  std::printf("penalty: %d left goals, %d right misses, winner_l after 3 kicks\n", m.team(Side::Left).pen_score,
-              m.team(Side::Right).pen_miss);
+  std::printf("penalty: %d left goals, %d right misses, winner_l after 3 kicks\n",
+              m.team(Side::Left).pen_score, m.team(Side::Right).pen_miss);
 }
 
 TEST(RefereePenalty, SameSeedSameShootOut) {

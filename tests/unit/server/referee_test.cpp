@@ -59,7 +59,7 @@ TEST(Referee, KickInAfterLastTouchAndClearance) {
   EXPECT_EQ(f.m->mode(), PlayMode::KickInRight);
   EXPECT_DOUBLE_EQ(f.m->ball().pos.y, 34.0);
   EXPECT_EQ(f.messages(), Msgs{"kick_in_r"});
-  f.step();  // clearance happens while the set play waits
+  f.step();                                            // clearance happens while the set play waits
   EXPECT_NEAR(f.p(Side::Left, 2).pos.y, 24.55, 2e-5);  // 9.15 + 0.3 + 1e-5 from the ball
   // r2 takes it -> play_on.
   f.m->kick_taken(f.p(Side::Right, 2));

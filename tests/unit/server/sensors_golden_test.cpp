@@ -66,7 +66,8 @@ constexpr double kVisibleDistance = 3.0;
 constexpr double kFar = 20.0, kTooFar = 40.0;  // unum, ball_vel, flag_chg far / too_far lengths
 constexpr double kMaxObservation = 125.096;
 constexpr double kQStep = 0.1, kQStepL = 0.01;
-constexpr double kDistNoise = 0.0125, kLandNoise = 0.00125;  // dist_noise_rate, land_dist_noise_rate (and focus_*)
+constexpr double kDistNoise = 0.0125,
+                 kLandNoise = 0.00125;  // dist_noise_rate, land_dist_noise_rate (and focus_*)
 constexpr double kConeMargin = 0.1, kCloseMargin = 0.01, kLineMargin = 0.5;
 constexpr double kKsAlpha = 0.001;
 
@@ -88,7 +89,8 @@ struct Stream {
 };
 
 void add_message(Stream& s, const std::string& text) {
-  if (!text.starts_with("(see ") && !text.starts_with("(sense_body ") && !text.starts_with("(fullstate ")) return;
+  if (!text.starts_with("(see ") && !text.starts_with("(sense_body ") && !text.starts_with("(fullstate "))
+    return;
   auto m = protocol::parse_server_message(text, 19);
   if (!m) {
     if (s.error.empty()) s.error = "unreadable: " + text.substr(0, 80) + ": " + m.error().to_string();
@@ -106,7 +108,7 @@ Tri tri(bool yes, bool no) { return yes ? Tri::Yes : no ? Tri::No : Tri::Maybe; 
 
 struct Observer {
   Vec2 pos{}, vel{};
-  double head = 0.0;  // [deg global]
+  double head = 0.0;   // [deg global]
   double half = 60.0;  // [deg] half view width
   Vec2 focus{};
   bool gaussian = false;
@@ -115,9 +117,9 @@ struct Observer {
 /// What the ground truth predicts for one object.
 struct Expect {
   enum class Where { Absent, Close, Seen, Undecided } where = Where::Absent;
-  Tri chg = Tri::No;   // dist_chg dir_chg (players: and unum, body, head)
-  double dist = 0.0;   // true distance [m]
-  double dir = 0.0;    // true direction relative to the head [deg]
+  Tri chg = Tri::No;  // dist_chg dir_chg (players: and unum, body, head)
+  double dist = 0.0;  // true distance [m]
+  double dir = 0.0;   // true direction relative to the head [deg]
 };
 
 /// The largest observation error of a distance d with focus distance fd.
@@ -173,7 +175,8 @@ LineTruth line_truth(const Observer& o, const Landmark& lm) {
   const double along = std::fabs(comp) < 1e-9 ? 1e9 : p2l / comp;
   const double other = (vert ? o.pos.y : o.pos.x) + along * (vert ? std::sin(ray) : std::cos(ray));
   const double lim = vert ? Pitch::kHalfWidth : Pitch::kHalfLength;
-  const bool near_edge = std::fabs(std::fabs(other) - lim) < kLineMargin || std::fabs(std::fabs(s) - 90.0) < kLineMargin;
+  const bool near_edge =
+      std::fabs(std::fabs(other) - lim) < kLineMargin || std::fabs(std::fabs(s) - 90.0) < kLineMargin;
   const bool crosses = along > 0 && std::fabs(other) <= lim;
   t.visible = crosses;
   t.undecided = near_edge;
@@ -189,7 +192,9 @@ struct Form {
   bool operator==(const Form&) const = default;
 };
 Form form_of(const protocol::SeenObject& s) {
-  return Form{s.dist.has_value(), s.dist_chg.has_value(), s.body.has_value(), s.point_dir.has_value(), s.tackle, s.kick};
+  return Form{s.dist.has_value(), s.dist_chg.has_value(),
+              s.body.has_value(), s.point_dir.has_value(),
+              s.tackle,           s.kick};
 }
 std::string form_str(const Form& f) {
   std::string r;
@@ -228,14 +233,18 @@ std::string player_key(Side side, Unum u) { return std::string(1, side_char(side
 
 void check_see(const std::string& team_l, const std::string& team_r, const protocol::Fullstate& fs,
                const protocol::SenseBody& sb, const protocol::See& see, bool gaussian, Check& ck) {
-  const auto me = std::find_if(fs.players.begin(), fs.players.end(),
-                               [](const protocol::FullstatePlayer& p) { return p.side == Side::Left && p.unum == 1; });
+  const auto me = std::find_if(fs.players.begin(), fs.players.end(), [](const protocol::FullstatePlayer& p) {
+    return p.side == Side::Left && p.unum == 1;
+  });
   if (me == fs.players.end()) return ck.bad("no observer in fullstate " + std::to_string(fs.time));
   Observer o;
   o.pos = {me->x, me->y};
   o.vel = {me->vx, me->vy};
   o.head = me->body + me->neck;
-  o.half = (sb.view_width == ViewWidth::Narrow ? 60.0 : sb.view_width == ViewWidth::Normal ? 120.0 : 180.0) / 2.0;
+  o.half = (sb.view_width == ViewWidth::Narrow   ? 60.0
+            : sb.view_width == ViewWidth::Normal ? 120.0
+                                                 : 180.0) /
+           2.0;
   o.focus = o.pos + Vec2::polar(sb.focus_point_dist.value_or(0.0),
                                 Angle::deg(o.head + sb.focus_point_dir.value_or(0.0)));
   o.gaussian = gaussian;
@@ -317,10 +326,12 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
   int close_flags_got = 0;
   for (std::size_t i = 0; i < see.objects.size(); ++i) {
     const auto& s = see.objects[i];
-    if (s.name.out_of_view && (s.name.kind == protocol::ObjectKind::Flag || s.name.kind == protocol::ObjectKind::Goal)) {
+    if (s.name.out_of_view &&
+        (s.name.kind == protocol::ObjectKind::Flag || s.name.kind == protocol::ObjectKind::Goal)) {
       used[i] = true;
       ++close_flags_got;
-      if (!(form_of(s) == Form{true, false, false, false, false, false})) ck.bad(at + "(F) with form " + form_str(form_of(s)));
+      if (!(form_of(s) == Form{true, false, false, false, false, false}))
+        ck.bad(at + "(F) with form " + form_str(form_of(s)));
     }
   }
   if (close_flags_undecided == 0) {
@@ -328,7 +339,8 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
     // keyed by the expected count: compared across the streams only when both expect as many
     sig["(F)"] = std::to_string(close_flags_expected) + " => " + std::to_string(close_flags_got);
     if (close_flags_got != close_flags_expected)
-      ck.bad(at + std::to_string(close_flags_expected) + " (F)/(G) expected, got " + std::to_string(close_flags_got));
+      ck.bad(at + std::to_string(close_flags_expected) + " (F)/(G) expected, got " +
+             std::to_string(close_flags_got));
   } else {
     ++ck.undecided;
   }
@@ -345,7 +357,8 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
       ck.samples[kBall].rel_dist.push_back((*s->dist - e.dist) / e.dist);
       ck.samples[kBall].dir.push_back(norm_deg(s->dir - e.dir));
     }
-    const std::string got = s ? std::string(s->name.out_of_view ? "close " : "seen ") + form_str(form_of(*s)) : "absent";
+    const std::string got =
+        s ? std::string(s->name.out_of_view ? "close " : "seen ") + form_str(form_of(*s)) : "absent";
     bool dec = true;
     std::string want;
     if (e.where == Expect::Where::Seen) {
@@ -376,7 +389,8 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
     const std::string& team = q.side == Side::Left ? team_l : team_r;
     for (std::size_t i = 0; i < see.objects.size() && !phit[k]; ++i) {
       const auto& s = see.objects[i];
-      if (!used[i] && s.name.kind == protocol::ObjectKind::Player && s.name.team == team && s.name.unum == q.unum) {
+      if (!used[i] && s.name.kind == protocol::ObjectKind::Player && s.name.team == team &&
+          s.name.unum == q.unum) {
         phit[k] = i;
         used[i] = true;
       }
@@ -396,7 +410,8 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
         if (used[i] || s.name.kind != protocol::ObjectKind::Player || s.name.unum || !s.dist) continue;
         if (!s.name.out_of_view && s.name.team != team) continue;
         const double dd = std::fabs(norm_deg(s.dir - pe[k].dir));
-        if (dd <= 2.0) pairs.push_back({dd + 10.0 * std::fabs(*s.dist - pe[k].dist) / std::max(pe[k].dist, 0.1), k, i});
+        if (dd <= 2.0)
+          pairs.push_back({dd + 10.0 * std::fabs(*s.dist - pe[k].dist) / std::max(pe[k].dist, 0.1), k, i});
       }
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
@@ -443,7 +458,8 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
     const LineTruth t = line_truth(o, lm);
     std::optional<std::size_t> hit;
     for (std::size_t i = 0; i < see.objects.size(); ++i)
-      if (see.objects[i].name.kind == protocol::ObjectKind::Line && "l " + see.objects[i].name.id == lm.name) hit = i;
+      if (see.objects[i].name.kind == protocol::ObjectKind::Line && "l " + see.objects[i].name.id == lm.name)
+        hit = i;
     if (hit) used[*hit] = true;
     const protocol::SeenObject* s = hit ? &see.objects[*hit] : nullptr;
     if (s && s->dist && t.visible) {
@@ -451,12 +467,15 @@ void check_see(const std::string& team_l, const std::string& team_r, const proto
       ck.samples[kLine].dir.push_back(norm_deg(s->dir - t.dir));
     }
     const std::string got = s ? "seen " + form_str(form_of(*s)) : "absent";
-    const std::string want = t.visible ? "seen " + form_str(Form{true, false, false, false, false, false}) : "absent";
+    const std::string want =
+        t.visible ? "seen " + form_str(Form{true, false, false, false, false, false}) : "absent";
     if (!t.undecided && got != want) ck.bad(at + std::string(lm.name) + " expected " + want + ", got " + got);
     decide(std::string(lm.name), want, !t.undecided, got);
   }
   for (std::size_t i = 0; i < see.objects.size(); ++i)
-    if (!used[i]) ck.bad(at + "unexpected object #" + std::to_string(i) + " dist " + std::to_string(see.objects[i].dist.value_or(-1)) + " dir " + std::to_string(see.objects[i].dir));
+    if (!used[i])
+      ck.bad(at + "unexpected object #" + std::to_string(i) + " dist " +
+             std::to_string(see.objects[i].dist.value_or(-1)) + " dir " + std::to_string(see.objects[i].dir));
 }
 
 // ------------------------------------------------------------------ statistics
@@ -541,11 +560,14 @@ void run(const std::string& name, bool gaussian) {
   for (const auto& [t, s] : ours.see)
     if (t >= first && t <= last) ours_t.insert(t);
   std::vector<Cycle> only_real, only_ours;
-  std::set_difference(real_t.begin(), real_t.end(), ours_t.begin(), ours_t.end(), std::back_inserter(only_real));
-  std::set_difference(ours_t.begin(), ours_t.end(), real_t.begin(), real_t.end(), std::back_inserter(only_ours));
+  std::set_difference(real_t.begin(), real_t.end(), ours_t.begin(), ours_t.end(),
+                      std::back_inserter(only_real));
+  std::set_difference(ours_t.begin(), ours_t.end(), real_t.begin(), real_t.end(),
+                      std::back_inserter(only_ours));
   EXPECT_TRUE(only_real.empty() && only_ours.empty())
-      << name << ": " << only_real.size() << " sees only in the recording (first T=" << (only_real.empty() ? -1 : only_real[0])
-      << "), " << only_ours.size() << " only ours (first T=" << (only_ours.empty() ? -1 : only_ours[0]) << ")";
+      << name << ": " << only_real.size()
+      << " sees only in the recording (first T=" << (only_real.empty() ? -1 : only_real[0]) << "), "
+      << only_ours.size() << " only ours (first T=" << (only_ours.empty() ? -1 : only_ours[0]) << ")";
 
   // 2. each stream against its own ground truth.
   RunResult r;
@@ -606,11 +628,13 @@ void run(const std::string& name, bool gaussian) {
         if (p.side != Side::Left || p.unum != 1) continue;
         const double speed = std::hypot(p.vx, p.vy);
         const bool ok = std::fabs(b.stamina - p.stamina) < 0.51 && b.effort == p.effort &&
-                        std::fabs(b.speed - speed) <= 0.0051 + 1e-5 && std::fabs(b.head_angle - std::rint(p.neck)) <= 1.0;
+                        std::fabs(b.speed - speed) <= 0.0051 + 1e-5 &&
+                        std::fabs(b.head_angle - std::rint(p.neck)) <= 1.0;
         if (!ok) {
           ++body_bad;
           if (body_msgs.size() < 10)
-            body_msgs.push_back(std::string(who) + " sense_body " + std::to_string(t) + " disagrees with its fullstate");
+            body_msgs.push_back(std::string(who) + " sense_body " + std::to_string(t) +
+                                " disagrees with its fullstate");
         }
       }
     }
@@ -625,16 +649,18 @@ void run(const std::string& name, bool gaussian) {
     const bool same = a.view_quality == b.view_quality && a.view_width == b.view_width && a.kick == b.kick &&
                       a.dash == b.dash && a.turn == b.turn && a.say == b.say && a.turn_neck == b.turn_neck &&
                       a.catch_count == b.catch_count && a.move == b.move && a.change_view == b.change_view &&
-                      a.change_focus == b.change_focus && a.arm.count == b.arm.count && a.focus_count == b.focus_count &&
-                      a.tackle_count == b.tackle_count && a.head_angle == b.head_angle && a.effort == b.effort &&
+                      a.change_focus == b.change_focus && a.arm.count == b.arm.count &&
+                      a.focus_count == b.focus_count && a.tackle_count == b.tackle_count &&
+                      a.head_angle == b.head_angle && a.effort == b.effort &&
                       a.focus_point_dist == b.focus_point_dist && a.focus_point_dir == b.focus_point_dir;
     max_dstamina = std::max(max_dstamina, std::fabs(a.stamina - b.stamina));
     max_dspeed = std::max(max_dspeed, std::fabs(a.speed - b.speed));
     if (!same) {
       ++body_bad;
       if (body_msgs.size() < 10)
-        body_msgs.push_back("sense_body " + std::to_string(t) + ": real " + protocol::to_string(protocol::ServerMessage{a}) +
-                            "\n      ours " + protocol::to_string(protocol::ServerMessage{b}));
+        body_msgs.push_back("sense_body " + std::to_string(t) + ": real " +
+                            protocol::to_string(protocol::ServerMessage{a}) + "\n      ours " +
+                            protocol::to_string(protocol::ServerMessage{b}));
     }
   }
 
@@ -656,25 +682,29 @@ void run(const std::string& name, bool gaussian) {
   }
 
   // The report.
-  std::printf("\n== %s (%s): %zu sees recorded, %zu ours, %d/%d cycles with a see only real/ours\n", name.c_str(),
-              gaussian ? "Gaussian noise" : "quantisation", real_t.size(), ours_t.size(),
+  std::printf("\n== %s (%s): %zu sees recorded, %zu ours, %d/%d cycles with a see only real/ours\n",
+              name.c_str(), gaussian ? "Gaussian noise" : "quantisation", real_t.size(), ours_t.size(),
               static_cast<int>(only_real.size()), static_cast<int>(only_ours.size()));
   for (const auto* ck : {&r.real, &r.ours})
     std::printf("   %-5s %4d sees %6d objects: %6d decided checks, %5d undecided (margins), %zu mismatches\n",
-                ck == &r.real ? "real" : "ours", ck->sees, ck->objects, ck->decided, ck->undecided, ck->mismatches.size());
-  std::printf("   cross: %d objects decided alike in both streams compared, %d identical; %d diverged (decided in one "
-              "stream only, or on different sides of the cone)\n",
-              cross_compared, cross_equal, cross_diverged);
-  std::printf("   %-8s %-6s %6s %9s %8s %8s %7s %6s | %-4s %6s %9s %8s %8s %7s %6s | %6s %8s %6s %8s\n", "class",
-              "stream", "n", "mean rel", "sd rel", "mean dir", "sd dir", "max|d|", "", "n", "mean rel", "sd rel",
-              "mean dir", "sd dir", "max|d|", "KS Dd", "p(dist)", "KS Da", "p(dir)");
+                ck == &r.real ? "real" : "ours", ck->sees, ck->objects, ck->decided, ck->undecided,
+                ck->mismatches.size());
+  std::printf(
+      "   cross: %d objects decided alike in both streams compared, %d identical; %d diverged (decided in "
+      "one "
+      "stream only, or on different sides of the cone)\n",
+      cross_compared, cross_equal, cross_diverged);
+  std::printf("   %-8s %-6s %6s %9s %8s %8s %7s %6s | %-4s %6s %9s %8s %8s %7s %6s | %6s %8s %6s %8s\n",
+              "class", "stream", "n", "mean rel", "sd rel", "mean dir", "sd dir", "max|d|", "", "n",
+              "mean rel", "sd rel", "mean dir", "sd dir", "max|d|", "KS Dd", "p(dist)", "KS Da", "p(dir)");
   bool ks_ok = true;
   std::string ks_msg;
   double max_dir_err = 0.0;
   for (int c = 0; c < kNumCls; ++c) {
     const Samples& a = r.real.samples[c];
     const Samples& b = r.ours.samples[c];
-    const Moments ad = moments(a.rel_dist), aa = moments(a.dir), bd = moments(b.rel_dist), ba = moments(b.dir);
+    const Moments ad = moments(a.rel_dist), aa = moments(a.dir), bd = moments(b.rel_dist),
+                  ba = moments(b.dir);
     const Ks kd = ks_two_sample(a.rel_dist, b.rel_dist), ka = ks_two_sample(a.dir, b.dir);
     auto max_abs = [](const std::vector<double>& v) {
       double m = 0.0;
@@ -682,9 +712,11 @@ void run(const std::string& name, bool gaussian) {
       return m;
     };
     const double am = max_abs(a.dir), bm = max_abs(b.dir);
-    std::printf("   %-8s real   %6zu %9.5f %8.5f %8.4f %7.4f %6.3f | ours %6zu %9.5f %8.5f %8.4f %7.4f %6.3f | %6.3f %8.3g %6.3f %8.3g%s\n",
-                kClsName[c], a.rel_dist.size(), ad.mean, ad.sd, aa.mean, aa.sd, am, b.rel_dist.size(), bd.mean, bd.sd,
-                ba.mean, ba.sd, bm, kd.d, kd.p, ka.d, ka.p, c == kLine ? " (dir: not asserted)" : "");
+    std::printf(
+        "   %-8s real   %6zu %9.5f %8.5f %8.4f %7.4f %6.3f | ours %6zu %9.5f %8.5f %8.4f %7.4f %6.3f | %6.3f "
+        "%8.3g %6.3f %8.3g%s\n",
+        kClsName[c], a.rel_dist.size(), ad.mean, ad.sd, aa.mean, aa.sd, am, b.rel_dist.size(), bd.mean, bd.sd,
+        ba.mean, ba.sd, bm, kd.d, kd.p, ka.d, ka.p, c == kLine ? " (dir: not asserted)" : "");
     // Every direction is the true one rounded to whole degrees (rcssserver Rad2IDegRound): at
     // most 0.5 deg off, plus the ground truth's 6 significant digits.
     max_dir_err = std::max({max_dir_err, am, bm});
@@ -696,7 +728,8 @@ void run(const std::string& name, bool gaussian) {
     // dependence, not on a model difference. The line direction is instead held to the exact
     // rounding bound above (in both streams), and its KS figures are printed only.
     const bool dir_tested = c != kLine;
-    if (a.rel_dist.size() >= 30 && b.rel_dist.size() >= 30 && (kd.p < kKsAlpha || (dir_tested && ka.p < kKsAlpha))) {
+    if (a.rel_dist.size() >= 30 && b.rel_dist.size() >= 30 &&
+        (kd.p < kKsAlpha || (dir_tested && ka.p < kKsAlpha))) {
       ks_ok = false;
       ks_msg += std::string(" ") + kClsName[c];
     }
@@ -705,23 +738,29 @@ void run(const std::string& name, bool gaussian) {
   for (int c = 0; c < kNumCls; ++c)
     std::printf(" %s real %d/%d ours %d/%d;", kClsName[c], r.real.dist_on_grid[c], r.real.dist_off_grid[c],
                 r.ours.dist_on_grid[c], r.ours.dist_off_grid[c]);
-  std::printf("\n   format: dist_chg on the 0.01 grid / off: real %d/%d ours %d/%d; dir_chg off the 0.1 grid: real %d ours %d\n",
-              r.real.chg_on_001, r.real.chg_off_001, r.ours.chg_on_001, r.ours.chg_off_001, r.real.dirchg_off_01,
-              r.ours.dirchg_off_01);
-  std::printf("   forms seen: arm directions real %d ours %d; t markers real %d ours %d; k markers real %d ours %d; "
-              "(F)/(B)/(P) real %d ours %d\n",
-              r.real.point_dirs, r.ours.point_dirs, r.real.tackle_marks, r.ours.tackle_marks, r.real.kick_marks,
-              r.ours.kick_marks, r.real.close_objects, r.ours.close_objects);
-  std::printf("   fullstate arms: %d cycles with a pointing player recorded, %d ours, %d cycles differ\n", arm_cycles_real,
-              arm_cycles_ours, arm_cycles_differ);
-  std::printf("   sense_body: %d cycles compared, %d disagreements; max |d stamina| %.1f, max |d speed| %.2f\n", bodies, body_bad,
-              max_dstamina, max_dspeed);
+  std::printf(
+      "\n   format: dist_chg on the 0.01 grid / off: real %d/%d ours %d/%d; dir_chg off the 0.1 grid: real "
+      "%d ours %d\n",
+      r.real.chg_on_001, r.real.chg_off_001, r.ours.chg_on_001, r.ours.chg_off_001, r.real.dirchg_off_01,
+      r.ours.dirchg_off_01);
+  std::printf(
+      "   forms seen: arm directions real %d ours %d; t markers real %d ours %d; k markers real %d ours %d; "
+      "(F)/(B)/(P) real %d ours %d\n",
+      r.real.point_dirs, r.ours.point_dirs, r.real.tackle_marks, r.ours.tackle_marks, r.real.kick_marks,
+      r.ours.kick_marks, r.real.close_objects, r.ours.close_objects);
+  std::printf("   fullstate arms: %d cycles with a pointing player recorded, %d ours, %d cycles differ\n",
+              arm_cycles_real, arm_cycles_ours, arm_cycles_differ);
+  std::printf(
+      "   sense_body: %d cycles compared, %d disagreements; max |d stamina| %.1f, max |d speed| %.2f\n",
+      bodies, body_bad, max_dstamina, max_dspeed);
   for (const auto* ck : {&r.real, &r.ours})
-    for (const auto& m : ck->mismatches) std::printf("      %s %s\n", ck == &r.real ? "real" : "ours", m.c_str());
+    for (const auto& m : ck->mismatches)
+      std::printf("      %s %s\n", ck == &r.real ? "real" : "ours", m.c_str());
   for (const auto& m : cross_bad) std::printf("      cross %s\n", m.c_str());
   for (const auto& m : body_msgs) std::printf("      %s\n", m.c_str());
 
-  EXPECT_TRUE(r.real.mismatches.empty()) << name << ": the recording contradicts the test's model of rcssserver";
+  EXPECT_TRUE(r.real.mismatches.empty())
+      << name << ": the recording contradicts the test's model of rcssserver";
   EXPECT_TRUE(r.ours.mismatches.empty()) << name << ": our see contradicts its own ground truth";
   EXPECT_EQ(cross_compared, cross_equal) << name << ": objects decided alike differ in form";
   EXPECT_GT(cross_compared, 1000) << name;
@@ -741,8 +780,10 @@ void run(const std::string& name, bool gaussian) {
   }
   for (const auto* ck : {&r.real, &r.ours}) {
     EXPECT_EQ(ck->dirchg_off_01, 0) << name;
-    if (gaussian) EXPECT_EQ(ck->chg_off_001, 0) << name;  // Quantize(dist_chg, 0.01)
-    else EXPECT_GT(ck->chg_off_001, 0) << name;           // noisy_dist * Quantize(chg / dist, 0.02)
+    if (gaussian)
+      EXPECT_EQ(ck->chg_off_001, 0) << name;  // Quantize(dist_chg, 0.01)
+    else
+      EXPECT_GT(ck->chg_off_001, 0) << name;  // noisy_dist * Quantize(chg / dist, 0.02)
   }
   EXPECT_EQ(body_bad, 0) << name;
   EXPECT_GT(arm_cycles_real, 0) << name;

@@ -2,8 +2,8 @@
 // the init sequence of fixtures/rcssserver-19/transcripts/player.txt.gz, the replies of
 // golden/errors/errors.txt to every command of a connected player (E1 .043-.116), oversized and
 // binary datagrams, hear / comm faults, the heterogeneous type generator and the see message.
-#include "unison/test_support/fixture_trace.hpp"
 #include "unison/server/server.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,8 +38,16 @@ std::string unescape(std::string_view s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '\\' && i + 1 < s.size()) {
-      if (s[i + 1] == '\\') { out += '\\'; ++i; continue; }
-      if (s[i + 1] == 'n') { out += '\n'; ++i; continue; }
+      if (s[i + 1] == '\\') {
+        out += '\\';
+        ++i;
+        continue;
+      }
+      if (s[i + 1] == 'n') {
+        out += '\n';
+        ++i;
+        continue;
+      }
       if (s[i + 1] == 'x' && i + 3 < s.size()) {
         out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
         i += 3;
@@ -172,9 +180,10 @@ TEST(Server, InitSequenceMatchesTheRealServerTranscript) {
       same_fields += a == b ? 1 : 0;
     }
   }
-  std::printf("[ init ] %d datagrams byte-identical (init, server_param, player_param, player_type 0, ok synch_see), "
-              "%d random player_types with identical fields\n",
-              identical, same_fields);
+  std::printf(
+      "[ init ] %d datagrams byte-identical (init, server_param, player_param, player_type 0, ok synch_see), "
+      "%d random player_types with identical fields\n",
+      identical, same_fields);
 
   // The first sense_body of the transcript (cycle 0, before any command).
   std::string first_sense;
@@ -208,7 +217,8 @@ std::vector<Probe> connected_player_probes() {
     if (line.starts_with("### ")) {
       active = false;
       const std::string prefix = "### E1_player_default_server.";
-      if (line.starts_with(prefix) && line.size() > prefix.size() + 4 && is_digits(line.substr(prefix.size(), 3))) {
+      if (line.starts_with(prefix) && line.size() > prefix.size() + 4 &&
+          is_digits(line.substr(prefix.size(), 3))) {
         const int n = std::stoi(line.substr(prefix.size(), 3));
         if (n >= 43 && n <= 116) {
           probes.push_back(Probe{line.substr(prefix.size()), {}, false, {}});
@@ -253,8 +263,9 @@ TEST(Server, ConnectedPlayerCommandsGetTheRealServersReplies) {
     matched += replies == p.replies ? 1 : 0;
     for (int i = 0; i < 3; ++i) rig.server->step();  // the recording's 0.3 s windows: 3 cycles
   }
-  std::printf("[ errors.txt ] %d of %zu connected-player probes (E1 .043-.116) answered exactly like rcssserver 19\n",
-              matched, probes.size());
+  std::printf(
+      "[ errors.txt ] %d of %zu connected-player probes (E1 .043-.116) answered exactly like rcssserver 19\n",
+      matched, probes.size());
 }
 
 TEST(Server, OversizedAndBinaryDatagramsAreDroppedAndCounted) {
@@ -364,11 +375,13 @@ TEST(Server, SynchModeWaitsForDoneAndGivesUpASilentClient) {
   for (const auto& d : rig.drain(a)) thinks += d.data.starts_with("(think)") ? 1 : 0;
   EXPECT_EQ(thinks, 8);
   EXPECT_EQ(rig.server->match().player(PlayerId{Side::Left, 1})->counts.turn, 8);
-  std::printf("[ synch ] 3 timed-out cycles then the silent client is given up; 5 more cycles in %.1f ms\n", ms);
+  std::printf("[ synch ] 3 timed-out cycles then the silent client is given up; 5 more cycles in %.1f ms\n",
+              ms);
 }
 
 TEST(Server, CommBreakdownsAreScheduledLoggedAndSilenceTeammates) {
-  const auto dir = std::filesystem::temp_directory_path() / fmt::format("unison_server_faults_{}", ::getpid());
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("unison_server_faults_{}", ::getpid());
   std::filesystem::remove_all(dir);
   Options o = default_options();
   o.server.game_logging = true;
@@ -424,9 +437,10 @@ TEST(Server, CommBreakdownsAreScheduledLoggedAndSilenceTeammates) {
   } msgs;
   ASSERT_TRUE(logio::read_rcg(*path, msgs));
   EXPECT_EQ(msgs.breakdowns, static_cast<int>(bds.size()));
-  std::printf("[ faults ] %zu breakdowns in 200 cycles, all logged as (msg ...); %d says inside: teammates heard 0, "
-              "opponents %d; %d teammate hears outside\n",
-              bds.size(), says_in, opp_heard_in, mate_heard_out);
+  std::printf(
+      "[ faults ] %zu breakdowns in 200 cycles, all logged as (msg ...); %d says inside: teammates heard 0, "
+      "opponents %d; %d teammate hears outside\n",
+      bds.size(), says_in, opp_heard_in, mate_heard_out);
   std::filesystem::remove_all(dir);
 }
 
@@ -473,7 +487,8 @@ TEST(Server, SeeTimingFollowsViewWidthAndProtocolVersion) {
 
 TEST(Server, GameLogVersion5And6) {
   for (int version : {5, 6}) {
-    const auto dir = std::filesystem::temp_directory_path() / fmt::format("unison_server_rcg{}_{}", version, ::getpid());
+    const auto dir =
+        std::filesystem::temp_directory_path() / fmt::format("unison_server_rcg{}_{}", version, ::getpid());
     std::filesystem::remove_all(dir);
     Options o = default_options();
     o.server.game_logging = true;
@@ -532,7 +547,8 @@ TEST(Server, MonitorGetsParamsThenShowsLikeTheRealServer) {
   auto got = rig.drain(mon);
   ASSERT_EQ(got.size(), 20u);  // no init reply: server_param, player_param, 18 player_type
   EXPECT_NE(got[0].from.port, 6000);
-  EXPECT_EQ(std::string(protocol::truncate_at_nul(got[0].data)), real[0]);  // monitor server_param, byte for byte
+  EXPECT_EQ(std::string(protocol::truncate_at_nul(got[0].data)),
+            real[0]);  // monitor server_param, byte for byte
   EXPECT_EQ(std::string(protocol::truncate_at_nul(got[1].data)), real[1]);
   EXPECT_EQ(std::string(protocol::truncate_at_nul(got[2].data)), real[2]);  // player_type 0
   rig.match_play_on();
@@ -617,7 +633,8 @@ TEST(PlayerTypes, GeneratedTypesObeyRcssserversTradeOffsLikeTheRecordedOnes) {
   EXPECT_EQ(types[0], PlayerType::default_type(sp));
   auto check = [&](const PlayerType& t, const char* what) {
     const double d_dpr = t.dash_power_rate - sp.dash_power_rate;
-    EXPECT_NEAR(t.stamina_inc_max, sp.stamina_inc_max + d_dpr * pp.new_stamina_inc_max_delta_factor, 1e-3) << what;
+    EXPECT_NEAR(t.stamina_inc_max, sp.stamina_inc_max + d_dpr * pp.new_stamina_inc_max_delta_factor, 1e-3)
+        << what;
     EXPECT_GE(d_dpr, pp.new_dash_power_rate_delta_min - 1e-9) << what;
     EXPECT_LE(d_dpr, pp.new_dash_power_rate_delta_max + 1e-9) << what;
     const double d_decay = t.player_decay - sp.player_decay;
@@ -635,7 +652,8 @@ TEST(PlayerTypes, GeneratedTypesObeyRcssserversTradeOffsLikeTheRecordedOnes) {
   // ... and the table is a pure function of the seed.
   EXPECT_EQ(generate_player_types(sp, pp, 1234), types);
   EXPECT_NE(generate_player_types(sp, pp, 1235), types);
-  std::printf("[ player types ] 17 recorded and 17 generated types checked against the 6 trade-off relations\n");
+  std::printf(
+      "[ player types ] 17 recorded and 17 generated types checked against the 6 trade-off relations\n");
 }
 
 // ---------------------------------------------------------------- see
@@ -644,9 +662,12 @@ TEST(Sensors, SeeOfLandmarksMatchesTheTranscript) {
   // Transcript: HELIOS_A 11 after (move -15 0), body 0, wide view, ball at the centre.
   const std::string real =
       "(see 0 ((f c) 15 0 0 0) ((f c t) 37.3 -66 0 0) ((f c b) 37.3 66) ((f r t) 75.9 -27) ((f r b) 75.9 27) "
-      "((f g r b) 68 6) ((g r) 67.4 0) ((f g r t) 68 -6) ((f p r b) 54.6 22) ((f p r c) 50.9 0) ((f p r t) 54.6 -22) "
-      "((f t 0) 41.7 -69) ((f t r 10) 46.5 -57) ((f t r 20) 52.5 -48) ((f t r 30) 59.7 -41) ((f t r 40) 67.4 -35) "
-      "((f t r 50) 75.9 -31) ((f t l 10) 39.3 -83) ((f b 0) 41.7 69) ((f b r 10) 46.5 57) ((f b r 20) 52.5 48) "
+      "((f g r b) 68 6) ((g r) 67.4 0) ((f g r t) 68 -6) ((f p r b) 54.6 22) ((f p r c) 50.9 0) ((f p r t) "
+      "54.6 -22) "
+      "((f t 0) 41.7 -69) ((f t r 10) 46.5 -57) ((f t r 20) 52.5 -48) ((f t r 30) 59.7 -41) ((f t r 40) 67.4 "
+      "-35) "
+      "((f t r 50) 75.9 -31) ((f t l 10) 39.3 -83) ((f b 0) 41.7 69) ((f b r 10) 46.5 57) ((f b r 20) 52.5 "
+      "48) "
       "((f b r 30) 59.7 41) ((f b r 40) 67.4 35) ((f b r 50) 75.9 31) ((f b l 10) 39.3 83) ((f r 0) 72.2 0) "
       "((f r t 10) 73 -8) ((f r t 20) 75.2 -15) ((f r t 30) 78.3 -22) ((f r b 10) 73 8) ((f r b 20) 75.2 15) "
       "((f r b 30) 78.3 22) ((b) 14.9 0 0 0) ((p \"HELIOS_B\") 66.7 0) ((l r) 67.4 90))";
@@ -679,7 +700,8 @@ TEST(Sensors, SeeOfLandmarksMatchesTheTranscript) {
   int extra = 0;
   for (const auto& o : got.objects)
     if (o.name.kind != protocol::ObjectKind::Player &&
-        std::none_of(want->objects.begin(), want->objects.end(), [&](const auto& w) { return w.name == o.name; }))
+        std::none_of(want->objects.begin(), want->objects.end(),
+                     [&](const auto& w) { return w.name == o.name; }))
       ++extra;
   EXPECT_EQ(extra, 0);
   std::printf("[ see ] %d landmarks/ball/line of a real v18 see reproduced (dist and dir exact), %d extra\n",
@@ -708,7 +730,8 @@ TEST(Sensors, GaussianSeeIsUnbiasedAndScalesWithDistance) {
   // sigma = d*dist_noise_rate + f*focus_dist_noise_rate = 30*0.0125 + 30*0.0125 = 0.75 (focus at the head)
   EXPECT_NEAR(mean, 30.0, 0.05);
   EXPECT_NEAR(sd, 0.75, 0.05);
-  std::printf("[ gaussian see ] ball at 30 m: mean %.3f m, sd %.3f m over %d sees (expected 30, 0.75)\n", mean, sd, n);
+  std::printf("[ gaussian see ] ball at 30 m: mean %.3f m, sd %.3f m over %d sees (expected 30, 0.75)\n",
+              mean, sd, n);
 }
 
 TEST(Server, LogStemIsRcssserversNaming) {

@@ -20,8 +20,16 @@ std::string unescape(std::string_view s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '\\' && i + 1 < s.size()) {
-      if (s[i + 1] == '\\') { out += '\\'; ++i; continue; }
-      if (s[i + 1] == 'n') { out += '\n'; ++i; continue; }
+      if (s[i + 1] == '\\') {
+        out += '\\';
+        ++i;
+        continue;
+      }
+      if (s[i + 1] == 'n') {
+        out += '\n';
+        ++i;
+        continue;
+      }
       if (s[i + 1] == 'x' && i + 3 < s.size()) {
         out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
         i += 3;
@@ -50,8 +58,10 @@ std::vector<Probe> load_probes() {
   std::vector<Probe> out;
   std::string line, run;
   while (std::getline(in, line)) {
-    if (line.starts_with("RUN ")) run = line.substr(4);
-    else if (line.starts_with("### ")) out.push_back(Probe{run, line.substr(4), {}, {}, {}, {}});
+    if (line.starts_with("RUN "))
+      run = line.substr(4);
+    else if (line.starts_with("### "))
+      out.push_back(Probe{run, line.substr(4), {}, {}, {}, {}});
     else if (line.starts_with("SEND ") && !out.empty()) {
       out.back().from = field(line, "from");
       out.back().to = field(line, "to");
@@ -69,7 +79,7 @@ TEST(Session, InitPortRepliesMatchRcssserver) {
   const auto probes = load_probes();
   ASSERT_GT(probes.size(), 100u) << "errors.txt not found";
   std::map<std::string, TeamRegistry> registries;
-  std::map<std::string, std::set<std::string>> connected;   // run -> sockets with a player
+  std::map<std::string, std::set<std::string>> connected;      // run -> sockets with a player
   std::map<std::string, std::map<std::string, PlayerId>> who;  // run -> socket -> player
   int checked = 0, skipped = 0;
   for (const auto& p : probes) {
@@ -116,8 +126,9 @@ TEST(Session, InitPortRepliesMatchRcssserver) {
     for (std::size_t i = 0; i < mine.size(); ++i) EXPECT_EQ(mine[i], p.replies[i]) << p.run << " " << p.label;
     ++checked;
   }
-  std::printf("session: %d init-port probes replayed with rcssserver's exact replies (%d other probes skipped)\n",
-              checked, skipped);
+  std::printf(
+      "session: %d init-port probes replayed with rcssserver's exact replies (%d other probes skipped)\n",
+      checked, skipped);
   EXPECT_GT(checked, 40);
 }
 

@@ -49,7 +49,9 @@ struct Mismatch {
   double got;
 };
 
-bool close(double expected, double got) { return std::fabs(got - expected) <= 5e-6 * std::fabs(expected) + 1e-6; }
+bool close(double expected, double got) {
+  return std::fabs(got - expected) <= 5e-6 * std::fabs(expected) + 1e-6;
+}
 bool close_deg(double expected, double got) {
   double d = std::fmod(got - expected, 360.0);
   if (d > 180.0) d -= 360.0;
@@ -270,15 +272,18 @@ TEST(GoldenPhysics, ReplaysEveryRecordedScenario) {
     const bool ok = r.error.empty() && r.mismatches.empty() && r.comparisons > 0;
     std::string note;
     if (r.referee_modes) note += " (referee mode changes adopted: " + std::to_string(r.referee_modes) + ")";
-    if (r.referee_placements) note += " (referee random placements adopted: " + std::to_string(r.referee_placements) + ")";
-    std::printf("  %-36s %4d cycles %5d fullstates %7d values  %s%s\n", r.name.c_str(), r.cycles, r.comparisons,
-                r.values, ok ? "OK" : (km != kKnownMismatch.end() ? "KNOWN MISMATCH" : "MISMATCH"), note.c_str());
+    if (r.referee_placements)
+      note += " (referee random placements adopted: " + std::to_string(r.referee_placements) + ")";
+    std::printf("  %-36s %4d cycles %5d fullstates %7d values  %s%s\n", r.name.c_str(), r.cycles,
+                r.comparisons, r.values,
+                ok ? "OK" : (km != kKnownMismatch.end() ? "KNOWN MISMATCH" : "MISMATCH"), note.c_str());
     if (!r.error.empty()) std::printf("      error: %s\n", r.error.c_str());
     for (std::size_t i = 0; i < r.mismatches.size() && i < 8; ++i) {
       const Mismatch& m = r.mismatches[i];
       std::printf("      line %d %s: server %.9g, sim %.9g\n", m.line, m.what.c_str(), m.expected, m.got);
     }
-    if (r.mismatches.size() > 8) std::printf("      ... %zu mismatching values in all\n", r.mismatches.size());
+    if (r.mismatches.size() > 8)
+      std::printf("      ... %zu mismatching values in all\n", r.mismatches.size());
     if (!ok) {
       if (km != kKnownMismatch.end()) {
         ++known;
@@ -289,9 +294,10 @@ TEST(GoldenPhysics, ReplaysEveryRecordedScenario) {
       }
     }
   }
-  std::printf("golden physics: %d scenarios, %d cycles, %d fullstate messages, %d values compared; "
-              "%d mismatching scenarios, %d known mismatches\n",
-              scenarios, cycles, messages, values, failed, known);
+  std::printf(
+      "golden physics: %d scenarios, %d cycles, %d fullstate messages, %d values compared; "
+      "%d mismatching scenarios, %d known mismatches\n",
+      scenarios, cycles, messages, values, failed, known);
 }
 
 }  // namespace

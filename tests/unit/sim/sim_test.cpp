@@ -199,7 +199,8 @@ TEST(Collisions, NoOverlapAfterResolution) {
   }
   EXPECT_GT(overlaps_before, 100);
   EXPECT_LT(residual, overlaps_before / 10);
-  std::printf("collisions: %d overlapping pairs before, %d with a residual overlap after\n", overlaps_before, residual);
+  std::printf("collisions: %d overlapping pairs before, %d with a residual overlap after\n", overlaps_before,
+              residual);
 }
 
 TEST(Collisions, HeadOnVelocitiesReverseAndShrink) {

@@ -51,9 +51,11 @@ TEST(Skills, KickToReachesTheTargetAtTheAskedSpeed) {
       ASSERT_TRUE(plan) << "case " << i << " kick " << kicks;
       final_kick = plan->kicks == 1;
       if (std::getenv("SK_DEBUG"))
-        std::printf("case %d kick %d: kicks %d speed %.3f reaches %d ball (%.2f,%.2f) v (%.2f,%.2f) self (%.2f,%.2f)\n", i,
-                    kicks, plan->kicks, plan->speed, plan->reaches_speed, c.ball.pos.x, c.ball.pos.y, c.ball.vel.x,
-                    c.ball.vel.y, c.self.pos.x, c.self.pos.y);
+        std::printf(
+            "case %d kick %d: kicks %d speed %.3f reaches %d ball (%.2f,%.2f) v (%.2f,%.2f) self "
+            "(%.2f,%.2f)\n",
+            i, kicks, plan->kicks, plan->speed, plan->reaches_speed, c.ball.pos.x, c.ball.pos.y, c.ball.vel.x,
+            c.ball.vel.y, c.self.pos.x, c.self.pos.y);
       simulate_cycle(c, BodyCommand{plan->first});
     }
     ++cases;
@@ -82,14 +84,18 @@ TEST(Skills, KickToReachesTheTargetAtTheAskedSpeed) {
     const double err = plan->reaches_speed ? miss : lateral;
     worst_miss = std::max(worst_miss, err);
     if (std::getenv("SK_DEBUG") && err >= 1.0)
-      std::printf("case %d: target (%.2f,%.2f) ball after (%.2f,%.2f) v (%.3f,%.3f) launched %.3f miss %.3f lateral %.3f\n",
-                  i, target.x, target.y, c.ball.pos.x, c.ball.pos.y, c.ball.vel.x, c.ball.vel.y, launched, miss, lateral);
+      std::printf(
+          "case %d: target (%.2f,%.2f) ball after (%.2f,%.2f) v (%.3f,%.3f) launched %.3f miss %.3f lateral "
+          "%.3f\n",
+          i, target.x, target.y, c.ball.pos.x, c.ball.pos.y, c.ball.vel.x, c.ball.vel.y, launched, miss,
+          lateral);
     EXPECT_LT(err, 1.0) << "case " << i;
     if (err < 1.0) ++reached;
   }
-  std::printf("kick_to: %d cases, %d within 1 m of the target (worst %.3f m), %d single-kick, %d two-kick, %d at the "
-              "best reachable speed; worst speed error %.4f m/cycle\n",
-              cases, reached, worst_miss, single, two, best_effort, worst_speed);
+  std::printf(
+      "kick_to: %d cases, %d within 1 m of the target (worst %.3f m), %d single-kick, %d two-kick, %d at the "
+      "best reachable speed; worst speed error %.4f m/cycle\n",
+      cases, reached, worst_miss, single, two, best_effort, worst_speed);
   EXPECT_GT(two, 10);
   EXPECT_LT(best_effort, cases / 4);
 }
@@ -121,8 +127,8 @@ TEST(Skills, InterceptPredictionEqualsTheCyclesTheSimulationTakes) {
     if (taken == plan->cycles) ++equal;
     EXPECT_EQ(taken, plan->cycles) << "case " << i;
   }
-  std::printf("intercept: %d cases, %d with a plan, predicted == simulated cycles in %d (mean %.1f cycles)\n", cases,
-              found, equal, found ? static_cast<double>(total) / found : 0.0);
+  std::printf("intercept: %d cases, %d with a plan, predicted == simulated cycles in %d (mean %.1f cycles)\n",
+              cases, found, equal, found ? static_cast<double>(total) / found : 0.0);
   EXPECT_GT(found, cases * 3 / 4);
 }
 
@@ -175,7 +181,8 @@ TEST(Skills, HoldStopDribble) {
       ++stopped;
     }
   }
-  std::printf("hold_ball kept the ball kickable in %d/100 cases; stop_ball stopped it in %d/100\n", held, stopped);
+  std::printf("hold_ball kept the ball kickable in %d/100 cases; stop_ball stopped it in %d/100\n", held,
+              stopped);
   EXPECT_GE(held, 95);
   EXPECT_GE(stopped, 80);
 
@@ -191,8 +198,8 @@ TEST(Skills, HoldStopDribble) {
   }
   const Vec2 start{-10, 0};
   const double advanced = start.dist(target) - c.self.pos.dist(target);
-  std::printf("dribble: 40 cycles, player advanced %.1f m towards the target, ball at most %.2f m away\n", advanced,
-              max_gap);
+  std::printf("dribble: 40 cycles, player advanced %.1f m towards the target, ball at most %.2f m away\n",
+              advanced, max_gap);
   EXPECT_GT(advanced, 15.0);
   EXPECT_LT(max_gap, 4.0);
 }
@@ -235,8 +242,8 @@ TEST(Skills, PassShootClear) {
     if (b.pos.dist(mate) < best) best = b.pos.dist(mate), v_at = b.vel.length();
     sim::move_ball(b, f.sp, z);
   }
-  std::printf("pass: 20 m, closest %.2f m to the receiver, speed there %.2f m/cycle (wanted %.2f)\n", best, v_at,
-              SkillParams{}.pass_end_speed);
+  std::printf("pass: 20 m, closest %.2f m to the receiver, speed there %.2f m/cycle (wanted %.2f)\n", best,
+              v_at, SkillParams{}.pass_end_speed);
   EXPECT_LT(best, 1.0);
   EXPECT_NEAR(v_at, SkillParams{}.pass_end_speed, 0.25);
 

@@ -26,7 +26,9 @@ struct Stats {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
   }
-  [[nodiscard]] double max() const { return pos_err.empty() ? 0 : *std::max_element(pos_err.begin(), pos_err.end()); }
+  [[nodiscard]] double max() const {
+    return pos_err.empty() ? 0 : *std::max_element(pos_err.begin(), pos_err.end());
+  }
 };
 
 Stats run(const std::vector<testing::SeeFrame>& frames, const LocalizationParams& params, bool use_seed) {
@@ -75,11 +77,12 @@ TEST_P(GoldenSensors, MeetsAccuracyGoals) {
   params.noise = noise;
   for (bool seeded : {false, true}) {
     const Stats st = run(frames, params, seeded);
-    std::printf("%-28s %-9s sees %d solved %d (flags %zu lines %zu): pos err mean %.3f p95 %.3f max %.3f m, "
-                "body err mean %.3f max %.3f deg, head err mean %.3f deg, within 3 sigma %.1f%%\n",
-                file, seeded ? "seeded" : "unseeded", st.frames, st.solved, flags, lines, st.mean(), st.quantile(0.95),
-                st.max(), st.body_err_sum / st.solved, st.body_err_max, st.head_err_sum / st.solved,
-                100.0 * st.within_3sigma / st.solved);
+    std::printf(
+        "%-28s %-9s sees %d solved %d (flags %zu lines %zu): pos err mean %.3f p95 %.3f max %.3f m, "
+        "body err mean %.3f max %.3f deg, head err mean %.3f deg, within 3 sigma %.1f%%\n",
+        file, seeded ? "seeded" : "unseeded", st.frames, st.solved, flags, lines, st.mean(),
+        st.quantile(0.95), st.max(), st.body_err_sum / st.solved, st.body_err_max,
+        st.head_err_sum / st.solved, 100.0 * st.within_3sigma / st.solved);
     EXPECT_EQ(st.solved, st.frames);
     EXPECT_LE(st.mean(), 0.25);
     EXPECT_LE(st.quantile(0.95), 0.6);
@@ -93,9 +96,11 @@ TEST_P(GoldenSensors, MeetsAccuracyGoals) {
     if (f.flags.size() > 3) f.flags.resize(3);
   }
   const Stats st = run(sparse, params, true);
-  std::printf("%-28s %-9s sees %d solved %d: pos err mean %.3f p95 %.3f max %.3f m, body err mean %.3f max %.3f deg\n",
-              file, "3 flags", st.frames, st.solved, st.mean(), st.quantile(0.95), st.max(), st.body_err_sum / st.solved,
-              st.body_err_max);
+  std::printf(
+      "%-28s %-9s sees %d solved %d: pos err mean %.3f p95 %.3f max %.3f m, body err mean %.3f max %.3f "
+      "deg\n",
+      file, "3 flags", st.frames, st.solved, st.mean(), st.quantile(0.95), st.max(),
+      st.body_err_sum / st.solved, st.body_err_max);
   EXPECT_EQ(st.solved, st.frames);
   EXPECT_LE(st.mean(), 0.5);
   EXPECT_LE(st.body_err_sum / st.solved, 2.0);
@@ -104,7 +109,8 @@ TEST_P(GoldenSensors, MeetsAccuracyGoals) {
 INSTANTIATE_TEST_SUITE_P(Rcssserver19, GoldenSensors,
                          ::testing::Values(std::pair{"sensors_v18.txt.gz", DistNoise::FocusQuantize},
                                            std::pair{"sensors_v19_gaussian.txt.gz", DistNoise::Gaussian},
-                                           std::pair{"sensors_v19_quantize.txt.gz", DistNoise::FocusQuantize}));
+                                           std::pair{"sensors_v19_quantize.txt.gz",
+                                                     DistNoise::FocusQuantize}));
 
 /// Synthetic, noise-free sees: the solver must return the exact pose, also far from the seed
 /// and across the +-180 deg wrap of the head angle.

@@ -20,10 +20,10 @@ struct SeeFrame {
   Cycle time = 0;
   std::vector<FlagObservation> flags;
   std::vector<LineObservation> lines;
-  double neck_deg = 0;          ///< sense_body (head_angle A) of the same cycle
+  double neck_deg = 0;  ///< sense_body (head_angle A) of the same cycle
   std::optional<double> focus_dist;
   double focus_dir = 0;
-  Vec2 true_pos;                ///< fullstate of the same cycle
+  Vec2 true_pos;  ///< fullstate of the same cycle
   double true_body_deg = 0;
   double true_neck_deg = 0;
 };
@@ -44,7 +44,8 @@ inline std::vector<SeeFrame> read_frames(const std::string& path) {
     if (!msg) continue;
     if (const auto* sb = std::get_if<protocol::SenseBody>(&*msg)) {
       neck = sb->head_angle;
-      if (sb->focus_point_dist) focus_dist = *sb->focus_point_dist, focus_dir = sb->focus_point_dir.value_or(0.0);
+      if (sb->focus_point_dist)
+        focus_dist = *sb->focus_point_dist, focus_dir = sb->focus_point_dir.value_or(0.0);
     } else if (auto* fs = std::get_if<protocol::Fullstate>(&*msg)) {
       truth = std::move(*fs);
     } else if (const auto* see = std::get_if<protocol::See>(&*msg)) {

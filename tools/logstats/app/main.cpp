@@ -31,9 +31,7 @@ struct Job {
   std::string rcg, rcl;
 };
 
-bool is_rcl(const std::string& f) {
-  return f.ends_with(".rcl") || f.ends_with(".rcl.gz");
-}
+bool is_rcl(const std::string& f) { return f.ends_with(".rcl") || f.ends_with(".rcl.gz"); }
 
 /// "out.csv" for game i of n: out.csv when n == 1, else out-<i>.csv.
 std::string numbered(const std::string& path, std::size_t i, std::size_t n) {
@@ -59,36 +57,43 @@ std::vector<std::string> decision_logs_in(const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  po::options_description opts("unison-logstats FILE.rcg[.gz] [FILE.rcl[.gz]] ... [options]\n\n"
-                               "Teams, score, possession, passes, shots, tackles, dribbles, interceptions, set\n"
-                               "pieces, offsides, penalty-area entries and disconnected players of rcssserver\n"
-                               "game logs (rcg v4-v6, plain or gzip), kicks from the rcl when one follows the rcg.\n\n"
-                               "Options");
+  po::options_description opts(
+      "unison-logstats FILE.rcg[.gz] [FILE.rcl[.gz]] ... [options]\n\n"
+      "Teams, score, possession, passes, shots, tackles, dribbles, interceptions, set\n"
+      "pieces, offsides, penalty-area entries and disconnected players of rcssserver\n"
+      "game logs (rcg v4-v6, plain or gzip), kicks from the rcl when one follows the rcg.\n\n"
+      "Options");
   std::string csv, svg, side_text, decisions_dir;
-  opts.add_options()("help,h", "this help")
-      ("json", "print the figures as JSON (an array when several games are given)")
-      ("csv", po::value(&csv), "write the event list (rcgamestats event.csv columns) to this file")
-      ("svg", po::value(&svg), "draw the match (heat maps, ball path, passes, shots) into this SVG file")
-      ("side", po::value(&side_text), "only this team: l or r")
-      ("no-rcl", "detect kicks from the rcg state bits only, even when an rcl is given")
-      ("lenient", "skip bad lines with a warning instead of failing on the first one")
-      ("wm-error", "world-model error of the players' decision logs (*.jsonl beside the rcg) against the rcg: "
-                   "self position, body angle, ball position and velocity (ball seen in the last 3 cycles)")
-      ("decisions", po::value(&decisions_dir), "with --wm-error: read the decision logs from this folder");
+  opts.add_options()("help,h", "this help")(
+      "json", "print the figures as JSON (an array when several games are given)")(
+      "csv", po::value(&csv), "write the event list (rcgamestats event.csv columns) to this file")(
+      "svg", po::value(&svg), "draw the match (heat maps, ball path, passes, shots) into this SVG file")(
+      "side", po::value(&side_text), "only this team: l or r")(
+      "no-rcl", "detect kicks from the rcg state bits only, even when an rcl is given")(
+      "lenient", "skip bad lines with a warning instead of failing on the first one")(
+      "wm-error",
+      "world-model error of the players' decision logs (*.jsonl beside the rcg) against the rcg: "
+      "self position, body angle, ball position and velocity (ball seen in the last 3 cycles)")(
+      "decisions", po::value(&decisions_dir), "with --wm-error: read the decision logs from this folder");
   po::options_description hidden;
   std::vector<std::string> files;
   hidden.add_options()("files", po::value(&files));
   po::positional_options_description pos;
   pos.add("files", -1);
   po::variables_map vm;
-  if (auto status = cli::parse({.program = "unison-logstats", .visible = &opts, .hidden = &hidden, .positional = &pos,
+  if (auto status = cli::parse({.program = "unison-logstats",
+                                .visible = &opts,
+                                .hidden = &hidden,
+                                .positional = &pos,
                                 .positional_name = "files"},
                                argc, argv, vm))
     return *status;
   OutputOptions out_opts;
   if (!side_text.empty()) {
-    if (side_text == "l" || side_text == "left") out_opts.side = Side::Left;
-    else if (side_text == "r" || side_text == "right") out_opts.side = Side::Right;
+    if (side_text == "l" || side_text == "left")
+      out_opts.side = Side::Left;
+    else if (side_text == "r" || side_text == "right")
+      out_opts.side = Side::Right;
     else {
       std::cerr << "unison-logstats: --side must be l or r, got '" << side_text << "'\n";
       return 2;
@@ -97,11 +102,13 @@ int main(int argc, char** argv) {
 
   std::vector<Job> jobs;
   for (const auto& f : files) {
-    if (is_rcl(f) && !jobs.empty() && jobs.back().rcl.empty()) jobs.back().rcl = f;
+    if (is_rcl(f) && !jobs.empty() && jobs.back().rcl.empty())
+      jobs.back().rcl = f;
     else if (is_rcl(f)) {
       std::cerr << "unison-logstats: " << f << ": an rcl must follow its rcg\n";
       return 2;
-    } else jobs.push_back({f, {}});
+    } else
+      jobs.push_back({f, {}});
   }
 
   const bool json = vm.count("json") > 0;
@@ -127,7 +134,8 @@ int main(int argc, char** argv) {
     nlohmann::json j = json ? to_json(stats, out_opts) : nlohmann::json();
     if (!json) write_report(std::cout, stats, out_opts);
     if (vm.count("wm-error")) {
-      const auto dir = decisions_dir.empty() ? std::filesystem::path(job.rcg).parent_path() : std::filesystem::path(decisions_dir);
+      const auto dir = decisions_dir.empty() ? std::filesystem::path(job.rcg).parent_path()
+                                             : std::filesystem::path(decisions_dir);
       std::vector<DecisionLog> logs;
       for (const auto& path : decision_logs_in(dir.empty() ? std::filesystem::path(".") : dir)) {
         auto l = read_decision_log(path);
@@ -137,16 +145,21 @@ int main(int argc, char** argv) {
         }
         std::size_t cut = 0;
         for (const auto& w : l->warnings) {
-          if (w.text.find("last line cut off") != std::string::npos) ++cut;
-          else std::cerr << "unison-logstats: warning: " << w.text << "\n";
+          if (w.text.find("last line cut off") != std::string::npos)
+            ++cut;
+          else
+            std::cerr << "unison-logstats: warning: " << w.text << "\n";
         }
         if (cut > 0) std::cerr << "unison-logstats: note: " << path << ": last line cut off, skipped\n";
         logs.push_back(std::move(*l));
       }
-      if (logs.empty()) std::cerr << "unison-logstats: --wm-error: no decision logs in " << dir.string() << "\n";
+      if (logs.empty())
+        std::cerr << "unison-logstats: --wm-error: no decision logs in " << dir.string() << "\n";
       const auto wm = world_model_error(*game, logs);
-      if (json) j["wm_error"] = to_json(wm);
-      else write_wm_report(std::cout, wm);
+      if (json)
+        j["wm_error"] = to_json(wm);
+      else
+        write_wm_report(std::cout, wm);
     }
     if (json) json_out.push_back(std::move(j));
     if (!csv.empty()) {

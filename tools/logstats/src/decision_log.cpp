@@ -34,7 +34,8 @@ using nlohmann::json;
 std::optional<int> opt_int(const json& j, const char* key) {
   const auto it = j.find(key);
   if (it == j.end() || it->is_null()) return std::nullopt;
-  if (!it->is_number_integer()) throw std::runtime_error(std::string("field '") + key + "' is not an integer");
+  if (!it->is_number_integer())
+    throw std::runtime_error(std::string("field '") + key + "' is not an integer");
   return it->get<int>();
 }
 std::optional<bool> opt_bool(const json& j, const char* key) {
@@ -100,17 +101,20 @@ Expected<DecisionRecord> parse_decision_line(std::string_view line, const Decisi
   try {
     const auto t = j.find("t");
     if (t == j.end() || !t->is_number_integer()) return unexpected("no integer field 't'");
-    if (t->get<std::int64_t>() < 0 || t->get<std::int64_t>() > 1000000) return unexpected("field 't' out of range 0..1000000");
+    if (t->get<std::int64_t>() < 0 || t->get<std::int64_t>() > 1000000)
+      return unexpected("field 't' out of range 0..1000000");
     r.t = t->get<Cycle>();
     const auto side = j.find("side");
     if (side == j.end() || !side->is_string() || (*side != "l" && *side != "r"))
       return unexpected("field 'side' must be \"l\" or \"r\"");
     r.side = *side == "l" ? Side::Left : Side::Right;
     const auto unum = j.find("unum");
-    if (unum == j.end() || !unum->is_number_integer() || unum->get<int>() < 1 || unum->get<int>() > kMaxPlayers)
+    if (unum == j.end() || !unum->is_number_integer() || unum->get<int>() < 1 ||
+        unum->get<int>() > kMaxPlayers)
       return unexpected("field 'unum' must be an integer 1..11");
     r.unum = unum->get<Unum>();
-    if (const auto m = j.find("mode"); m != j.end() && m->is_string()) r.mode = play_mode_from_string(m->get<std::string>());
+    if (const auto m = j.find("mode"); m != j.end() && m->is_string())
+      r.mode = play_mode_from_string(m->get<std::string>());
     if (const auto task = j.find("task"); task != j.end() && !task->is_null()) {
       if (!task->is_string()) return unexpected("field 'task' is not a string");
       r.task = task_from_string(task->get<std::string>());
@@ -143,7 +147,8 @@ Expected<DecisionRecord> parse_decision_line(std::string_view line, const Decisi
         r.self = SelfEstimate{num(*s, "x", "self"), num(*s, "y", "self"), num(*s, "vx", "self"),
                               num(*s, "vy", "self"), num(*s, "body", "self")};
       if (const auto b = j.find("ball"); b != j.end() && b->is_object()) {
-        BallEstimate be{num(*b, "x", "ball"), num(*b, "y", "ball"), num(*b, "vx", "ball"), num(*b, "vy", "ball"), 0, 0};
+        BallEstimate be{
+            num(*b, "x", "ball"), num(*b, "y", "ball"), num(*b, "vx", "ball"), num(*b, "vy", "ball"), 0, 0};
         be.age = opt_int(*b, "age").value_or(0);
         be.vel_age = opt_int(*b, "vel_age").value_or(be.age);
         r.ball = be;
@@ -165,7 +170,8 @@ Expected<DecisionLog> read_decision_log(const std::string& path, const DecisionR
     std::string name = std::filesystem::path(path).filename().string();
     for (const char* ext : {".gz", ".jsonl"})
       if (name.ends_with(ext)) name.resize(name.size() - std::string_view(ext).size());
-    if (const auto dash = name.rfind('-'); dash != std::string::npos && dash > 0) log.team = name.substr(0, dash);
+    if (const auto dash = name.rfind('-'); dash != std::string::npos && dash > 0)
+      log.team = name.substr(0, dash);
   }
   std::size_t bad = 0;
   while (auto line = reader->next()) {
@@ -175,7 +181,8 @@ Expected<DecisionLog> read_decision_log(const std::string& path, const DecisionR
     if (!r) {
       ++bad;
       const bool cut = !reader->last_line_terminated();
-      log.warnings.push_back({where + ": " + (cut ? "last line cut off (" + r.error().message + ")" : r.error().message)});
+      log.warnings.push_back(
+          {where + ": " + (cut ? "last line cut off (" + r.error().message + ")" : r.error().message)});
       continue;
     }
     r->line = reader->line_number();
@@ -185,16 +192,18 @@ Expected<DecisionLog> read_decision_log(const std::string& path, const DecisionR
     } else if (r->side != log.side || r->unum != log.unum) {
       ++bad;
       log.warnings.push_back({where + ": record of " + std::string(1, side_char(r->side)) + " " +
-                              std::to_string(r->unum) + " in the log of " + std::string(1, side_char(log.side)) +
-                              " " + std::to_string(log.unum) + ", skipped"});
+                              std::to_string(r->unum) + " in the log of " +
+                              std::string(1, side_char(log.side)) + " " + std::to_string(log.unum) +
+                              ", skipped"});
       continue;
     }
     log.records.push_back(std::move(*r));
   }
   if (reader->error()) log.warnings.push_back({reader->error()->to_string()});
   if (log.records.empty())
-    return unexpected("no decision records" + (bad > 0 ? " (" + std::to_string(bad) + " bad line(s))" : std::string()),
-                      path);
+    return unexpected(
+        "no decision records" + (bad > 0 ? " (" + std::to_string(bad) + " bad line(s))" : std::string()),
+        path);
   Cycle lo = log.records.front().t, hi = lo;
   for (const auto& r : log.records) {
     lo = std::min(lo, r.t);

@@ -170,7 +170,8 @@ std::vector<Event> extract_events(const GameLog& game, const std::vector<Touch>&
   for (std::size_t i = 0; i < touches.size(); ++i) {
     const Touch& a = touches[i];
     if (contested(a.frame)) continue;
-    const bool shot = a.kind != TouchKind::Catch && is_shot(a.player.side, a.ball_x, a.ball_y, a.ball_vx, a.ball_vy);
+    const bool shot =
+        a.kind != TouchKind::Catch && is_shot(a.player.side, a.ball_x, a.ball_y, a.ball_vx, a.ball_vy);
     const std::size_t end = i + 1 < touches.size() ? touches[i + 1].frame : game.frames.size();
     // Did the play stop between A's touch and B's step? Frames a.frame .. end-1: the last of them
     // is the show B's command was answered from, so a B that restarts play (a set piece) sees it.
@@ -220,7 +221,8 @@ std::vector<Event> extract_events(const GameLog& game, const std::vector<Touch>&
         if (out_of_bounds) end_neutral(begin_event(EventType::OutOfBounds, a), false);
         const bool offside = (f.mode == PlayMode::OffsideLeft && a.player.side == Side::Left) ||
                              (f.mode == PlayMode::OffsideRight && a.player.side == Side::Right);
-        if (offside && !shot) end_neutral(begin_event(EventType::Pass, a), false);  // pass to an offside player
+        if (offside && !shot)
+          end_neutral(begin_event(EventType::Pass, a), false);  // pass to an offside player
       }
       continue;
     }

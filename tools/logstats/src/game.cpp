@@ -39,8 +39,8 @@ class FrameCollector : public logio::RcgVisitor {
       if (std::sscanf(r.text.c_str(), "(comm_breakdown %d %d)", &b.start, &b.end) == 2 && b.end >= b.start)
         game_.breakdowns.push_back(b);
       else
-        game_.warnings.push_back({game_.rcg_path + ":" + std::to_string(line) + ": bad comm_breakdown message '" +
-                                  r.text + "', ignored"});
+        game_.warnings.push_back({game_.rcg_path + ":" + std::to_string(line) +
+                                  ": bad comm_breakdown message '" + r.text + "', ignored"});
     }
   }
   void on_show(const protocol::ShowRecord& r, std::size_t line) override {
@@ -82,9 +82,11 @@ class FrameCollector : public logio::RcgVisitor {
 
 /// True when `message` holds the command `(name` followed by a space or ')'.
 bool has_command(std::string_view message, std::string_view name) {
-  for (std::size_t pos = message.find(name); pos != std::string_view::npos; pos = message.find(name, pos + 1)) {
+  for (std::size_t pos = message.find(name); pos != std::string_view::npos;
+       pos = message.find(name, pos + 1)) {
     const std::size_t end = pos + name.size();
-    if (end < message.size() && (message[end] == ' ' || message[end] == ')' || message[end] == '\t')) return true;
+    if (end < message.size() && (message[end] == ' ' || message[end] == ')' || message[end] == '\t'))
+      return true;
   }
   return false;
 }
@@ -99,14 +101,17 @@ class CommandCollector : public logio::RclVisitor {
     }
     if (r.kind != logio::RclKind::Recv || r.sender != logio::RclSender::Player) return;
     Side side = Side::Neutral;
-    if (r.team == game_.left_name) side = Side::Left;
-    else if (r.team == game_.right_name) side = Side::Right;
+    if (r.team == game_.left_name)
+      side = Side::Left;
+    else if (r.team == game_.right_name)
+      side = Side::Right;
     if (side == Side::Neutral || r.unum < 1 || r.unum > kMaxPlayers) {
       // A client the server refused (a third team, a 12th player) is logged too: a warning, unless
       // no player of the rcl belongs to this rcg at all (checked by finish()).
-      if (!first_unknown_) first_unknown_ = Error{"team '" + r.team + "' is not in the rcg (" + game_.left_name +
-                                                      " vs " + game_.right_name + ")",
-                                                  game_.rcl_path + ":" + std::to_string(line)};
+      if (!first_unknown_)
+        first_unknown_ = Error{
+            "team '" + r.team + "' is not in the rcg (" + game_.left_name + " vs " + game_.right_name + ")",
+            game_.rcl_path + ":" + std::to_string(line)};
       ++unknown_;
       return;
     }
@@ -123,7 +128,8 @@ class CommandCollector : public logio::RclVisitor {
   std::optional<Error> finish() {
     if (unknown_ > 0 && known_ == 0) return first_unknown_;
     if (unknown_ > 0)
-      game_.warnings.push_back({first_unknown_->to_string() + " (" + std::to_string(unknown_) + " record(s) ignored)"});
+      game_.warnings.push_back(
+          {first_unknown_->to_string() + " (" + std::to_string(unknown_) + " record(s) ignored)"});
     return std::nullopt;
   }
 
@@ -135,7 +141,8 @@ class CommandCollector : public logio::RclVisitor {
 
 }  // namespace
 
-Expected<GameLog> load_game(const std::string& rcg_path, const std::string& rcl_path, const LoadOptions& options) {
+Expected<GameLog> load_game(const std::string& rcg_path, const std::string& rcl_path,
+                            const LoadOptions& options) {
   GameLog game;
   game.rcg_path = rcg_path;
   FrameCollector frames(game, options.lenient);

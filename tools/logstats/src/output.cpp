@@ -35,8 +35,9 @@ nlohmann::json team_json(const MatchStats& m, Side side) {
   j["multi_touches"] = t.multi_touches;
   j["interceptions"] = t.interceptions;
   j["out_of_bounds"] = t.out_of_bounds;
-  j["set_pieces"] = {{"kick_off", t.kick_offs},       {"kick_in", t.kick_ins},         {"free_kick", t.free_kicks},
-                     {"corner_kick", t.corner_kicks}, {"goal_kick", t.goal_kicks}, {"penalty_kick", t.penalty_kicks}};
+  j["set_pieces"] = {{"kick_off", t.kick_offs},   {"kick_in", t.kick_ins},
+                     {"free_kick", t.free_kicks}, {"corner_kick", t.corner_kicks},
+                     {"goal_kick", t.goal_kicks}, {"penalty_kick", t.penalty_kicks}};
   j["fouls"] = t.fouls;
   j["offsides"] = t.offsides;
   j["back_passes"] = t.back_passes;
@@ -75,12 +76,13 @@ nlohmann::json to_json(const MatchStats& s, const OutputOptions& o) {
 
 void write_report(std::ostream& out, const MatchStats& s, const OutputOptions& o) {
   out << fmt::format("{}{}\n", s.rcg, s.rcl.empty() ? "" : "  +  " + s.rcl);
-  out << fmt::format("  {} {} - {} {}   (rcg v{}, {} shows, last cycle {}{}; kicks from {})\n", s.teams[0].name,
-                     s.teams[0].goals, s.teams[1].goals, s.teams[1].name, s.version, s.shows, s.last_time,
-                     s.finished ? "" : ", partial", s.from_rcl ? "rcl+rcg" : "rcg state bits");
-  out << fmt::format("  play_on cycles {}, nobody in possession {:.1f}%, {} touches, {} steps touched by both teams\n",
-                     s.play_on_cycles, s.play_on_cycles > 0 ? 100.0 * s.neutral_cycles / s.play_on_cycles : 0.0,
-                     s.touches, s.contested_steps);
+  out << fmt::format("  {} {} - {} {}   (rcg v{}, {} shows, last cycle {}{}; kicks from {})\n",
+                     s.teams[0].name, s.teams[0].goals, s.teams[1].goals, s.teams[1].name, s.version, s.shows,
+                     s.last_time, s.finished ? "" : ", partial", s.from_rcl ? "rcl+rcg" : "rcg state bits");
+  out << fmt::format(
+      "  play_on cycles {}, nobody in possession {:.1f}%, {} touches, {} steps touched by both teams\n",
+      s.play_on_cycles, s.play_on_cycles > 0 ? 100.0 * s.neutral_cycles / s.play_on_cycles : 0.0, s.touches,
+      s.contested_steps);
   auto row = [&](std::string_view label, auto get) {
     out << fmt::format("  {:<26}", label);
     for (Side side : {Side::Left, Side::Right})
@@ -90,15 +92,16 @@ void write_report(std::ostream& out, const MatchStats& s, const OutputOptions& o
   row("", [&](Side side) { return s.team(side).name; });
   row("goals", [&](Side side) { return std::to_string(s.team(side).goals); });
   row("possession %", [&](Side side) { return fmt::format("{:.1f}", s.possession(side)); });
-  row("kicks (faults)", [&](Side side) { return fmt::format("{} ({})", s.team(side).kicks, s.team(side).kick_faults); });
-  row("passes ok / failed", [&](Side side) {
-    return fmt::format("{} / {}", s.team(side).passes_ok, s.team(side).passes_failed);
-  });
+  row("kicks (faults)",
+      [&](Side side) { return fmt::format("{} ({})", s.team(side).kicks, s.team(side).kick_faults); });
+  row("passes ok / failed",
+      [&](Side side) { return fmt::format("{} / {}", s.team(side).passes_ok, s.team(side).passes_failed); });
   row("  front/back/left/right", [&](Side side) {
     const auto& d = s.team(side).passes_by_direction;
     return fmt::format("{}/{}/{}/{}", d[0], d[1], d[2], d[3]);
   });
-  row("shots (goals)", [&](Side side) { return fmt::format("{} ({})", s.team(side).shots, s.team(side).shots_scored); });
+  row("shots (goals)",
+      [&](Side side) { return fmt::format("{} ({})", s.team(side).shots, s.team(side).shots_scored); });
   row("tackles ok / failed", [&](Side side) {
     return fmt::format("{} / {}", s.team(side).tackles_ok, s.team(side).tackles_failed);
   });
@@ -106,22 +109,20 @@ void write_report(std::ostream& out, const MatchStats& s, const OutputOptions& o
   row("interceptions", [&](Side side) { return std::to_string(s.team(side).interceptions); });
   row("goalie catches", [&](Side side) { return std::to_string(s.team(side).catches); });
   row("penalty-area entries", [&](Side side) { return std::to_string(s.team(side).penalty_area_entries); });
-  row("kick-offs / kick-ins", [&](Side side) {
-    return fmt::format("{} / {}", s.team(side).kick_offs, s.team(side).kick_ins);
-  });
-  row("free kicks / corners", [&](Side side) {
-    return fmt::format("{} / {}", s.team(side).free_kicks, s.team(side).corner_kicks);
-  });
-  row("goal kicks / penalties", [&](Side side) {
-    return fmt::format("{} / {}", s.team(side).goal_kicks, s.team(side).penalty_kicks);
-  });
-  row("fouls / offsides", [&](Side side) { return fmt::format("{} / {}", s.team(side).fouls, s.team(side).offsides); });
-  row("yellow / red cards", [&](Side side) {
-    return fmt::format("{} / {}", s.team(side).yellow_cards, s.team(side).red_cards);
-  });
+  row("kick-offs / kick-ins",
+      [&](Side side) { return fmt::format("{} / {}", s.team(side).kick_offs, s.team(side).kick_ins); });
+  row("free kicks / corners",
+      [&](Side side) { return fmt::format("{} / {}", s.team(side).free_kicks, s.team(side).corner_kicks); });
+  row("goal kicks / penalties",
+      [&](Side side) { return fmt::format("{} / {}", s.team(side).goal_kicks, s.team(side).penalty_kicks); });
+  row("fouls / offsides",
+      [&](Side side) { return fmt::format("{} / {}", s.team(side).fouls, s.team(side).offsides); });
+  row("yellow / red cards",
+      [&](Side side) { return fmt::format("{} / {}", s.team(side).yellow_cards, s.team(side).red_cards); });
   row("disconnected", [&](Side side) {
     std::string d;
-    for (const auto& [unum, time] : s.team(side).disconnected) d += fmt::format("{}{}@{}", d.empty() ? "" : ",", unum, time);
+    for (const auto& [unum, time] : s.team(side).disconnected)
+      d += fmt::format("{}{}@{}", d.empty() ? "" : ",", unum, time);
     return d.empty() ? std::string("-") : d;
   });
 }
@@ -131,9 +132,9 @@ void write_events_csv(std::ostream& out, const std::vector<Event>& events, const
   out << "Type,Side1,Unum1,Time1,Mode1,X1,Y1,Side2,Unum2,Time2,X2,Y2,Success\n";
   for (const auto& e : events) {
     if (!wanted(e.from.side, o)) continue;
-    out << fmt::format("{},{},{},{},{},{:g},{:g},{},{},{},{:g},{:g},{}\n", to_string(e.type), side_name(e.from.side),
-                       e.from.unum, e.time1, to_string(e.mode1), e.x1, e.y1, side_name(e.to.side), e.to.unum, e.time2,
-                       e.x2, e.y2, e.success ? "true" : "false");
+    out << fmt::format("{},{},{},{},{},{:g},{:g},{},{},{},{:g},{:g},{}\n", to_string(e.type),
+                       side_name(e.from.side), e.from.unum, e.time1, to_string(e.mode1), e.x1, e.y1,
+                       side_name(e.to.side), e.to.unum, e.time2, e.x2, e.y2, e.success ? "true" : "false");
   }
 }
 

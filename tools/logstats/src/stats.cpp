@@ -22,15 +22,19 @@ std::vector<Side> dominance(const GameLog& game, const std::vector<Touch>& touch
       if (!touches[ti].success || touches[ti].frame != k) continue;
       (touches[ti].player.side == Side::Left ? l : r) = true;
     }
-    if (l && r) dom = Side::Neutral;
-    else if (l) dom = Side::Left;
-    else if (r) dom = Side::Right;
+    if (l && r)
+      dom = Side::Neutral;
+    else if (l)
+      dom = Side::Left;
+    else if (r)
+      dom = Side::Right;
     if (game.frames[k].mode == PlayMode::PlayOn) out[k] = dom;
   }
   return out;
 }
 
-MatchStats compute_stats(const GameLog& game, const std::vector<Touch>& touches, const std::vector<Event>& events) {
+MatchStats compute_stats(const GameLog& game, const std::vector<Touch>& touches,
+                         const std::vector<Event>& events) {
   MatchStats s;
   s.rcg = game.rcg_path;
   s.rcl = game.rcl_path;
@@ -49,8 +53,10 @@ MatchStats compute_stats(const GameLog& game, const std::vector<Touch>& touches,
   for (std::size_t k = 0; k < game.frames.size(); ++k) {
     if (game.frames[k].mode != PlayMode::PlayOn) continue;
     ++s.play_on_cycles;
-    if (dom[k] == Side::Neutral) ++s.neutral_cycles;
-    else ++s.teams[idx(dom[k])].possession_cycles;
+    if (dom[k] == Side::Neutral)
+      ++s.neutral_cycles;
+    else
+      ++s.teams[idx(dom[k])].possession_cycles;
   }
 
   // Touches.

@@ -31,7 +31,8 @@ std::string xml_escape(const std::string& s) {
 
 }  // namespace
 
-void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>& events, const SvgOptions& o) {
+void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>& events,
+               const SvgOptions& o) {
   const double m = Pitch::kMargin + 1.0;  // [m] drawn around the lines
   const double L = Pitch::kHalfLength, W = Pitch::kHalfWidth;
   const double header = 40.0;  // [px] title band
@@ -53,10 +54,11 @@ void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>&
                      width, height, width, height, kLeftColour, kRightColour, width, height, header, width,
                      height - header);
   // Title.
-  out << fmt::format(R"(<text x="10" y="26" font-family="sans-serif" font-size="20"><tspan fill="{}">{} {}</tspan> - <tspan fill="{}">{} {}</tspan>  <tspan font-size="13" fill="#555">cycles 0-{}; arrows: passes (solid ok, dashed failed), shots (gold); grey: ball path</tspan></text>
+  out << fmt::format(
+      R"(<text x="10" y="26" font-family="sans-serif" font-size="20"><tspan fill="{}">{} {}</tspan> - <tspan fill="{}">{} {}</tspan>  <tspan font-size="13" fill="#555">cycles 0-{}; arrows: passes (solid ok, dashed failed), shots (gold); grey: ball path</tspan></text>
 )",
-                     kLeftColour, xml_escape(game.left_name), game.score_l, kRightColour, game.score_r,
-                     xml_escape(game.right_name), game.frames.empty() ? 0 : game.frames.back().time);
+      kLeftColour, xml_escape(game.left_name), game.score_l, kRightColour, game.score_r,
+      xml_escape(game.right_name), game.frames.empty() ? 0 : game.frames.back().time);
 
   // Heat maps: how often a player of the team stood in each cell during play_on.
   if (o.heat_map) {
@@ -92,9 +94,11 @@ void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>&
           const int c = cells[static_cast<std::size_t>(cy * nx + cx)];
           if (c == 0) continue;
           const double a = 0.55 * std::min(1.0, static_cast<double>(c) / mx);
-          out << fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill-opacity=\"{:.3f}\"/>\n",
-                             cx * o.heat_cell * o.scale, cy * o.heat_cell * o.scale + header, o.heat_cell * o.scale,
-                             o.heat_cell * o.scale, a);
+          out << fmt::format(
+              "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+              "fill-opacity=\"{:.3f}\"/>\n",
+              cx * o.heat_cell * o.scale, cy * o.heat_cell * o.scale + header, o.heat_cell * o.scale,
+              o.heat_cell * o.scale, a);
         }
       out << "</g>\n";
     }
@@ -104,15 +108,18 @@ void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>&
   out << "<g fill=\"none\" stroke=\"#ffffff\" stroke-width=\"1.5\">\n";
   out << fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\"/>\n", X(-L), Y(-W),
                      2 * L * o.scale, 2 * W * o.scale);
-  out << fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>\n", X(0), Y(-W), X(0), Y(W));
-  out << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\"/>\n", X(0), Y(0), Pitch::kCenterCircleR * o.scale);
+  out << fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>\n", X(0), Y(-W), X(0),
+                     Y(W));
+  out << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\"/>\n", X(0), Y(0),
+                     Pitch::kCenterCircleR * o.scale);
   for (Side side : {Side::Left, Side::Right}) {
     for (const Rect& r : {Pitch::penalty_area(side), Pitch::goal_area(side)})
       out << fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\"/>\n", X(r.min.x),
                          Y(r.min.y), (r.max.x - r.min.x) * o.scale, (r.max.y - r.min.y) * o.scale);
     const double gx = side == Side::Left ? -L - Pitch::kGoalDepth : L;
-    out << fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" stroke-width=\"2.5\"/>\n",
-                       X(gx), Y(-7.01), Pitch::kGoalDepth * o.scale, 14.02 * o.scale);
+    out << fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" stroke-width=\"2.5\"/>\n", X(gx),
+        Y(-7.01), Pitch::kGoalDepth * o.scale, 14.02 * o.scale);
   }
   out << "</g>\n";
 
@@ -143,17 +150,19 @@ void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>&
     const bool left = e.from.side == Side::Left;
     if (e.type == EventType::Pass) {
       out << fmt::format(
-          "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" marker-end=\"url(#{})\"{}>"
+          "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
+          "marker-end=\"url(#{})\"{}>"
           "<title>{} pass {} -> {} at {}</title></line>\n",
           X(e.x1), Y(e.y1), X(e.x2), Y(e.y2), left ? kLeftColour : kRightColour, left ? "al" : "ar",
-          e.success ? "" : " stroke-dasharray=\"4,3\" stroke-opacity=\"0.7\"", e.success ? "ok" : "failed", e.from.unum,
-          e.to.unum, e.time1);
+          e.success ? "" : " stroke-dasharray=\"4,3\" stroke-opacity=\"0.7\"", e.success ? "ok" : "failed",
+          e.from.unum, e.to.unum, e.time1);
     } else if (e.type == EventType::Shoot) {
       out << fmt::format(
-          "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#ffd700\" stroke-width=\"{}\" "
+          "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#ffd700\" "
+          "stroke-width=\"{}\" "
           "marker-end=\"url(#as)\"><title>shot by {} {} at {}{}</title></line>\n",
-          X(e.x1), Y(e.y1), X(e.x2), Y(e.y2), e.success ? 3.0 : 2.0, left ? "left" : "right", e.from.unum, e.time1,
-          e.success ? " (goal)" : "");
+          X(e.x1), Y(e.y1), X(e.x2), Y(e.y2), e.success ? 3.0 : 2.0, left ? "left" : "right", e.from.unum,
+          e.time1, e.success ? " (goal)" : "");
     }
   }
   out << "</g>\n</svg>\n";

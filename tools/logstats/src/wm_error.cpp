@@ -58,7 +58,8 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
       const Frame& f = game.frames[it->second];
       const PlayerFrame& p = f.players[static_cast<std::size_t>(slot)];
       if (p.state == 0) continue;
-      Samples& s = groups[{log.side == Side::Right ? 1 : 0, r.version ? std::to_string(*r.version) : "unknown"}];
+      Samples& s =
+          groups[{log.side == Side::Right ? 1 : 0, r.version ? std::to_string(*r.version) : "unknown"}];
       ++s.records;
       if (r.self) {
         s.self_pos.push_back(std::hypot(r.self->x - p.x, r.self->y - p.y));
@@ -87,7 +88,9 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
 }
 
 nlohmann::json to_json(const std::vector<WmErrorGroup>& groups) {
-  auto e = [](const ErrorSummary& s) { return nlohmann::json{{"n", s.n}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}}; };
+  auto e = [](const ErrorSummary& s) {
+    return nlohmann::json{{"n", s.n}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
+  };
   nlohmann::json out = nlohmann::json::array();
   for (const auto& g : groups)
     out.push_back({{"team", g.team},
@@ -114,8 +117,8 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
   };
   for (const auto& g : groups)
     out << fmt::format("  {:<14} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n",
-                       g.team + " (" + side_char(g.side) + ")", g.version, g.records, c(g.self_pos), c(g.body),
-                       c(g.ball_pos), c(g.ball_vel));
+                       g.team + " (" + side_char(g.side) + ")", g.version, g.records, c(g.self_pos),
+                       c(g.body), c(g.ball_pos), c(g.ball_vel));
 }
 
 }  // namespace unison::logstats

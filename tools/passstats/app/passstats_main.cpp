@@ -36,7 +36,10 @@ int main(int argc, char** argv) {
   po::positional_options_description pos;
   pos.add("roots", -1);
   po::variables_map vm;
-  if (auto status = cli::parse({.program = "unison-passstats", .visible = &opts, .hidden = &hidden, .positional = &pos,
+  if (auto status = cli::parse({.program = "unison-passstats",
+                                .visible = &opts,
+                                .hidden = &hidden,
+                                .positional = &pos,
                                 .positional_name = "roots"},
                                argc, argv, vm))
     return *status;
@@ -61,14 +64,16 @@ int main(int argc, char** argv) {
       // A player killed while writing leaves its last line cut: one note per game, not per file.
       std::size_t shown = 0, cut = 0;
       for (const auto& w : r->warnings) {
-        if (w.find(": last line cut off") != std::string::npos) ++cut;
-        else if (shown++ < 20) std::cerr << "unison-passstats: warning: " << w << "\n";
+        if (w.find(": last line cut off") != std::string::npos)
+          ++cut;
+        else if (shown++ < 20)
+          std::cerr << "unison-passstats: warning: " << w << "\n";
       }
       if (shown > 20)
         std::cerr << fmt::format("unison-passstats: warning: ... {} more in {}\n", shown - 20, f.dir);
       if (cut > 0)
-        std::cerr << fmt::format("unison-passstats: note: {}: {} decision log(s) end in a cut-off line (skipped)\n",
-                                 f.dir, cut);
+        std::cerr << fmt::format(
+            "unison-passstats: note: {}: {} decision log(s) end in a cut-off line (skipped)\n", f.dir, cut);
     }
     games.push_back(std::move(*r));
   }
@@ -85,6 +90,7 @@ int main(int argc, char** argv) {
     write_report(std::cout, games, teams, vm.count("per-game") > 0, ao.cycle_seconds);
   }
   if (files.empty()) std::cerr << "unison-passstats: no game logs found\n";
-  if (!failed.empty()) std::cerr << fmt::format("unison-passstats: {} of {} game(s) failed\n", failed.size(), files.size());
+  if (!failed.empty())
+    std::cerr << fmt::format("unison-passstats: {} of {} game(s) failed\n", failed.size(), files.size());
   return files.empty() || !failed.empty() ? 1 : 0;
 }

@@ -33,7 +33,10 @@ int main(int argc, char** argv) {
   po::positional_options_description pos;
   pos.add("roots", -1);
   po::variables_map vm;
-  if (auto status = cli::parse({.program = "unison-runsummary", .visible = &opts, .hidden = &hidden, .positional = &pos,
+  if (auto status = cli::parse({.program = "unison-runsummary",
+                                .visible = &opts,
+                                .hidden = &hidden,
+                                .positional = &pos,
                                 .positional_name = "roots"},
                                argc, argv, vm))
     return *status;
@@ -68,8 +71,10 @@ int main(int argc, char** argv) {
   }
   const RunSummary s = summarize_run(std::move(games));
   const nlohmann::json j = to_json(s);
-  if (vm.count("json")) std::cout << j.dump(2) << "\n";
-  else write_run_table(std::cout, s);
+  if (vm.count("json"))
+    std::cout << j.dump(2) << "\n";
+  else
+    write_run_table(std::cout, s);
   if (!write.empty()) {
     std::ofstream f(write);
     f << j.dump(2) << "\n";

@@ -54,8 +54,10 @@ std::vector<GameFiles> find_games(const std::vector<std::string>& roots, std::ve
     std::error_code ec;
     const fs::path r(root);
     if (fs::is_regular_file(r, ec)) {
-      if (is_rcg(r)) lone_rcgs.push_back(r);
-      else notes.push_back(root + ": not an rcg file nor a folder, skipped");
+      if (is_rcg(r))
+        lone_rcgs.push_back(r);
+      else
+        notes.push_back(root + ": not an rcg file nor a folder, skipped");
       continue;
     }
     if (!fs::is_directory(r, ec)) {
@@ -70,9 +72,12 @@ std::vector<GameFiles> find_games(const std::vector<std::string>& roots, std::ve
         dirs[p];
         continue;
       }
-      if (is_rcg(p)) dirs[p.parent_path()].rcgs.push_back(p);
-      else if (is_rcl(p)) dirs[p.parent_path()].rcls.push_back(p);
-      else if (is_jsonl(p)) dirs[p.parent_path()].jsonls.push_back(p);
+      if (is_rcg(p))
+        dirs[p.parent_path()].rcgs.push_back(p);
+      else if (is_rcl(p))
+        dirs[p.parent_path()].rcls.push_back(p);
+      else if (is_jsonl(p))
+        dirs[p.parent_path()].jsonls.push_back(p);
     }
     if (ec) notes.push_back(root + ": " + ec.message());
   }
@@ -89,8 +94,8 @@ std::vector<GameFiles> find_games(const std::vector<std::string>& roots, std::ve
     if (d.rcgs.size() == 1) {
       games[dir] = GameFiles{dir.string(), d.rcgs.front().string(), rcl_for(d.rcgs.front()), {}};
     } else {
-      notes.push_back(fmt::format("{}: {} rcg files in one folder: analysed without decision logs", dir.string(),
-                                  d.rcgs.size()));
+      notes.push_back(fmt::format("{}: {} rcg files in one folder: analysed without decision logs",
+                                  dir.string(), d.rcgs.size()));
       for (const auto& rcg : d.rcgs) extra.push_back(GameFiles{dir.string(), rcg.string(), rcl_for(rcg), {}});
     }
   }
@@ -112,7 +117,8 @@ std::vector<GameFiles> find_games(const std::vector<std::string>& roots, std::ve
     }
     if (!owner) {
       if (!blocked)
-        notes.push_back(fmt::format("{}: {} decision log(s) without a game log, skipped", dir.string(), d.jsonls.size()));
+        notes.push_back(
+            fmt::format("{}: {} decision log(s) without a game log, skipped", dir.string(), d.jsonls.size()));
       continue;
     }
     for (const auto& j : d.jsonls) owner->decision_logs.push_back(j.string());
@@ -124,7 +130,8 @@ std::vector<GameFiles> find_games(const std::vector<std::string>& roots, std::ve
   }
   for (auto& g : extra) out.push_back(std::move(g));
   for (const auto& r : lone_rcgs) {
-    const bool known = std::any_of(out.begin(), out.end(), [&](const GameFiles& g) { return fs::path(g.rcg) == r; });
+    const bool known =
+        std::any_of(out.begin(), out.end(), [&](const GameFiles& g) { return fs::path(g.rcg) == r; });
     if (known) continue;
     GameFiles g{r.parent_path().string(), r.string(), {}, {}};
     for (const char* ext : {".rcl", ".rcl.gz"}) {
@@ -294,13 +301,15 @@ void count_go2ball(const std::vector<Cycle>& play_on, const TeamLogs& logs, Go2B
       const bool gb = r && r->task == Task::Go2Ball;
       handling += h;
       go += gb;
-      if (h) ++run[i];
+      if (h)
+        ++run[i];
       else if (run[i] > 0) {
         ++g.runs;
         g.run_cycles += run[i];
         run[i] = 0;
       }
-      if (gb) ++go_run[i];
+      if (gb)
+        ++go_run[i];
       else if (go_run[i] > 0) {
         ++g.go2ball_runs;
         g.go2ball_run_cycles += go_run[i];
@@ -331,8 +340,8 @@ void count_go2ball(const std::vector<Cycle>& play_on, const TeamLogs& logs, Go2B
 
 }  // namespace
 
-GameResult analyse_game(const GameLog& game, const std::vector<Event>& events, const std::vector<DecisionLog>& logs,
-                        const AnalysisOptions& options) {
+GameResult analyse_game(const GameLog& game, const std::vector<Event>& events,
+                        const std::vector<DecisionLog>& logs, const AnalysisOptions& options) {
   GameResult out;
   out.rcg = game.rcg_path;
   out.last_time = game.frames.empty() ? 0 : game.frames.back().time;
@@ -348,7 +357,8 @@ GameResult analyse_game(const GameLog& game, const std::vector<Event>& events, c
       continue;
     }
     if (!l.team.empty() && l.team != game.team_name(l.side))
-      out.warnings.push_back(fmt::format("{}: team '{}' plays as '{}' in the rcg", l.path, l.team, game.team_name(l.side)));
+      out.warnings.push_back(
+          fmt::format("{}: team '{}' plays as '{}' in the rcg", l.path, l.team, game.team_name(l.side)));
     slot = &l;
     TeamResult& t = out.teams[static_cast<std::size_t>(s)];
     ++t.logs;
@@ -471,25 +481,27 @@ nlohmann::json go_json(const Go2BallStats& g, double cycle_seconds) {
   auto shares = [&](const std::array<long, 3>& a) {
     return nlohmann::json{share(a[0], g.cycles), share(a[1], g.cycles), share(a[2], g.cycles)};
   };
-  return {{"cycles", g.cycles},
-          {"handling_cycles", g.handling},
-          {"handling_share", shares(g.handling)},
-          {"go2ball_cycles", g.go2ball},
-          {"go2ball_share", shares(g.go2ball)},
-          {"runs", g.runs},
-          {"run_cycles", g.run_cycles},
-          {"mean_run_s", g.runs > 0 ? cycle_seconds * static_cast<double>(g.run_cycles) / static_cast<double>(g.runs) : 0.0},
-          {"go2ball_runs", g.go2ball_runs},
-          {"mean_go2ball_run_s", g.go2ball_runs > 0 ? cycle_seconds * static_cast<double>(g.go2ball_run_cycles) /
-                                                          static_cast<double>(g.go2ball_runs)
-                                                    : 0.0},
-          {"stuck_cycles", g.stuck_cycles},
-          {"stuck_chosen_cycles", g.stuck_chosen},
-          {"stuck_chosen_share", share(g.stuck_chosen, g.cycles)},
-          {"stuck_self_go2ball_cycles", g.stuck_self},
-          {"stuck_self_share", share(g.stuck_self, g.cycles)},
-          {"assignment_cycles", g.assignment_cycles},
-          {"missing_player_cycles", g.missing}};
+  return {
+      {"cycles", g.cycles},
+      {"handling_cycles", g.handling},
+      {"handling_share", shares(g.handling)},
+      {"go2ball_cycles", g.go2ball},
+      {"go2ball_share", shares(g.go2ball)},
+      {"runs", g.runs},
+      {"run_cycles", g.run_cycles},
+      {"mean_run_s",
+       g.runs > 0 ? cycle_seconds * static_cast<double>(g.run_cycles) / static_cast<double>(g.runs) : 0.0},
+      {"go2ball_runs", g.go2ball_runs},
+      {"mean_go2ball_run_s", g.go2ball_runs > 0 ? cycle_seconds * static_cast<double>(g.go2ball_run_cycles) /
+                                                      static_cast<double>(g.go2ball_runs)
+                                                : 0.0},
+      {"stuck_cycles", g.stuck_cycles},
+      {"stuck_chosen_cycles", g.stuck_chosen},
+      {"stuck_chosen_share", share(g.stuck_chosen, g.cycles)},
+      {"stuck_self_go2ball_cycles", g.stuck_self},
+      {"stuck_self_share", share(g.stuck_self, g.cycles)},
+      {"assignment_cycles", g.assignment_cycles},
+      {"missing_player_cycles", g.missing}};
 }
 
 nlohmann::json ci_json(const MeanCI& m) {
@@ -529,7 +541,7 @@ nlohmann::json to_json(const GameResult& g) {
   }
   nlohmann::json bd = nlohmann::json::array();
   for (const auto& b : g.breakdowns) bd.push_back({b.start, b.end});
-  return {{"dir", g.dir},   {"rcg", g.rcg},       {"last_time", g.last_time}, {"breakdowns", bd},
+  return {{"dir", g.dir},   {"rcg", g.rcg},     {"last_time", g.last_time}, {"breakdowns", bd},
           {"teams", teams}, {"passes", checks}, {"warnings", g.warnings}};
 }
 
@@ -541,77 +553,90 @@ nlohmann::json to_json(const TeamAggregate& a, double cycle_seconds) {
                    {"conceded_per_game", ci_json(a.conceded_ci)}};
   if (a.games_logged > 0) {
     j["pass"] = pass_json(a.pass);
-    j["pass"]["quotient_pooled"] = {{"p", a.quotient_pooled.p}, {"ci95", {a.quotient_pooled.lo, a.quotient_pooled.hi}}};
+    j["pass"]["quotient_pooled"] = {{"p", a.quotient_pooled.p},
+                                    {"ci95", {a.quotient_pooled.lo, a.quotient_pooled.hi}}};
     j["pass"]["quotient_per_game"] = ci_json(a.quotient_ci);
     j["go2ball"] = go_json(a.go, cycle_seconds);
   }
   return j;
 }
 
-void write_report(std::ostream& out, const std::vector<GameResult>& games, const std::vector<TeamAggregate>& teams,
-                  bool per_game, double cycle_seconds) {
+void write_report(std::ostream& out, const std::vector<GameResult>& games,
+                  const std::vector<TeamAggregate>& teams, bool per_game, double cycle_seconds) {
   if (per_game) {
     for (const auto& g : games) {
-      out << fmt::format("{}: {} {} - {} {} (t={}, {} breakdown window(s))\n", g.rcg, g.teams[0].name, g.teams[0].goals,
-                         g.teams[1].goals, g.teams[1].name, g.last_time, g.breakdowns.size());
+      out << fmt::format("{}: {} {} - {} {} (t={}, {} breakdown window(s))\n", g.rcg, g.teams[0].name,
+                         g.teams[0].goals, g.teams[1].goals, g.teams[1].name, g.last_time,
+                         g.breakdowns.size());
       for (const auto& t : g.teams) {
         if (t.logs == 0) continue;
         const auto& p = t.pass;
-        out << fmt::format("  {:<12} passes {:>3} (planned {:>3}, matched {:>3}{}), ball-handling 0/1/>1 "
-                           "{:.1f}/{:.1f}/{:.1f}%\n",
-                           t.name, p.passes, p.planned, p.matched,
-                           p.planned > 0 ? fmt::format(" = {:.1f}%", 100 * p.quotient()) : std::string(),
-                           100 * share(t.go.handling[0], t.go.cycles), 100 * share(t.go.handling[1], t.go.cycles),
-                           100 * share(t.go.handling[2], t.go.cycles));
+        out << fmt::format(
+            "  {:<12} passes {:>3} (planned {:>3}, matched {:>3}{}), ball-handling 0/1/>1 "
+            "{:.1f}/{:.1f}/{:.1f}%\n",
+            t.name, p.passes, p.planned, p.matched,
+            p.planned > 0 ? fmt::format(" = {:.1f}%", 100 * p.quotient()) : std::string(),
+            100 * share(t.go.handling[0], t.go.cycles), 100 * share(t.go.handling[1], t.go.cycles),
+            100 * share(t.go.handling[2], t.go.cycles));
       }
     }
     out << "\n";
   }
   out << fmt::format("{} game(s)\n", games.size());
   for (const auto& a : teams) {
-    out << fmt::format("\n{}: {} game(s), goals per game {} (conceded {})\n", a.name, a.games, format_ci(a.goals_ci),
-                       format_ci(a.conceded_ci));
+    out << fmt::format("\n{}: {} game(s), goals per game {} (conceded {})\n", a.name, a.games,
+                       format_ci(a.goals_ci), format_ci(a.conceded_ci));
     if (a.games_logged == 0) {
       out << "  no decision logs: no pass-match or go2ball figures\n";
       continue;
     }
     const auto& p = a.pass;
-    out << fmt::format("  passes played {} (completed {}, failed {}); chosen by pass2player: {}; unplanned {}; "
-                       "no record {}\n",
-                       p.passes, p.completed, p.failed, p.planned, p.unplanned, p.no_record);
+    out << fmt::format(
+        "  passes played {} (completed {}, failed {}); chosen by pass2player: {}; unplanned {}; "
+        "no record {}\n",
+        p.passes, p.completed, p.failed, p.planned, p.unplanned, p.no_record);
     if (p.planned > 0) {
-      out << fmt::format("  pass-match quotient {:.1f}% ({}/{}, 95% CI {:.1f}-{:.1f}%; per game {})\n",
-                         100 * a.quotient_pooled.p, p.matched, p.planned, 100 * a.quotient_pooled.lo,
-                         100 * a.quotient_pooled.hi,
-                         a.quotient_ci.n > 0
-                             ? (a.quotient_ci.n > 1 ? fmt::format("{:.1f}% +- {:.1f}", 100 * a.quotient_ci.mean, 100 * a.quotient_ci.half) : fmt::format("{:.1f}%", 100 * a.quotient_ci.mean))
-                             : std::string("-"));
-      out << fmt::format("    not matched: nobody expected {}, another teammate expected {}; expected by >1: {}; "
-                         "chosen partner received {}\n",
-                         p.nobody, p.other_expected, p.several, p.chosen_received);
+      out << fmt::format(
+          "  pass-match quotient {:.1f}% ({}/{}, 95% CI {:.1f}-{:.1f}%; per game {})\n",
+          100 * a.quotient_pooled.p, p.matched, p.planned, 100 * a.quotient_pooled.lo,
+          100 * a.quotient_pooled.hi,
+          a.quotient_ci.n > 0
+              ? (a.quotient_ci.n > 1
+                     ? fmt::format("{:.1f}% +- {:.1f}", 100 * a.quotient_ci.mean, 100 * a.quotient_ci.half)
+                     : fmt::format("{:.1f}%", 100 * a.quotient_ci.mean))
+              : std::string("-"));
+      out << fmt::format(
+          "    not matched: nobody expected {}, another teammate expected {}; expected by >1: {}; "
+          "chosen partner received {}\n",
+          p.nobody, p.other_expected, p.several, p.chosen_received);
       if (p.planned_breakdown > 0)
-        out << fmt::format("    during comm breakdowns: {}/{} = {:.1f}%, outside: {}/{}\n", p.matched_breakdown,
-                           p.planned_breakdown, 100.0 * share(p.matched_breakdown, p.planned_breakdown),
+        out << fmt::format("    during comm breakdowns: {}/{} = {:.1f}%, outside: {}/{}\n",
+                           p.matched_breakdown, p.planned_breakdown,
+                           100.0 * share(p.matched_breakdown, p.planned_breakdown),
                            p.matched - p.matched_breakdown, p.planned - p.planned_breakdown);
     }
     const auto& g = a.go;
-    out << fmt::format("  play_on cycles {}; players with a ball-handling task 0/1/>1: {:.2f}% / {:.2f}% / {:.2f}%\n",
-                       g.cycles, 100 * share(g.handling[0], g.cycles), 100 * share(g.handling[1], g.cycles),
-                       100 * share(g.handling[2], g.cycles));
-    out << fmt::format("    go2ball only 0/1/>1: {:.2f}% / {:.2f}% / {:.2f}%\n", 100 * share(g.go2ball[0], g.cycles),
-                       100 * share(g.go2ball[1], g.cycles), 100 * share(g.go2ball[2], g.cycles));
-    out << fmt::format("  mean uninterrupted ball handling {:.2f} s ({} runs), go2ball {:.2f} s ({} runs)\n",
-                       g.runs > 0 ? cycle_seconds * static_cast<double>(g.run_cycles) / static_cast<double>(g.runs) : 0.0,
-                       g.runs,
-                       g.go2ball_runs > 0 ? cycle_seconds * static_cast<double>(g.go2ball_run_cycles) /
-                                                static_cast<double>(g.go2ball_runs)
-                                          : 0.0,
-                       g.go2ball_runs);
-    out << fmt::format("  stuck player chosen for go2ball by a teammate: {:.2f}% of the time ({} cycles; {} with a "
-                       "stuck player; it chose go2ball itself {:.2f}%){}\n",
-                       100 * share(g.stuck_chosen, g.cycles), g.stuck_chosen, g.stuck_cycles,
-                       100 * share(g.stuck_self, g.cycles),
-                       g.assignment_cycles == 0 ? " [no assignment field in the logs]" : "");
+    out << fmt::format(
+        "  play_on cycles {}; players with a ball-handling task 0/1/>1: {:.2f}% / {:.2f}% / {:.2f}%\n",
+        g.cycles, 100 * share(g.handling[0], g.cycles), 100 * share(g.handling[1], g.cycles),
+        100 * share(g.handling[2], g.cycles));
+    out << fmt::format("    go2ball only 0/1/>1: {:.2f}% / {:.2f}% / {:.2f}%\n",
+                       100 * share(g.go2ball[0], g.cycles), 100 * share(g.go2ball[1], g.cycles),
+                       100 * share(g.go2ball[2], g.cycles));
+    out << fmt::format(
+        "  mean uninterrupted ball handling {:.2f} s ({} runs), go2ball {:.2f} s ({} runs)\n",
+        g.runs > 0 ? cycle_seconds * static_cast<double>(g.run_cycles) / static_cast<double>(g.runs) : 0.0,
+        g.runs,
+        g.go2ball_runs > 0
+            ? cycle_seconds * static_cast<double>(g.go2ball_run_cycles) / static_cast<double>(g.go2ball_runs)
+            : 0.0,
+        g.go2ball_runs);
+    out << fmt::format(
+        "  stuck player chosen for go2ball by a teammate: {:.2f}% of the time ({} cycles; {} with a "
+        "stuck player; it chose go2ball itself {:.2f}%){}\n",
+        100 * share(g.stuck_chosen, g.cycles), g.stuck_chosen, g.stuck_cycles,
+        100 * share(g.stuck_self, g.cycles),
+        g.assignment_cycles == 0 ? " [no assignment field in the logs]" : "");
     if (g.missing > 0) out << fmt::format("  player-cycles without a decision record: {}\n", g.missing);
   }
 }

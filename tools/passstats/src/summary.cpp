@@ -25,7 +25,8 @@ double t_quantile_975(int df) {
   const double x = 1.0 / df;
   for (std::size_t i = 0; i + 1 < kTail.size(); ++i) {
     const double x0 = 1.0 / kTail[i].first, x1 = 1.0 / kTail[i + 1].first;
-    if (x <= x0 && x >= x1) return kTail[i + 1].second + (kTail[i].second - kTail[i + 1].second) * (x - x1) / (x0 - x1);
+    if (x <= x0 && x >= x1)
+      return kTail[i + 1].second + (kTail[i].second - kTail[i + 1].second) * (x - x1) / (x0 - x1);
   }
   return 1.959964;
 }
@@ -119,13 +120,20 @@ RunSummary summarize_run(std::vector<GameSummary> games) {
     gl.push_back(g.score_l);
     gr.push_back(g.score_r);
     gd.push_back(g.score_l - g.score_r);
-    if (g.score_l > g.score_r) ++s.wins;
-    else if (g.score_l == g.score_r) ++s.draws;
-    else ++s.losses;
-    if (s.left.empty()) s.left = g.left;
-    else if (s.left != g.left && s.left.find('/') == std::string::npos) s.left += "/" + g.left;
-    if (s.right.empty()) s.right = g.right;
-    else if (s.right != g.right && s.right.find('/') == std::string::npos) s.right += "/" + g.right;
+    if (g.score_l > g.score_r)
+      ++s.wins;
+    else if (g.score_l == g.score_r)
+      ++s.draws;
+    else
+      ++s.losses;
+    if (s.left.empty())
+      s.left = g.left;
+    else if (s.left != g.left && s.left.find('/') == std::string::npos)
+      s.left += "/" + g.left;
+    if (s.right.empty())
+      s.right = g.right;
+    else if (s.right != g.right && s.right.find('/') == std::string::npos)
+      s.right += "/" + g.right;
   }
   s.goals_l = mean_ci(gl);
   s.goals_r = mean_ci(gr);
@@ -171,14 +179,16 @@ nlohmann::json to_json(const RunSummary& s) {
 }
 
 void write_run_table(std::ostream& out, const RunSummary& s) {
-  out << fmt::format("{:<28} {:>6} {:>7} {:>8} {:>8}  {}\n", "game", "seed", "score", "cycles", "wall s", "teams");
+  out << fmt::format("{:<28} {:>6} {:>7} {:>8} {:>8}  {}\n", "game", "seed", "score", "cycles", "wall s",
+                     "teams");
   for (const auto& g : s.games) {
     const std::string seed = g.seed ? std::to_string(*g.seed) : "-";
     std::string name = g.dir;
     if (const auto slash = name.find_last_of('/'); slash != std::string::npos && slash + 1 < name.size())
       name = name.substr(slash + 1);
     if (!g.ok) {
-      out << fmt::format("{:<28} {:>6} {:>7} {:>8} {:>8.1f}  FAILED: {}\n", name, seed, "-", "-", g.wall_s, g.error);
+      out << fmt::format("{:<28} {:>6} {:>7} {:>8} {:>8.1f}  FAILED: {}\n", name, seed, "-", "-", g.wall_s,
+                         g.error);
       continue;
     }
     out << fmt::format("{:<28} {:>6} {:>7} {:>8} {:>8.1f}  {} vs {}\n", name, seed,
@@ -187,13 +197,14 @@ void write_run_table(std::ostream& out, const RunSummary& s) {
   out << fmt::format("\n{} vs {}: {} game(s) played, {} failed\n", s.left.empty() ? "?" : s.left,
                      s.right.empty() ? "?" : s.right, s.played, s.failed);
   if (s.played == 0) return;
-  out << fmt::format("W/D/L (left): {}/{}/{}   win rate {:.1f}% (95% CI {:.1f}-{:.1f}%)\n", s.wins, s.draws, s.losses,
-                     100 * s.win_share.p, 100 * s.win_share.lo, 100 * s.win_share.hi);
+  out << fmt::format("W/D/L (left): {}/{}/{}   win rate {:.1f}% (95% CI {:.1f}-{:.1f}%)\n", s.wins, s.draws,
+                     s.losses, 100 * s.win_share.p, 100 * s.win_share.lo, 100 * s.win_share.hi);
   out << fmt::format("mean goals: {} {} : {} {}   (95% CI, Student t)\n", s.left, format_ci(s.goals_l),
                      format_ci(s.goals_r), s.right);
   out << fmt::format("goal difference: {}\n", format_ci(s.goal_diff));
-  out << fmt::format("cycles: {}   wall: {:.1f} s{}\n", s.cycles, s.wall_s,
-                     s.wall_s > 0 ? fmt::format("   ({:.0f} cycles/s over all games)", s.cycles / s.wall_s) : "");
+  out << fmt::format(
+      "cycles: {}   wall: {:.1f} s{}\n", s.cycles, s.wall_s,
+      s.wall_s > 0 ? fmt::format("   ({:.0f} cycles/s over all games)", s.cycles / s.wall_s) : "");
 }
 
 }  // namespace unison::passstats

@@ -66,7 +66,7 @@ struct DatasetSplit {
 /// Splits by EPISODE: the distinct episode ids are shuffled with rng and the first
 /// train_fraction of them go to train, the next validation_fraction to validation, the rest to
 /// test (each set keeps the patterns' original order). Fractions in [0, 1], sum <= 1.
-[[nodiscard]] DatasetSplit split_by_episode(const Dataset& d, double train_fraction, double validation_fraction,
-                                            Rng& rng);
+[[nodiscard]] DatasetSplit split_by_episode(const Dataset& d, double train_fraction,
+                                            double validation_fraction, Rng& rng);
 
 }  // namespace unison

@@ -12,10 +12,10 @@
 namespace unison {
 
 struct DynamicsEpisodeConfig {
-  int cycles = 20;             ///< [cycles] commands per episode
-  double dash_share = 0.55;    ///< share of cycles with a dash
-  double turn_share = 0.3;     ///< share of cycles with a turn (the rest: no body command)
-  double tired_share = 0.2;    ///< share of episodes starting with a random effort below effort_max
+  int cycles = 20;           ///< [cycles] commands per episode
+  double dash_share = 0.55;  ///< share of cycles with a dash
+  double turn_share = 0.3;   ///< share of cycles with a turn (the rest: no body command)
+  double tired_share = 0.2;  ///< share of episodes starting with a random effort below effort_max
 };
 
 class DynamicsEpisodeGenerator final : public EpisodeGenerator {

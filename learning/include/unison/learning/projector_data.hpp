@@ -33,9 +33,9 @@ struct ProjectorEpisodeConfig {
   /// rest (only ever a start) from being swamped by running states.
   double intermediate_share = 0.25;
   double max_target_speed_share = 0.75;  ///< target speeds up to this share of the running speed
-  double pitch_margin = 3.0;          ///< [m] starts and targets lie within the pitch plus this margin
-  int max_cycles = 200;               ///< [cycles] an episode not reaching its target by then is dropped
-  predictor::DriveParams drive{};     ///< tolerances of "the target state is reached"
+  double pitch_margin = 3.0;             ///< [m] starts and targets lie within the pitch plus this margin
+  int max_cycles = 200;                  ///< [cycles] an episode not reaching its target by then is dropped
+  predictor::DriveParams drive{};        ///< tolerances of "the target state is reached"
 };
 
 /// One recorded drive: states[0] is the start, states[k] the state after k cycles (k commands).
@@ -49,8 +49,9 @@ struct ProjectorEpisode {
 /// Drives `start` to `target` in core/sim with noise from rng (play_on, no ball in reach, no
 /// other player) until predictor::state_reached or cfg.max_cycles.
 [[nodiscard]] ProjectorEpisode run_projector_episode(const ServerParams& sp, const PlayerType& type,
-                                                     const PlayerState& start, const predictor::TargetState& target,
-                                                     Rng& rng, const ProjectorEpisodeConfig& cfg = {});
+                                                     const PlayerState& start,
+                                                     const predictor::TargetState& target, Rng& rng,
+                                                     const ProjectorEpisodeConfig& cfg = {});
 
 class ProjectorEpisodeGenerator final : public EpisodeGenerator {
  public:

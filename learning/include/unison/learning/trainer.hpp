@@ -20,16 +20,16 @@
 namespace unison {
 
 struct TrainerConfig {
-  std::vector<int> hidden{32, 32};             ///< hidden layer sizes (the paper: two hidden layers)
+  std::vector<int> hidden{32, 32};  ///< hidden layer sizes (the paper: two hidden layers)
   Activation hidden_activation = Activation::Tanh;
   Activation output_activation = Activation::Linear;
   RpropParams rprop{};
-  int max_epochs = 2000;   ///< [epochs] full-batch iRprop+ updates at most
-  int patience = 100;      ///< [epochs] stop when the validation MAE has not improved for this long
-  std::uint64_t seed = 1;  ///< initial weights
+  int max_epochs = 2000;      ///< [epochs] full-batch iRprop+ updates at most
+  int patience = 100;         ///< [epochs] stop when the validation MAE has not improved for this long
+  std::uint64_t seed = 1;     ///< initial weights
   Eigen::Index chunk = 4096;  ///< [patterns] per batch block in the gradient pass (memory bound)
-  int threads = 1;  ///< gradient pass split over this many threads (same result up to rounding)
-  std::string kind = "mlp";          ///< copied into the model / weight file
+  int threads = 1;            ///< gradient pass split over this many threads (same result up to rounding)
+  std::string kind = "mlp";   ///< copied into the model / weight file
   std::string feature_set = "none";  ///< copied into the model / weight file
 };
 
@@ -40,7 +40,7 @@ struct EpochRecord {
 };
 
 struct TrainResult {
-  MlpModel model;          ///< the weights of the best validation epoch
+  MlpModel model;  ///< the weights of the best validation epoch
   int best_epoch = 0;
   int epochs_run = 0;      ///< evaluations made (history.size())
   double train_mae = 0.0;  ///< of the returned model [raw output units]

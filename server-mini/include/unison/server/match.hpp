@@ -95,7 +95,9 @@ class Match {
   /// of a step's movement are reported (rcssserver detects those inside incMovableObjects,
   /// before it advances the clock).
   [[nodiscard]] Cycle event_time() const { return event_clock_ ? event_clock_->first : world_.time; }
-  [[nodiscard]] int event_stoppage() const { return event_clock_ ? event_clock_->second : world_.stoppage_time; }
+  [[nodiscard]] int event_stoppage() const {
+    return event_clock_ ? event_clock_->second : world_.stoppage_time;
+  }
 
   // ---- adding players (sessions) ----
   /// Adds an enabled player of type 0 placed off the pitch like rcssserver (y = -37, x by unum).

@@ -27,23 +27,24 @@
 namespace unison::server {
 
 // X(type, name, default, doc) — the options no real rcssserver has (prefix mini::).
-#define UNISON_MINI_PARAMS(X)                                                                     \
-  X(std::string, bind, "127.0.0.1",                                                             \
-    "address every UDP socket binds to; 0.0.0.0 serves other hosts (rcssserver binds all)")       \
-  X(std::int64_t, seed, -1,                                                                      \
-    "seed of the server's noise and referee randomness; -1 = from the clock like rcssserver. "    \
-    "Same seed + same client commands => identical rcg")                                         \
-  X(int, synch_timeout_ms, 1250, "[ms] synch mode: longest wait for (done) from every client per cycle") \
-  X(int, synch_max_misses, 20,                                                                   \
-    "synch mode: the server ends the match after this many cycles that timed out (rcssserver: 20)") \
-  X(double, comm_breakdown_every, 0.0,                                                           \
-    "[s of game time] every S seconds a communication breakdown starts (0 = never)")             \
-  X(double, comm_breakdown_max, 0.0,                                                             \
-    "[s] a breakdown lasts U[0,D] seconds; no player hears a teammate's say during it")          \
-  X(double, comm_drop, 0.0, "probability that each player say is lost (0..1)")                    \
+#define UNISON_MINI_PARAMS(X)                                                                              \
+  X(std::string, bind, "127.0.0.1",                                                                        \
+    "address every UDP socket binds to; 0.0.0.0 serves other hosts (rcssserver binds all)")                \
+  X(std::int64_t, seed, -1,                                                                                \
+    "seed of the server's noise and referee randomness; -1 = from the clock like rcssserver. "             \
+    "Same seed + same client commands => identical rcg")                                                   \
+  X(int, synch_timeout_ms, 1250, "[ms] synch mode: longest wait for (done) from every client per cycle")   \
+  X(int, synch_max_misses, 20,                                                                             \
+    "synch mode: the server ends the match after this many cycles that timed out (rcssserver: 20)")        \
+  X(double, comm_breakdown_every, 0.0,                                                                     \
+    "[s of game time] every S seconds a communication breakdown starts (0 = never)")                       \
+  X(double, comm_breakdown_max, 0.0,                                                                       \
+    "[s] a breakdown lasts U[0,D] seconds; no player hears a teammate's say during it")                    \
+  X(double, comm_drop, 0.0, "probability that each player say is lost (0..1)")                             \
   X(int, max_datagram, 8192, "[bytes] longer datagrams are dropped and counted (rcssserver buffer: 8192)") \
-  X(int, before_kick_off_step_ms, 50,                                                            \
-    "[ms] synch mode: shortest wall time of a step before the first kick-off (rcssserver sleeps 50 ms while time is 0)")
+  X(int, before_kick_off_step_ms, 50,                                                                      \
+    "[ms] synch mode: shortest wall time of a step before the first kick-off (rcssserver sleeps 50 ms "    \
+    "while time is 0)")
 
 /// Our own options (mini::NAME).
 struct MiniParams {

@@ -21,6 +21,7 @@ namespace unison::server {
 PlayerType random_player_type(const ServerParams& sp, const PlayerParams& pp, int id, Rng& rng);
 /// The whole table: type 0 default, then random types. `seed` < 0 means "from the clock" (the
 /// caller passes a clock-derived seed); the table is a pure function of (sp, pp, seed).
-std::vector<PlayerType> generate_player_types(const ServerParams& sp, const PlayerParams& pp, std::uint64_t seed);
+std::vector<PlayerType> generate_player_types(const ServerParams& sp, const PlayerParams& pp,
+                                              std::uint64_t seed);
 
 }  // namespace unison::server

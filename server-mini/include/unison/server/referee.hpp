@@ -49,8 +49,8 @@ class RefereeRule {
 /// kWait - kClearTime, and it ends when it exceeds kWait (so a call made by a command at T,0 ends
 /// at T,31; one made by a collision during a step at T,0 ends at T+1,30).
 struct StoppageTiming {
-  static constexpr int kWait = 30;       ///< [cycles] AFTER_OFFSIDE_WAIT, AFTER_BACKPASS_WAIT, ...
-  static constexpr int kClearTime = 5;   ///< [cycles] CLEAR_PLAYER_TIME
+  static constexpr int kWait = 30;      ///< [cycles] AFTER_OFFSIDE_WAIT, AFTER_BACKPASS_WAIT, ...
+  static constexpr int kClearTime = 5;  ///< [cycles] CLEAR_PLAYER_TIME
 };
 
 /// TimeRef: half_time after each normal half (before_kick_off, the other side kicks off);
@@ -154,7 +154,9 @@ class OffsideRule final : public RefereeRule {
  public:
   [[nodiscard]] std::string_view name() const override { return "offside"; }
   void analyse(Match& m) override;
-  void kick_taken(Match& m, const PlayerState& kicker, double accel_r) override { set_mark(m, kicker, accel_r); }
+  void kick_taken(Match& m, const PlayerState& kicker, double accel_r) override {
+    set_mark(m, kicker, accel_r);
+  }
   void kick_failed(Match& m, const PlayerState& kicker) override;
   void ball_touched(Match& m, const PlayerState& p) override { set_mark(m, p, 0.0); }
   void mode_changed(Match&, PlayMode pm) override {
@@ -219,7 +221,7 @@ class CatchRule final : public RefereeRule {
     last_passer_.reset();
     before_last_passer_.reset();
   }
-  bool left_touched_ = false;   ///< per step: did each side touch the ball
+  bool left_touched_ = false;  ///< per step: did each side touch the ball
   bool right_touched_ = false;
   std::optional<PlayerId> last_passer_{};
   std::optional<PlayerId> before_last_passer_{};
@@ -265,7 +267,7 @@ class PenaltyRule final : public RefereeRule {
   [[nodiscard]] std::optional<PlayerId> candidate_taker(const Match& m) const;
 
   bool started_ = false;
-  bool over_ = false;  ///< decided: the next analyse ends the match
+  bool over_ = false;             ///< decided: the next analyse ends the match
   Side pen_side_ = Side::Left;    ///< the goal the kicks go at
   Side taker_side_ = Side::Left;  ///< the side taking the current kick
   int timer_ = -1;

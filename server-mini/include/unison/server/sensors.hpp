@@ -24,10 +24,10 @@ struct SensorState {
   int version = 18;  ///< protocol version of the client
   ViewWidth width = ViewWidth::Normal;
   ViewQuality quality = ViewQuality::High;
-  bool synch_see = false;  ///< v18+ clients are switched to synch_see by the server
-  bool gaussian = false;   ///< (gaussian_see) received: rcssserver 19 Gaussian observation noise
-  double focus_dist = 0.0;  ///< [m] v18 focus point distance from the head, in [0, 40]
-  double focus_dir = 0.0;   ///< [deg] relative to the head, within +-view_width/2
+  bool synch_see = false;               ///< v18+ clients are switched to synch_see by the server
+  bool gaussian = false;                ///< (gaussian_see) received: rcssserver 19 Gaussian observation noise
+  double focus_dist = 0.0;              ///< [m] v18 focus point distance from the head, in [0, 40]
+  double focus_dir = 0.0;               ///< [deg] relative to the head, within +-view_width/2
   std::optional<PlayerId> attention{};  ///< attentionto target
   // arm (pointto): target in global frame while pointing
   std::optional<Vec2> point_target{};

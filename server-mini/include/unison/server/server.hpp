@@ -39,13 +39,13 @@ namespace unison::server {
 
 /// Counters of what the server dropped or refused (the per-cycle loop never throws).
 struct ServerStats {
-  std::uint64_t datagrams = 0;          ///< datagrams received on any socket
-  std::uint64_t dropped_oversized = 0;  ///< longer than mini::max_datagram: dropped unread
-  std::uint64_t dropped_binary = 0;     ///< control or non-ASCII bytes before the first NUL
-  std::uint64_t bad_commands = 0;       ///< answered (error illegal_command_form) etc.
-  std::uint64_t steps = 0;              ///< Match steps run
-  std::uint64_t synch_timeouts = 0;     ///< synch cycles that ended by mini::synch_timeout_ms
-  std::uint64_t clients_gone = 0;       ///< clients given up after mini::synch_max_misses
+  std::uint64_t datagrams = 0;               ///< datagrams received on any socket
+  std::uint64_t dropped_oversized = 0;       ///< longer than mini::max_datagram: dropped unread
+  std::uint64_t dropped_binary = 0;          ///< control or non-ASCII bytes before the first NUL
+  std::uint64_t bad_commands = 0;            ///< answered (error illegal_command_form) etc.
+  std::uint64_t steps = 0;                   ///< Match steps run
+  std::uint64_t synch_timeouts = 0;          ///< synch cycles that ended by mini::synch_timeout_ms
+  std::uint64_t clients_gone = 0;            ///< clients given up after mini::synch_max_misses
   std::uint64_t says = 0, says_dropped = 0;  ///< says received / lost to mini::comm_* faults
 };
 
@@ -212,8 +212,8 @@ class Server {
   std::vector<std::string> trainer_says_;  ///< trainer (say ...) heard by players at the next sensors
   Cycle last_playon_start_ = 0;            ///< rcssserver M_last_playon_start (freeform windows)
   bool types_assigned_ = false;
-  std::vector<Say> says_;            ///< says of the current cycle (heard at the next sensors)
-  std::vector<Say> says_to_deliver_; ///< says of the previous cycle, heard at this sensors
+  std::vector<Say> says_;                   ///< says of the current cycle (heard at the next sensors)
+  std::vector<Say> says_to_deliver_;        ///< says of the previous cycle, heard at this sensors
   std::vector<RefereeEvent> heard_events_;  ///< referee messages of the last step
   std::vector<PointingArm> arms_;           ///< send_sensors: the arms pointing this cycle (reused buffer)
   std::vector<PlayMode> pending_modes_;     ///< mode changes not yet in the rcg

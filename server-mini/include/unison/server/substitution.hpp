@@ -60,7 +60,7 @@ class TypeBook {
 /// no_subs_left)", "(error out_of_range_player_type)", "(warning no_left_of_that_type)",
 /// "(warning no_such_player)", "(warning max_of_that_type_on_field)".
 std::optional<std::string> online_substitution_refusal(const TypeBook& book, const PlayerParams& pp,
-                                                       const ServerParams& sp, PlayMode mode, Cycle time, Unum unum,
-                                                       int type);
+                                                       const ServerParams& sp, PlayMode mode, Cycle time,
+                                                       Unum unum, int type);
 
 }  // namespace unison::server

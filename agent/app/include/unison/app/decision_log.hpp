@@ -36,7 +36,8 @@ class DecisionLog {
   /// The record as one JSON line (without '\n'), also used by tests.
   static std::string record(const WorldModel& wm, const Decision& d, std::string_view commands);
   /// Appends the record (without '\n') to `out`.
-  static void append_record(std::string& out, const WorldModel& wm, const Decision& d, std::string_view commands);
+  static void append_record(std::string& out, const WorldModel& wm, const Decision& d,
+                            std::string_view commands);
 
  private:
   DecisionLog(std::FILE* f, std::string path) : file_(f), path_(std::move(path)) {}

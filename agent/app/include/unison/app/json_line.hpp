@@ -52,8 +52,10 @@ class JsonLine {
   /// Non-finite numbers have no JSON form: they are written as null.
   JsonLine& value(double v) {
     comma();
-    if (!std::isfinite(v)) out_ += "null";
-    else fmt::format_to(std::back_inserter(out_), "{}", v);
+    if (!std::isfinite(v))
+      out_ += "null";
+    else
+      fmt::format_to(std::back_inserter(out_), "{}", v);
     return *this;
   }
   JsonLine& null() {
@@ -103,8 +105,10 @@ class JsonLine {
         case '\r': out_ += "\\r"; break;
         case '\t': out_ += "\\t"; break;
         default:
-          if (c < 0x20) fmt::format_to(std::back_inserter(out_), "\\u{:04x}", c);
-          else out_ += ch;
+          if (c < 0x20)
+            fmt::format_to(std::back_inserter(out_), "\\u{:04x}", c);
+          else
+            out_ += ch;
       }
     }
     out_ += '"';

@@ -32,28 +32,28 @@ struct PlayerOptions {
   std::uint16_t port = 6000;
   std::string team = "Unison";
   bool goalie = false;
-  std::optional<Unum> unum{};        ///< set: reconnect as this player instead of init
-  int version = 18;                  ///< protocol 18 or 19
-  bool gaussian_see = false;         ///< send (gaussian_see) after init (rcssserver 19 noise model)
+  std::optional<Unum> unum{};             ///< set: reconnect as this player instead of init
+  int version = 18;                       ///< protocol 18 or 19
+  bool gaussian_see = false;              ///< send (gaussian_see) after init (rcssserver 19 noise model)
   Strategy strategy = Strategy::Default;  ///< unison-player's default is Paper (main.cpp)
-  bool comm = true;                  ///< false: no say, heard teammate messages dropped (--comm=off)
-  std::string models_dir{};          ///< Paper: folder of projector.nn / dynamics.nn
-  std::string log_dir{};             ///< decision log folder; empty = no decision log
-  std::string ready_file{};          ///< created once the server accepted the init (start scripts wait for it)
-  int server_timeout_ms = 5000;      ///< [ms] exit when the server is silent this long
-  int init_timeout_ms = 1000;        ///< [ms] wait per init attempt
+  bool comm = true;                       ///< false: no say, heard teammate messages dropped (--comm=off)
+  std::string models_dir{};               ///< Paper: folder of projector.nn / dynamics.nn
+  std::string log_dir{};                  ///< decision log folder; empty = no decision log
+  std::string ready_file{};      ///< created once the server accepted the init (start scripts wait for it)
+  int server_timeout_ms = 5000;  ///< [ms] exit when the server is silent this long
+  int init_timeout_ms = 1000;    ///< [ms] wait per init attempt
   int init_retries = 5;
-  int realtime_wait_ms = 30;         ///< [ms] real-time mode: wait this long for the see after a sense_body
+  int realtime_wait_ms = 30;  ///< [ms] real-time mode: wait this long for the see after a sense_body
 };
 
 struct RunSummary {
   std::string exit_reason;
-  int decisions = 0;       ///< cycles decided
-  int datagrams = 0;       ///< datagrams received
-  int garbage = 0;         ///< dropped: not parsable
-  int muted_hears = 0;     ///< --comm=off: teammate messages ignored
-  int server_errors = 0;   ///< (error ...) replies
-  int sent = 0;            ///< datagrams sent
+  int decisions = 0;      ///< cycles decided
+  int datagrams = 0;      ///< datagrams received
+  int garbage = 0;        ///< dropped: not parsable
+  int muted_hears = 0;    ///< --comm=off: teammate messages ignored
+  int server_errors = 0;  ///< (error ...) replies
+  int sent = 0;           ///< datagrams sent
   bool synch = false;
 };
 
@@ -61,8 +61,9 @@ class PlayerClient {
  public:
   /// Paper strategy: `coordinator` (make_coordinator), else one made from options.models_dir;
   /// without either the player plays Default (with a warning).
-  PlayerClient(net::Transport& transport, net::Endpoint server, PlayerOptions options, const FormationSet& formations,
-               Logger& log, std::unique_ptr<coordination::Coordinator> coordinator = nullptr);
+  PlayerClient(net::Transport& transport, net::Endpoint server, PlayerOptions options,
+               const FormationSet& formations, Logger& log,
+               std::unique_ptr<coordination::Coordinator> coordinator = nullptr);
 
   /// The init/reconnect handshake. Errors: no reply after the retries, or the server's (error ...).
   Expected<void> connect(const std::atomic<bool>* stop = nullptr);

@@ -35,26 +35,26 @@ namespace unison {
 
 struct CoachOptions {
   std::string team = "Unison";
-  int version = 18;               ///< protocol version of the init
-  bool hetero = true;             ///< assign heterogeneous types (false: only watch and answer think)
-  int wait_cycles = 10;           ///< views at time 0 before assigning without a full team
-  int server_timeout_ms = 5000;   ///< [ms] exit when the server is silent this long
-  int init_timeout_ms = 1000;     ///< [ms] wait per init attempt
+  int version = 18;              ///< protocol version of the init
+  bool hetero = true;            ///< assign heterogeneous types (false: only watch and answer think)
+  int wait_cycles = 10;          ///< views at time 0 before assigning without a full team
+  int server_timeout_ms = 5000;  ///< [ms] exit when the server is silent this long
+  int init_timeout_ms = 1000;    ///< [ms] wait per init attempt
   int init_retries = 5;
-  std::string log_dir{};          ///< write <TEAM>-coach.json (types, roles, assignment) here
+  std::string log_dir{};  ///< write <TEAM>-coach.json (types, roles, assignment) here
 };
 
 struct CoachSummary {
   std::string exit_reason{};
   int datagrams = 0;
-  int garbage = 0;           ///< dropped: not parsable
-  int server_errors = 0;     ///< (error ...)
-  int warnings = 0;          ///< (warning ...), e.g. max_of_that_type_on_field
-  int sent = 0;              ///< datagrams sent
-  int thinks = 0;            ///< (think) answered with (done)
+  int garbage = 0;        ///< dropped: not parsable
+  int server_errors = 0;  ///< (error ...)
+  int warnings = 0;       ///< (warning ...), e.g. max_of_that_type_on_field
+  int sent = 0;           ///< datagrams sent
+  int thinks = 0;         ///< (think) answered with (done)
   int see_globals = 0;
-  int changes_sent = 0;      ///< change_player_type commands
-  int changes_ok = 0;        ///< (ok change_player_type U T) replies
+  int changes_sent = 0;  ///< change_player_type commands
+  int changes_ok = 0;    ///< (ok change_player_type U T) replies
   bool synch = false;
 };
 
@@ -100,13 +100,13 @@ class CoachClient {
   Side side_ = Side::Neutral;
   Cycle time_ = 0;
   PlayMode mode_ = PlayMode::BeforeKickOff;
-  bool kicked_off_ = false;       ///< the clock passed 0 (substitutions count from then on)
+  bool kicked_off_ = false;  ///< the clock passed 0 (substitutions count from then on)
   bool synch_ = false;
   TeamTypes team_{};
   std::array<bool, kMaxPlayers> requested_{};  ///< a change was sent for this unum
-  int views_at_zero_ = 0;          ///< see_globals (or thinks without see_global) at time 0
-  int subs_done_ = 0;              ///< confirmed substitutions after the first kick-off
-  std::vector<int> used_count_{};  ///< per type: substitutions to it after the first kick-off
+  int views_at_zero_ = 0;                      ///< see_globals (or thinks without see_global) at time 0
+  int subs_done_ = 0;                          ///< confirmed substitutions after the first kick-off
+  std::vector<int> used_count_{};              ///< per type: substitutions to it after the first kick-off
   std::optional<TypeAssignment> assignment_{};
   std::vector<std::string> warning_texts_{};
 };

@@ -41,11 +41,11 @@ namespace unison {
 /// Physical figures of one player type, derived from its (player_type ...) and the server params.
 struct TypeProfile {
   int id = 0;
-  double real_speed_max = 0.0;     ///< [m/cycle] top speed dashing at max power with effort_max
-  double first_dash_speed = 0.0;   ///< [m/cycle] speed after one max-power dash from rest (acceleration)
-  double sprint_distance = 0.0;    ///< [m] distance covered in kSprintCycles dashing from rest (core/sim)
-  double top_speed_power = 0.0;    ///< dash power needed to hold real_speed_max
-  double stamina_drain = 0.0;      ///< [stamina/cycle] net loss holding top speed (power - stamina_inc_max, >= 0)
+  double real_speed_max = 0.0;    ///< [m/cycle] top speed dashing at max power with effort_max
+  double first_dash_speed = 0.0;  ///< [m/cycle] speed after one max-power dash from rest (acceleration)
+  double sprint_distance = 0.0;   ///< [m] distance covered in kSprintCycles dashing from rest (core/sim)
+  double top_speed_power = 0.0;   ///< dash power needed to hold real_speed_max
+  double stamina_drain = 0.0;  ///< [stamina/cycle] net loss holding top speed (power - stamina_inc_max, >= 0)
   double sustainable_speed = 0.0;  ///< [m/cycle] fastest speed held with dash power <= stamina_inc_max
   double stamina_inc_max = 0.0;    ///< [stamina/cycle] recovery per cycle
   double extra_stamina = 0.0;      ///< stamina available when the normal stamina is exhausted
@@ -65,9 +65,9 @@ struct RoleDemand {
   Unum unum = 0;
   std::string name{};
   RoleType type = RoleType::Midfielder;
-  bool wing = false;       ///< plays on a touch line side (|home y| >= kWingY at the centre ball)
+  bool wing = false;  ///< plays on a touch line side (|home y| >= kWingY at the centre ball)
   RoleNeed need = RoleNeed::Balanced;
-  int priority = 0;        ///< lower picks first
+  int priority = 0;                       ///< lower picks first
   static constexpr double kWingY = 12.0;  ///< [m]
 };
 
@@ -100,17 +100,17 @@ class TypeScorer {
 
 /// The substitution rules in force, from the player params, the clock and the play mode.
 struct SubstitutionRules {
-  bool allowed = true;                 ///< false in play_on (or in penalty shoot-outs)
-  std::string refusal{};               ///< why not allowed (the server's warning)
+  bool allowed = true;    ///< false in play_on (or in penalty shoot-outs)
+  std::string refusal{};  ///< why not allowed (the server's warning)
   int pt_max = 1;
   bool allow_mult_default_type = false;
-  std::optional<int> max_changes{};    ///< nullopt: unlimited (clock still 0)
-  std::vector<int> used_count{};       ///< per type id: substitutions to it after the first kick-off
+  std::optional<int> max_changes{};  ///< nullopt: unlimited (clock still 0)
+  std::vector<int> used_count{};     ///< per type id: substitutions to it after the first kick-off
 };
 
 /// `subs_done`/`used_count`: what this team already did after the first kick-off.
-SubstitutionRules substitution_rules(const PlayerParams& pp, const ServerParams& sp, Cycle time, PlayMode mode,
-                                     int subs_done = 0, std::vector<int> used_count = {});
+SubstitutionRules substitution_rules(const PlayerParams& pp, const ServerParams& sp, Cycle time,
+                                     PlayMode mode, int subs_done = 0, std::vector<int> used_count = {});
 
 struct TypeChange {
   Unum unum = 0;
@@ -122,16 +122,16 @@ struct TypeChange {
 
 /// Current state of the team's players (index unum-1).
 struct TeamTypes {
-  std::array<int, kMaxPlayers> type{};            ///< current type id (0 = default)
-  std::array<bool, kMaxPlayers> substituted{};    ///< changed by a command already (keeps its type)
-  std::array<bool, kMaxPlayers> present{};        ///< connected (only these can be changed)
+  std::array<int, kMaxPlayers> type{};          ///< current type id (0 = default)
+  std::array<bool, kMaxPlayers> substituted{};  ///< changed by a command already (keeps its type)
+  std::array<bool, kMaxPlayers> present{};      ///< connected (only these can be changed)
 };
 
 struct TypeAssignment {
-  std::vector<TypeChange> changes;          ///< in priority order; send one command each
-  std::array<int, kMaxPlayers> types{};     ///< the team's types after the changes
-  std::array<double, kMaxPlayers> scores{}; ///< each role's score with its type
-  std::string refusal{};                    ///< non-empty when the rules allow no change
+  std::vector<TypeChange> changes;           ///< in priority order; send one command each
+  std::array<int, kMaxPlayers> types{};      ///< the team's types after the changes
+  std::array<double, kMaxPlayers> scores{};  ///< each role's score with its type
+  std::string refusal{};                     ///< non-empty when the rules allow no change
 };
 
 /// Greedy assignment: the goalie (KeepDefault) claims type 0, then the roles by priority each take

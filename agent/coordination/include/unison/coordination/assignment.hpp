@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <utility>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace unison::coordination {
@@ -20,10 +20,10 @@ namespace unison::coordination {
 inline constexpr double kInfeasible = std::numeric_limits<double>::infinity();
 
 struct AssignResult {
-  std::vector<int> slot_of_robot;   ///< per robot: its action index, -1 = no_operation
-  std::vector<int> robot_of_slot;   ///< per action: its robot index, -1 = nobody
-  std::vector<double> cost_of_robot;///< the cost the assignment used (kInfeasible for no_operation)
-  double total = 0.0;               ///< sum over assigned robots
+  std::vector<int> slot_of_robot;     ///< per robot: its action index, -1 = no_operation
+  std::vector<int> robot_of_slot;     ///< per action: its robot index, -1 = nobody
+  std::vector<double> cost_of_robot;  ///< the cost the assignment used (kInfeasible for no_operation)
+  double total = 0.0;                 ///< sum over assigned robots
 };
 
 /// Eq. 3. cost(r, a, robot_of_slot) -> c(r, a) given the actions 0..a-1 assigned so far

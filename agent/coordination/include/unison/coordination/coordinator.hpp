@@ -14,12 +14,11 @@
 //      With communication on, the teammates' said intents (SayIntent, key features heard last
 //      cycle) decide instead: an agent going to the ball yields to a teammate that said it handles
 //      the ball, unless it is faster by claim_take_margin (a newcomer: then it says its claim,
-//      TeamDecision::challenge, and goes next cycle, when both decide by the same rule) or, when both said so in
-//      the same cycle, its said cost is lower (then the lower number), which both compute from the
-//      same two messages; when nobody said it handles the ball although the own view's handler
-//      was believed to for two cycles, the next best of the own view takes it; an agent that said
-//      it handles the ball while nobody else did keeps it (the others yield to its claim) until
-//      another says it takes it.
+//      TeamDecision::challenge, and goes next cycle, when both decide by the same rule) or, when both said so
+//      in the same cycle, its said cost is lower (then the lower number), which both compute from the same
+//      two messages; when nobody said it handles the ball although the own view's handler was believed to for
+//      two cycles, the next best of the own view takes it; an agent that said it handles the ball while
+//      nobody else did keeps it (the others yield to its claim) until another says it takes it.
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 
@@ -37,15 +36,15 @@ namespace unison::coordination {
 
 struct TeamDecision {
   Phase phase = Phase::Offense;
-  TeamAssignment own;        ///< the assignment of the agent's own view
-  std::vector<Entry> team;   ///< the team assignment: own part + each teammate's simulated part
-  Entry mine{};              ///< what this agent executes
-  bool yielded = false;      ///< a teammate's better claim on the ball took it from this agent
-  bool took_over = false;    ///< a teammate's view gave this agent the ball nobody else handles
-  bool kept = false;         ///< it said it handles the ball, nobody else did: it keeps it
+  TeamAssignment own;                 ///< the assignment of the agent's own view
+  std::vector<Entry> team;            ///< the team assignment: own part + each teammate's simulated part
+  Entry mine{};                       ///< what this agent executes
+  bool yielded = false;               ///< a teammate's better claim on the ball took it from this agent
+  bool took_over = false;             ///< a teammate's view gave this agent the ball nobody else handles
+  bool kept = false;                  ///< it said it handles the ball, nobody else did: it keeps it
   std::optional<double> challenge{};  ///< [cycles] it is clearly faster than the claimant: say a claim
                                       ///  with this cost now (it goes next cycle, the claimant yields then)
-  int views_computed = 0;    ///< teammate views whose assignment had to be recomputed
+  int views_computed = 0;             ///< teammate views whose assignment had to be recomputed
 };
 
 /// Pure core: own view + the teammates' views (any order; a view equal to `own` except for its

@@ -27,9 +27,9 @@ namespace unison::coordination {
 
 struct StuckParams {
   double min_predicted_speed = 0.12;  ///< [m/cycle] only commanded motion at least this fast counts
-  double max_ratio = 0.45;            ///< observed speed along the prediction below this share of it = not moving
-  int cycles_to_stuck = 6;            ///< consecutive bad cycles => stuck
-  int cycles_to_free = 3;             ///< consecutive good cycles => free again
+  double max_ratio = 0.45;  ///< observed speed along the prediction below this share of it = not moving
+  int cycles_to_stuck = 6;  ///< consecutive bad cycles => stuck
+  int cycles_to_free = 3;   ///< consecutive good cycles => free again
 };
 
 class StuckDetector {
@@ -38,13 +38,17 @@ class StuckDetector {
   /// One cycle: `before` the previous cycle's estimate (with its effort), `cmd` the body command
   /// sent then, `observed` this cycle's estimate. Returns the stuck belief after this cycle.
   bool update(const predictor::Dynamics& delta, const predictor::MotionState& before, double effort,
-              const std::optional<BodyCommand>& cmd, const predictor::MotionState& observed, const PlayerType& type);
+              const std::optional<BodyCommand>& cmd, const predictor::MotionState& observed,
+              const PlayerType& type);
   /// The same with the Δ prediction already made (tests).
   bool update_predicted(const predictor::MotionState& predicted, const predictor::MotionState& before,
                         const predictor::MotionState& observed);
   [[nodiscard]] bool stuck() const { return stuck_; }
   [[nodiscard]] int bad_cycles() const { return bad_; }
-  void reset() { stuck_ = false; bad_ = good_ = 0; }
+  void reset() {
+    stuck_ = false;
+    bad_ = good_ = 0;
+  }
 
  private:
   StuckParams p_;
@@ -53,8 +57,8 @@ class StuckDetector {
 };
 
 struct DeadParams {
-  int silent_cycles = 100;   ///< [play-on cycles] without moving or talking => dead
-  double move_dist = 1.0;    ///< [m] a sighted displacement this large counts as moving
+  int silent_cycles = 100;  ///< [play-on cycles] without moving or talking => dead
+  double move_dist = 1.0;   ///< [m] a sighted displacement this large counts as moving
 };
 
 class DeadDetector {
@@ -72,9 +76,9 @@ class DeadDetector {
 
  private:
   struct Track {
-    long alive = 0;                 ///< last play-on cycle with evidence of life (moved or talked)
-    long seen = -1;                 ///< last play-on cycle it was sighted
-    std::optional<Vec2> anchor{};   ///< sighted position since which it has not moved
+    long alive = 0;                ///< last play-on cycle with evidence of life (moved or talked)
+    long seen = -1;                ///< last play-on cycle it was sighted
+    std::optional<Vec2> anchor{};  ///< sighted position since which it has not moved
   };
   DeadParams p_;
   long now_ = 0;

@@ -27,43 +27,43 @@ enum class Method { Greedy, Optimal };
 
 struct CoordParams {
   ViewParams view{};
-  double shoot_dist = 22.0;        ///< [m] shoot2goal feasible when the goal centre is closer
-  double pass_min = 5.0;           ///< [m]
-  double pass_max = 32.0;          ///< [m]
-  double lane_width = 1.6;         ///< [m] an opponent closer to the pass line blocks it ...
-  double lane_growth = 0.09;       ///< [m/m] ... plus this per metre along the line
-  double receiver_free = 2.5;      ///< [m] a receiver with an opponent this close is not a target
-  double pass_gain = 4.0;          ///< [m] a pass must advance the ball this much (own-frame x) ...
-  double pressure_dist = 4.0;      ///< [m] ... unless an opponent is this close to the holder
-  double pass_back_max = 12.0;     ///< [m] under pressure, a pass may go back at most this far
-  double receiver_max_sigma = 4.0; ///< [m] only teammates believed this well are pass targets
-  double dribble_space = 5.0;      ///< [m] dribble feasible when no opponent this close ahead ...
-  double dribble_cone = 60.0;      ///< [deg] ... inside this half-angle towards the goal
-  double dribble_step = 8.0;       ///< [m] the dribble target: this far ahead
-  int intercept_horizon = 60;      ///< [cycles] go2ball search horizon
-  double offer_ahead = 10.0;       ///< [m] offer4pass points: ahead of the ball ...
-  double offer_side = 12.0;        ///< [m] ... and to each side
-  int offer_count = 2;             ///< offer4pass slots in offense
-  int mark_count = 3;              ///< mark slots in defense
-  double mark_dist = 1.5;          ///< [m] marking point: goal-side of the opponent
-  double block_dist = 3.5;         ///< [m] block point: goal-side of the ball
-  double detour_radius = 2.0;      ///< [m] eq. 8: paths keep this far from assigned targets
-  double stability_bonus = 2.0;    ///< [cycles] subtracted from c(r, a) when r keeps its task a
-  double home_stability_bonus = 0.5;///< [cycles] the same for offer/mark/block/gohome
-  int control_margin = 1;          ///< [cycles] we control the ball when our reach <= theirs + this
-  int setplay_wait = 15;           ///< [cycles] our set-play kicker waits this long before kicking
-  double claim_hold_margin = 1.0;  ///< [m] a teammate that said it is at the ball / passes holds it
-                                   ///  in every view while the ball is this close beyond its kickable area
-  double claim_hold_speed = 0.8;   ///< [m/cycle] ... and slower than this (a held ball, not a kicked one)
-  double claim_take_margin = 3.0;  ///< [cycles] a newcomer takes the ball from a teammate that said it
-                                   ///  handles it only when it is faster by more than this
+  double shoot_dist = 22.0;           ///< [m] shoot2goal feasible when the goal centre is closer
+  double pass_min = 5.0;              ///< [m]
+  double pass_max = 32.0;             ///< [m]
+  double lane_width = 1.6;            ///< [m] an opponent closer to the pass line blocks it ...
+  double lane_growth = 0.09;          ///< [m/m] ... plus this per metre along the line
+  double receiver_free = 2.5;         ///< [m] a receiver with an opponent this close is not a target
+  double pass_gain = 4.0;             ///< [m] a pass must advance the ball this much (own-frame x) ...
+  double pressure_dist = 4.0;         ///< [m] ... unless an opponent is this close to the holder
+  double pass_back_max = 12.0;        ///< [m] under pressure, a pass may go back at most this far
+  double receiver_max_sigma = 4.0;    ///< [m] only teammates believed this well are pass targets
+  double dribble_space = 5.0;         ///< [m] dribble feasible when no opponent this close ahead ...
+  double dribble_cone = 60.0;         ///< [deg] ... inside this half-angle towards the goal
+  double dribble_step = 8.0;          ///< [m] the dribble target: this far ahead
+  int intercept_horizon = 60;         ///< [cycles] go2ball search horizon
+  double offer_ahead = 10.0;          ///< [m] offer4pass points: ahead of the ball ...
+  double offer_side = 12.0;           ///< [m] ... and to each side
+  int offer_count = 2;                ///< offer4pass slots in offense
+  int mark_count = 3;                 ///< mark slots in defense
+  double mark_dist = 1.5;             ///< [m] marking point: goal-side of the opponent
+  double block_dist = 3.5;            ///< [m] block point: goal-side of the ball
+  double detour_radius = 2.0;         ///< [m] eq. 8: paths keep this far from assigned targets
+  double stability_bonus = 2.0;       ///< [cycles] subtracted from c(r, a) when r keeps its task a
+  double home_stability_bonus = 0.5;  ///< [cycles] the same for offer/mark/block/gohome
+  int control_margin = 1;             ///< [cycles] we control the ball when our reach <= theirs + this
+  int setplay_wait = 15;              ///< [cycles] our set-play kicker waits this long before kicking
+  double claim_hold_margin = 1.0;     ///< [m] a teammate that said it is at the ball / passes holds it
+                                      ///  in every view while the ball is this close beyond its kickable area
+  double claim_hold_speed = 0.8;      ///< [m/cycle] ... and slower than this (a held ball, not a kicked one)
+  double claim_take_margin = 3.0;     ///< [cycles] a newcomer takes the ball from a teammate that said it
+                                      ///  handles it only when it is faster by more than this
   Method method = Method::Greedy;
 };
 
 /// One instance of an action in the priority list.
 struct Slot {
   Task task = Task::NoOperation;
-  int index = 0;                              ///< which offer point / marked opponent
+  int index = 0;                                   ///< which offer point / marked opponent
   std::optional<predictor::TargetState> target{};  ///< fixed target state (offer/block/mark)
 };
 
@@ -71,8 +71,8 @@ struct Slot {
 struct Entry {
   Unum unum = 0;
   Task task = Task::NoOperation;
-  std::optional<Unum> partner{};              ///< pass2player: receiver; receive_pass: passer
-  std::optional<double> cost{};               ///< [cycles] c(r, a) used by the assignment
+  std::optional<Unum> partner{};  ///< pass2player: receiver; receive_pass: passer
+  std::optional<double> cost{};   ///< [cycles] c(r, a) used by the assignment
   std::optional<predictor::TargetState> target{};
 };
 
@@ -90,15 +90,16 @@ struct TeamAssignment {
 /// until clear_cache(), because the mental simulation asks the same question in many views.
 class CostModel {
  public:
-  CostModel(const predictor::Projector& projector, sim::SimParams prm) : projector_(projector), prm_(std::move(prm)) {}
+  CostModel(const predictor::Projector& projector, sim::SimParams prm)
+      : projector_(projector), prm_(std::move(prm)) {}
   [[nodiscard]] const sim::SimParams& prm() const { return prm_; }
   [[nodiscard]] const PlayerType& type_of(const Mate& m) const;
   /// [cycles] P from the mate's state to t.
   [[nodiscard]] double cycles(const Mate& m, const predictor::TargetState& t) const;
   /// Eq. 8: when the straight path to t passes closer than `radius` to one of `obstacles` (other
   /// than t itself), the time through the intermediate state beside the nearest such obstacle.
-  [[nodiscard]] double cycles_avoiding(const Mate& m, const predictor::TargetState& t, std::span<const Vec2> obstacles,
-                                       double radius) const;
+  [[nodiscard]] double cycles_avoiding(const Mate& m, const predictor::TargetState& t,
+                                       std::span<const Vec2> obstacles, double radius) const;
   struct Intercept {
     double cycles = 0.0;  ///< [cycles] when the mate can be at the ball
     Vec2 point{};         ///< [m] where
@@ -124,14 +125,15 @@ class CostModel {
 /// The receiver chosen by a ball holder, and the pass's target.
 struct PassChoice {
   Unum receiver = 0;
-  Vec2 point{};        ///< [m] where the ball is kicked to (the receiver's position)
+  Vec2 point{};  ///< [m] where the ball is kicked to (the receiver's position)
   double score = 0.0;
 };
 
 /// [cycles] Physical lower bounds used to skip projector calls (branch and bound): the earliest
 /// cycle a mate could meet the ball moving at most player_speed_max per cycle, and the cycles to
 /// walk to a target. The assignment allows P 1.5 cycles below them.
-double intercept_lower_bound(const Mate& r, const BallState& ball, const PlayerType& type, double decay, int horizon);
+double intercept_lower_bound(const Mate& r, const BallState& ball, const PlayerType& type, double decay,
+                             int horizon);
 double move_lower_bound(const Mate& r, const Vec2& target, const PlayerType& type);
 
 // ---------------------------------------------------------------- situation and feasibility (eq. 2)
@@ -150,7 +152,8 @@ bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const 
 /// range with a clear lane, free of opponents, and the pass gains ground (or r is pressed). A
 /// teammate other than the viewer that said last cycle it passes to k passes to k (its choice was
 /// made in its own view; the others take it as evidence rather than recompute it).
-std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
+std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m,
+                                    const CoordParams& p);
 /// F(r, dribble): controls the ball, play-on, and no opponent close in the cone to the goal.
 bool feasible_dribble(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p);
 /// F(r, clear_ball): controls the ball (always possible then: the fallback ball action).
@@ -176,13 +179,14 @@ std::vector<Slot> priority_list(const TeamView& v, Phase phase, const CostModel&
 Vec2 home_of(const TeamView& v, const Mate& r, Phase phase, const FormationSet& f);
 
 // ---------------------------------------------------------------- the assignment (eq. 1, 3, 5)
-TeamAssignment assign_team(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p);
+TeamAssignment assign_team(const TeamView& v, const CostModel& m, const FormationSet& f,
+                           const CoordParams& p);
 /// The same with one mate's ball-handling made infeasible (used to resolve a conflict found by
 /// the mental simulation: that mate yields the ball to a teammate with a better claim).
 TeamAssignment assign_team_excluding_ball(const TeamView& v, const CostModel& m, const FormationSet& f,
                                           const CoordParams& p, Unum excluded);
 /// The same with ball handling feasible for `only` alone (the claimant keeping the ball).
-TeamAssignment assign_team_ball_to(const TeamView& v, const CostModel& m, const FormationSet& f, const CoordParams& p,
-                                   Unum only);
+TeamAssignment assign_team_ball_to(const TeamView& v, const CostModel& m, const FormationSet& f,
+                                   const CoordParams& p, Unum only);
 
 }  // namespace unison::coordination

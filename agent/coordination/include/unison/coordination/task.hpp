@@ -21,11 +21,11 @@ enum class Task {
   Go2Ball,      ///< intercept the ball
   ReceivePass,  ///< partner: the passer
   Offer4Pass,
-  Block,        ///< stand between the ball and our goal
-  Mark,         ///< partner: none (the marked opponent is not a teammate); target: the marking point
-  Goalie,       ///< goalie-only: guard the goal
-  GoHome,       ///< formation home
-  SetPlay,      ///< any non-play-on positioning or restart
+  Block,    ///< stand between the ball and our goal
+  Mark,     ///< partner: none (the marked opponent is not a teammate); target: the marking point
+  Goalie,   ///< goalie-only: guard the goal
+  GoHome,   ///< formation home
+  SetPlay,  ///< any non-play-on positioning or restart
 };
 
 /// The decision-log name ("go2ball", "pass2player", ...); "no_operation" for NoOperation.

@@ -24,10 +24,10 @@ namespace unison::coordination {
 /// evidence of what it is doing, used as such in every view (coordinator.hpp: claims on the ball,
 /// the pass partner). Only fresh ones (age <= ViewParams::claim_max_age) are kept.
 struct Claim {
-  int age = 0;                   ///< [cycles] 0 = said in the previous cycle (heard now)
-  bool handling = false;         ///< it executes a ball-handling task
-  double cost = 0.0;             ///< [cycles] its own predicted cost then (0: at / with the ball)
-  std::optional<Unum> pass_to{}; ///< it passes to this teammate
+  int age = 0;                    ///< [cycles] 0 = said in the previous cycle (heard now)
+  bool handling = false;          ///< it executes a ball-handling task
+  double cost = 0.0;              ///< [cycles] its own predicted cost then (0: at / with the ball)
+  std::optional<Unum> pass_to{};  ///< it passes to this teammate
 };
 
 struct Mate {
@@ -35,13 +35,13 @@ struct Mate {
   bool goalie = false;
   predictor::MotionState state{};  ///< [m, m/cycle, global]
   int type_id = 0;
-  double sigma = 0.0;        ///< [m] 1-sigma position uncertainty in this view
-  bool known = true;         ///< false: never observed (state is a guess; placed at its home)
-  bool stuck = false;        ///< believes / announced itself stuck (only get_unstuck is feasible)
-  bool frozen = false;       ///< after a tackle (rcssserver tackle_cycles): no action is feasible
-  Task previous = Task::NoOperation;      ///< the task it executed last cycle (stability bonus)
+  double sigma = 0.0;                 ///< [m] 1-sigma position uncertainty in this view
+  bool known = true;                  ///< false: never observed (state is a guess; placed at its home)
+  bool stuck = false;                 ///< believes / announced itself stuck (only get_unstuck is feasible)
+  bool frozen = false;                ///< after a tackle (rcssserver tackle_cycles): no action is feasible
+  Task previous = Task::NoOperation;  ///< the task it executed last cycle (stability bonus)
   std::optional<Unum> previous_partner{};
-  std::optional<Claim> claim{};           ///< what it said it does (fresh only; the viewer: what it said itself)
+  std::optional<Claim> claim{};  ///< what it said it does (fresh only; the viewer: what it said itself)
 };
 
 struct Opponent {
@@ -51,18 +51,18 @@ struct Opponent {
 };
 
 struct TeamView {
-  Unum viewer = 0;                 ///< whose view this is
-  Side side = Side::Left;          ///< our side
+  Unum viewer = 0;         ///< whose view this is
+  Side side = Side::Left;  ///< our side
   PlayMode mode = PlayMode::PlayOn;
   Cycle time = 0;
-  int setplay_elapsed = 0;         ///< [cycles] since the current play mode began
+  int setplay_elapsed = 0;  ///< [cycles] since the current play mode began
   bool ball_known = false;
-  BallState ball{};                ///< [m, m/cycle]
-  double ball_sigma = 100.0;       ///< [m]
-  std::vector<Mate> mates;         ///< alive teammates (the viewer included), sorted by unum
-  std::vector<Opponent> opps;      ///< opponents believed (tracks of the other side)
-  bool claims_on = false;          ///< teammates' said intents are heard (communication on): the
-                                   ///  coordinator resolves ball conflicts by them (coordinator.hpp)
+  BallState ball{};            ///< [m, m/cycle]
+  double ball_sigma = 100.0;   ///< [m]
+  std::vector<Mate> mates;     ///< alive teammates (the viewer included), sorted by unum
+  std::vector<Opponent> opps;  ///< opponents believed (tracks of the other side)
+  bool claims_on = false;      ///< teammates' said intents are heard (communication on): the
+                               ///  coordinator resolves ball conflicts by them (coordinator.hpp)
 
   [[nodiscard]] const Mate* mate(Unum u) const;
   [[nodiscard]] int index_of(Unum u) const;  ///< -1 when not in the view
@@ -70,28 +70,28 @@ struct TeamView {
 
 /// What the coordinator knows beyond the world model (kept across cycles).
 struct ViewMemory {
-  std::array<Task, kMaxPlayers + 1> previous{};                  ///< last cycle's team assignment
+  std::array<Task, kMaxPlayers + 1> previous{};  ///< last cycle's team assignment
   std::array<std::optional<Unum>, kMaxPlayers + 1> previous_partner{};
   std::array<std::optional<Vec2>, kMaxPlayers + 1> previous_target{};  ///< [m] where each was going
-  std::array<bool, kMaxPlayers + 1> dead{};                      ///< left out of the assignment
-  std::array<bool, kMaxPlayers + 1> stuck{};                     ///< announced (say) or own detection
-  std::array<std::optional<Claim>, kMaxPlayers + 1> claim{};     ///< fresh said intents (the own: last said)
+  std::array<bool, kMaxPlayers + 1> dead{};                            ///< left out of the assignment
+  std::array<bool, kMaxPlayers + 1> stuck{};                           ///< announced (say) or own detection
+  std::array<std::optional<Claim>, kMaxPlayers + 1> claim{};  ///< fresh said intents (the own: last said)
   int setplay_elapsed = 0;
 };
 
 struct ViewParams {
-  int mate_max_age = 60;               ///< [cycles] older teammate tracks count as not observed
-  double mate_sigma_growth = 0.3;      ///< [m/cycle] uncertainty added per cycle of a track's age
-  int heard_ball_max_age = 10;         ///< [cycles] a teammate's said ball older than this is ignored
-  double heard_ball_sigma_growth = 0.25;///< [m/cycle] said-ball uncertainty added per cycle of age
-  int opp_max_age = 30;                ///< [cycles] older opponent tracks are left out
-  double task_speed = 0.6;             ///< [m/cycle] a teammate not seen lately is believed to have moved
-                                       ///  this fast towards the target of its task (dead reckoning by
-                                       ///  the team assignment: "all sequences of chosen actions are
-                                       ///  locally known")
-  double home_speed = 0.5;             ///< [m/cycle] the same for gohome / set_play
-  int claim_max_age = 1;               ///< [cycles] said intents older than this are not used (the
-                                       ///  ball handler speaks 2 cycles of 3: speaks_now)
+  int mate_max_age = 60;                  ///< [cycles] older teammate tracks count as not observed
+  double mate_sigma_growth = 0.3;         ///< [m/cycle] uncertainty added per cycle of a track's age
+  int heard_ball_max_age = 10;            ///< [cycles] a teammate's said ball older than this is ignored
+  double heard_ball_sigma_growth = 0.25;  ///< [m/cycle] said-ball uncertainty added per cycle of age
+  int opp_max_age = 30;                   ///< [cycles] older opponent tracks are left out
+  double task_speed = 0.6;                ///< [m/cycle] a teammate not seen lately is believed to have moved
+                                          ///  this fast towards the target of its task (dead reckoning by
+                                          ///  the team assignment: "all sequences of chosen actions are
+                                          ///  locally known")
+  double home_speed = 0.5;                ///< [m/cycle] the same for gohome / set_play
+  int claim_max_age = 1;                  ///< [cycles] said intents older than this are not used (the
+                                          ///  ball handler speaks 2 cycles of 3: speaks_now)
 };
 
 /// The viewer's own view, from its world model.

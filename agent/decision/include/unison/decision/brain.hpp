@@ -43,31 +43,31 @@ Expected<Strategy> parse_strategy(std::string_view s);
 /// One teammate's part of the team assignment an agent computed (decision log `assignment`).
 struct TeamTask {
   Unum unum = 0;
-  std::string task;                ///< coordination::task_name
+  std::string task;  ///< coordination::task_name
   std::optional<Unum> partner{};
-  std::optional<double> cost{};    ///< [cycles]
-  std::optional<Vec2> target{};    ///< [m, global]
+  std::optional<double> cost{};  ///< [cycles]
+  std::optional<Vec2> target{};  ///< [m, global]
 };
 
 /// What to send this cycle and why.
 struct Decision {
   std::optional<BodyCommand> body{};
   std::optional<TurnNeck> neck{};
-  std::optional<ViewWidth> view{};   ///< change_view when different from the current width
+  std::optional<ViewWidth> view{};  ///< change_view when different from the current width
   std::optional<std::string> say{};
-  std::string action;                ///< e.g. "intercept", "pass", "move", "formation"
-  std::optional<Vec2> target{};      ///< [m, global] where the action goes
-  std::optional<Unum> receiver{};    ///< pass receiver
-  std::optional<int> my_reach{};     ///< [cycles] my intercept cycles (core/sim)
-  std::optional<int> mate_reach{};   ///< [cycles] the fastest teammate's estimated reach
-  std::optional<int> opp_reach{};    ///< [cycles] the fastest opponent's estimated reach
-  std::string strategy;              ///< "paper" | "default" | "solo": what actually decided
-  bool comm = true;                  ///< false with --comm=off
-  std::string task;                  ///< the paper's action name (decision-log.md `task`)
-  std::optional<Unum> partner{};     ///< pass2player: receiver; receive_pass: passer
+  std::string action;                                 ///< e.g. "intercept", "pass", "move", "formation"
+  std::optional<Vec2> target{};                       ///< [m, global] where the action goes
+  std::optional<Unum> receiver{};                     ///< pass receiver
+  std::optional<int> my_reach{};                      ///< [cycles] my intercept cycles (core/sim)
+  std::optional<int> mate_reach{};                    ///< [cycles] the fastest teammate's estimated reach
+  std::optional<int> opp_reach{};                     ///< [cycles] the fastest opponent's estimated reach
+  std::string strategy;                               ///< "paper" | "default" | "solo": what actually decided
+  bool comm = true;                                   ///< false with --comm=off
+  std::string task;                                   ///< the paper's action name (decision-log.md `task`)
+  std::optional<Unum> partner{};                      ///< pass2player: receiver; receive_pass: passer
   std::optional<std::vector<TeamTask>> assignment{};  ///< paper only: the whole team assignment
-  bool stuck = false;                ///< this player believes itself stuck (paper only)
-  std::vector<Unum> dead{};          ///< teammates treated as dead (paper only)
+  bool stuck = false;                                 ///< this player believes itself stuck (paper only)
+  std::vector<Unum> dead{};                           ///< teammates treated as dead (paper only)
 };
 
 /// The paper's task name for a Default/Solo skill-level action in play mode `mode`.
@@ -142,11 +142,11 @@ class Brain {
   DecisionParams params_;
   std::unique_ptr<coordination::Coordinator> coord_;
   bool comm_ = true;
-  std::optional<coordination::Task> paper_task_{};  ///< this cycle's own task (for the say schedule)
+  std::optional<coordination::Task> paper_task_{};       ///< this cycle's own task (for the say schedule)
   std::optional<coordination::Task> paper_prev_task_{};  ///< last cycle's own task (pass commitment)
-  std::optional<Unum> paper_partner_{};             ///< this cycle's own partner (said with pass2player)
-  std::optional<double> paper_cost_{};              ///< [cycles] this cycle's own cost (said with the claim)
-  std::optional<double> paper_challenge_{};         ///< [cycles] this cycle's challenge on the ball (said)
+  std::optional<Unum> paper_partner_{};                  ///< this cycle's own partner (said with pass2player)
+  std::optional<double> paper_cost_{};       ///< [cycles] this cycle's own cost (said with the claim)
+  std::optional<double> paper_challenge_{};  ///< [cycles] this cycle's challenge on the ball (said)
   PlayMode last_mode_ = PlayMode::Null;
   Cycle mode_start_ = 0;
 };

@@ -25,18 +25,18 @@ enum class RoleType { Goalie, Defender, Midfielder, Forward };
 std::string_view role_type_token(RoleType t);
 
 struct Role {
-  Unum unum = 0;           ///< 1..11
-  std::string name;        ///< e.g. "CenterBackL"
+  Unum unum = 0;     ///< 1..11
+  std::string name;  ///< e.g. "CenterBackL"
   RoleType type = RoleType::Midfielder;
-  Unum mirror = 0;         ///< partner under y-mirroring (itself for central roles); 0 without symmetry
+  Unum mirror = 0;  ///< partner under y-mirroring (itself for central roles); 0 without symmetry
 };
 
 /// One training sample: ball position -> the 11 home positions (index unum-1), own frame [m].
 struct FormationSample {
   Vec2 ball;
   std::array<Vec2, kMaxPlayers> homes{};
-  int line = 0;            ///< line of the file it comes from
-  bool mirrored = false;   ///< generated from the sample on `line` by the y-mirror symmetry
+  int line = 0;           ///< line of the file it comes from
+  bool mirrored = false;  ///< generated from the sample on `line` by the y-mirror symmetry
 };
 
 class Formation {
@@ -59,8 +59,11 @@ class Formation {
   friend Expected<Formation> parse_formation(std::string_view, std::string_view);
   Formation(std::string name, bool symmetric, std::array<Role, kMaxPlayers> roles,
             std::vector<FormationSample> samples, DelaunayTriangulation tri)
-      : name_(std::move(name)), symmetric_(symmetric), roles_(std::move(roles)),
-        samples_(std::move(samples)), triangulation_(std::move(tri)) {}
+      : name_(std::move(name)),
+        symmetric_(symmetric),
+        roles_(std::move(roles)),
+        samples_(std::move(samples)),
+        triangulation_(std::move(tri)) {}
 
   std::string name_;
   bool symmetric_ = false;
@@ -87,7 +90,9 @@ std::string_view formation_file_name(Situation s);
 /// The six formations of a team.
 class FormationSet {
  public:
-  [[nodiscard]] const Formation& get(Situation s) const { return formations_.at(static_cast<std::size_t>(s)); }
+  [[nodiscard]] const Formation& get(Situation s) const {
+    return formations_.at(static_cast<std::size_t>(s));
+  }
 
  private:
   friend Expected<FormationSet> load_formation_set(const std::filesystem::path&);

@@ -36,7 +36,8 @@ struct DriveParams {
 /// Whether `self` is in the target state (see the file comment for the two kinds of target).
 /// For a moving target the position tolerance grows to 0.6 x the distance covered per cycle,
 /// so that a full-speed run cannot step over the tolerance circle.
-[[nodiscard]] bool state_reached(const skills::SkillContext& c, const TargetState& t, const DriveParams& p = {});
+[[nodiscard]] bool state_reached(const skills::SkillContext& c, const TargetState& t,
+                                 const DriveParams& p = {});
 
 /// [m] distance a player of type `type` at rest covers with full-power dashes until its speed
 /// reaches `speed` [m/cycle] (noise-free, full effort), plus p.run_in_margin.

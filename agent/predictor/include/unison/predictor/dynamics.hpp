@@ -41,8 +41,8 @@ using DynamicsOutputs = std::array<double, kDynamicsNumOutputs>;
 ///   9 speed            |v|
 /// Any other command (or none) counts as "no command". Bipedal dashes are not represented.
 [[nodiscard]] DynamicsFeatures dynamics_features(const MotionState& s, double effort,
-                                                 const std::optional<BodyCommand>& cmd, const PlayerType& type,
-                                                 const ServerParams& sp);
+                                                 const std::optional<BodyCommand>& cmd,
+                                                 const PlayerType& type, const ServerParams& sp);
 
 /// Δ's outputs (CURRENT body frame): 0,1 displacement over the cycle [m]; 2,3 velocity after the
 /// cycle [m/cycle]; 4 body turn [deg].
@@ -53,13 +53,16 @@ using DynamicsOutputs = std::array<double, kDynamicsNumOutputs>;
 class Dynamics {
  public:
   /// Errors as Projector::from_model (kind "dynamics", feature set kDynamicsFeatureSet, 10 in, 5 out).
-  static Expected<Dynamics> from_model(MlpModel model, const ServerParams& sp, const PlayerType& default_type);
-  static Expected<Dynamics> load(const std::string& path, const ServerParams& sp, const PlayerType& default_type);
+  static Expected<Dynamics> from_model(MlpModel model, const ServerParams& sp,
+                                       const PlayerType& default_type);
+  static Expected<Dynamics> load(const std::string& path, const ServerParams& sp,
+                                 const PlayerType& default_type);
 
   /// The state one cycle after sending cmd (nullopt: no body command) in state s. No allocation.
-  [[nodiscard]] MotionState predict(const MotionState& s, double effort, const std::optional<BodyCommand>& cmd,
-                                    const PlayerType& type) const;
-  [[nodiscard]] MotionState predict(const MotionState& s, double effort, const std::optional<BodyCommand>& cmd) const {
+  [[nodiscard]] MotionState predict(const MotionState& s, double effort,
+                                    const std::optional<BodyCommand>& cmd, const PlayerType& type) const;
+  [[nodiscard]] MotionState predict(const MotionState& s, double effort,
+                                    const std::optional<BodyCommand>& cmd) const {
     return predict(s, effort, cmd, default_type_);
   }
   [[nodiscard]] const MlpModel& model() const { return model_; }

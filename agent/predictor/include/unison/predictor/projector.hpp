@@ -26,9 +26,11 @@ class Projector {
   /// kProjectorFeatureSet (a file made with another feature definition: retrain), the network
   /// does not take kProjectorNumFeatures inputs or give one output, or the model is invalid.
   /// `sp` and `default_type` are copied (the type used by the 2-argument cycles_to_reach).
-  static Expected<Projector> from_model(MlpModel model, const ServerParams& sp, const PlayerType& default_type);
+  static Expected<Projector> from_model(MlpModel model, const ServerParams& sp,
+                                        const PlayerType& default_type);
   /// load_model(path) + from_model(); errors are prefixed with the path.
-  static Expected<Projector> load(const std::string& path, const ServerParams& sp, const PlayerType& default_type);
+  static Expected<Projector> load(const std::string& path, const ServerParams& sp,
+                                  const PlayerType& default_type);
 
   /// Predicted cycles [>= 0] for a player of `type` from `start` to `target`.
   [[nodiscard]] double cycles_to_reach(const MotionState& start, const TargetState& target,

@@ -31,12 +31,13 @@ struct SkillContext {
 
 /// Tunables of the skills (each a named threshold with its unit).
 struct SkillParams {
-  double turn_min_angle = 12.0;    ///< [deg] go_to_point dashes without turning below this error
-  int intercept_max_cycles = 60;   ///< [cycles] search horizon of plan_intercept
-  double intercept_tolerance = 0.6;///< [share of kickable area] how close to the ball point go_to_point aims
-  double hold_radius = 0.6;        ///< [share of kickable area] where hold_ball keeps the ball
-  double dribble_speed = 0.75;     ///< [m/cycle] ball speed of a dribble kick
-  double pass_end_speed = 1.2;     ///< [m/cycle] ball speed wanted when it reaches the receiver
+  double turn_min_angle = 12.0;   ///< [deg] go_to_point dashes without turning below this error
+  int intercept_max_cycles = 60;  ///< [cycles] search horizon of plan_intercept
+  double intercept_tolerance =
+      0.6;                      ///< [share of kickable area] how close to the ball point go_to_point aims
+  double hold_radius = 0.6;     ///< [share of kickable area] where hold_ball keeps the ball
+  double dribble_speed = 0.75;  ///< [m/cycle] ball speed of a dribble kick
+  double pass_end_speed = 1.2;  ///< [m/cycle] ball speed wanted when it reaches the receiver
   double min_tackle_probability = 0.8;  ///< tackle only when it succeeds at least this often
   double min_catch_probability = 0.9;
 };
@@ -62,9 +63,9 @@ void simulate_cycle(SkillContext& c, const std::optional<BodyCommand>& cmd);
 // --------------------------------------------------------------------------- intercept
 
 struct InterceptPlan {
-  int cycles = 0;       ///< cycles until the ball is kickable (0 = kickable now)
-  Vec2 point{};         ///< [m] where the ball is then
-  Vec2 target{};        ///< [m] the ball point go_to_point aims at
+  int cycles = 0;                      ///< cycles until the ball is kickable (0 = kickable now)
+  Vec2 point{};                        ///< [m] where the ball is then
+  Vec2 target{};                       ///< [m] the ball point go_to_point aims at
   std::optional<BodyCommand> first{};  ///< the command to send now (nullopt when kickable now)
 };
 /// Fewest cycles to get the ball into the kickable area by go_to_point steps, found by stepping
@@ -74,14 +75,15 @@ std::optional<InterceptPlan> plan_intercept(const SkillContext& c, const SkillPa
 /// Cycles a player of type `type` at `pos` with velocity `vel` needs to reach a ball that
 /// follows the free-ball model (no turn model: a lower bound used for teammates/opponents).
 std::optional<int> estimate_reach_cycles(const PlayerType& type, const ServerParams& sp, const Vec2& pos,
-                                         const BallState& ball, int max_cycles = 60, double extra_cycles = 1.0);
+                                         const BallState& ball, int max_cycles = 60,
+                                         double extra_cycles = 1.0);
 
 // -------------------------------------------------------------------------------- kicks
 
 struct KickPlan {
-  Kick first{};          ///< the kick to send now
-  int kicks = 1;         ///< kicks the plan needs (1 or 2)
-  double speed = 0.0;    ///< [m/cycle] ball speed the plan reaches towards the target
+  Kick first{};                ///< the kick to send now
+  int kicks = 1;               ///< kicks the plan needs (1 or 2)
+  double speed = 0.0;          ///< [m/cycle] ball speed the plan reaches towards the target
   bool reaches_speed = false;  ///< speed is the asked one (else the best that can be done)
 };
 /// Kick the ball towards `target` with initial speed `speed` [m/cycle] (capped at ball_speed_max):

@@ -23,9 +23,9 @@ namespace unison {
 
 /// A flag or goal seen in a `see`: `((f p r t) 42.5 23)` -> pos of "f p r t", dist 42.5, dir 23.
 struct FlagObservation {
-  Vec2 pos;        ///< the landmark's known position [m, caller's frame]
-  double dist = 0; ///< observed distance [m]
-  double dir = 0;  ///< observed direction relative to the head [deg]
+  Vec2 pos;         ///< the landmark's known position [m, caller's frame]
+  double dist = 0;  ///< observed distance [m]
+  double dir = 0;   ///< observed direction relative to the head [deg]
 };
 
 /// A line seen in a `see`: `((l r) 97.5 90)`. rcssserver (visualsenderplayer.cpp sendLine) sends
@@ -33,18 +33,18 @@ struct FlagObservation {
 /// dir = sight_angle -/+ 90 deg, where sight_angle = (direction of the line's normal pointing
 /// away from the player) - (global head direction), |sight_angle| < 90.
 struct LineObservation {
-  bool vertical = true;  ///< a goal line (x = coord) or a touch line (y = coord)
-  double coord = 0;      ///< x of a goal line or y of a touch line [m, caller's frame]
+  bool vertical = true;        ///< a goal line (x = coord) or a touch line (y = coord)
+  double coord = 0;            ///< x of a goal line or y of a touch line [m, caller's frame]
   std::optional<double> dist;  ///< [m]; absent in low-quality view
-  double dir = 0;        ///< [deg]
+  double dir = 0;              ///< [deg]
 };
 
 /// A prior pose: the previous estimate moved forward by the motion model (core/sim).
 struct PoseSeed {
   Vec2 pos;
-  Angle head;                ///< global head direction
-  double pos_sigma = 1.0;    ///< [m] 1-sigma uncertainty of pos (grows with cycles since the last fix)
-  double head_sigma = 5.0;   ///< [deg] 1-sigma uncertainty of head
+  Angle head;               ///< global head direction
+  double pos_sigma = 1.0;   ///< [m] 1-sigma uncertainty of pos (grows with cycles since the last fix)
+  double head_sigma = 5.0;  ///< [deg] 1-sigma uncertainty of head
 };
 
 /// How the server perturbed the landmark distances (rcssserver 19 visualsenderplayer.cpp).
@@ -57,22 +57,22 @@ enum class DistNoise {
 
 struct LocalizationParams {
   DistNoise noise = DistNoise::FocusQuantize;
-  double quantize_step_l = 0.01;              ///< server::quantize_step_l, log-distance step of landmarks
-  double land_dist_noise_rate = 0.00125;      ///< player_type land_dist_noise_rate (Gaussian mode)
-  double land_focus_dist_noise_rate = 0.00125;///< player_type land_focus_dist_noise_rate (Gaussian mode)
-  double dir_sigma = 0.2887;   ///< [deg] directions are rounded to whole degrees: uniform +-0.5 -> 0.29
-  double min_dist_sigma = 0.03;///< [m] floor of the distance noise (0.1 m rounding alone gives 0.029)
-  double robust_k = 3.0;       ///< [sigmas] Huber loss: residuals beyond k sigmas count linearly
-  double max_line_sight = 75.0;///< [deg] a line's distance is used only when |sight angle| is below this
-  int max_iterations = 25;     ///< Levenberg–Marquardt iterations
+  double quantize_step_l = 0.01;                ///< server::quantize_step_l, log-distance step of landmarks
+  double land_dist_noise_rate = 0.00125;        ///< player_type land_dist_noise_rate (Gaussian mode)
+  double land_focus_dist_noise_rate = 0.00125;  ///< player_type land_focus_dist_noise_rate (Gaussian mode)
+  double dir_sigma = 0.2887;     ///< [deg] directions are rounded to whole degrees: uniform +-0.5 -> 0.29
+  double min_dist_sigma = 0.03;  ///< [m] floor of the distance noise (0.1 m rounding alone gives 0.029)
+  double robust_k = 3.0;         ///< [sigmas] Huber loss: residuals beyond k sigmas count linearly
+  double max_line_sight = 75.0;  ///< [deg] a line's distance is used only when |sight angle| is below this
+  int max_iterations = 25;       ///< Levenberg–Marquardt iterations
 };
 
 /// The per-see input. The landmark positions come from the pitch table (pitch.hpp).
 struct LocalizationInput {
   std::span<const FlagObservation> flags;
   std::span<const LineObservation> lines;
-  Angle neck;                       ///< head relative to body: sense_body (head_angle A)
-  std::optional<PoseSeed> seed;     ///< none: closed-form start from the nearest line + flags
+  Angle neck;                    ///< head relative to body: sense_body (head_angle A)
+  std::optional<PoseSeed> seed;  ///< none: closed-form start from the nearest line + flags
   /// sense_body (focus_point Dist Dir) of protocol >= 18: focus point relative to the head
   /// [m, deg]; used only for the noise weights (default: the focus point is the player itself).
   std::optional<double> focus_dist;
@@ -80,22 +80,23 @@ struct LocalizationInput {
 };
 
 struct LocalizationResult {
-  Vec2 pos;          ///< [m]
-  Angle head;        ///< global head direction
-  Angle body;        ///< global body direction = head - neck
+  Vec2 pos;                                   ///< [m]
+  Angle head;                                 ///< global head direction
+  Angle body;                                 ///< global body direction = head - neck
   double cov_xx = 0, cov_xy = 0, cov_yy = 0;  ///< position covariance [m^2] (Gauss–Newton, J^T J inverse)
   double head_sigma = 0;                      ///< [deg] 1-sigma of head (and body)
-  double pos_sigma = 0;                       ///< [m] sqrt of the largest eigenvalue of the position covariance
-  double chi2 = 0;           ///< sum of squared normalized residuals at the solution (without the loss)
-  int flags_used = 0;        ///< flags that entered the problem
+  double pos_sigma = 0;  ///< [m] sqrt of the largest eigenvalue of the position covariance
+  double chi2 = 0;       ///< sum of squared normalized residuals at the solution (without the loss)
+  int flags_used = 0;    ///< flags that entered the problem
   int lines_used = 0;
-  int outliers = 0;          ///< flag residual blocks beyond robust_k sigmas at the solution
+  int outliers = 0;  ///< flag residual blocks beyond robust_k sigmas at the solution
   int iterations = 0;
 };
 
 /// The landmark as an observation in the caller's frame: `side` Right negates positions.
 /// Returns nullopt for a line landmark.
-std::optional<FlagObservation> flag_observation(const Landmark& lm, double dist, double dir, Side side = Side::Left);
+std::optional<FlagObservation> flag_observation(const Landmark& lm, double dist, double dir,
+                                                Side side = Side::Left);
 /// nullopt unless `lm` is a line.
 std::optional<LineObservation> line_observation(const Landmark& lm, std::optional<double> dist, double dir,
                                                 Side side = Side::Left);

@@ -25,24 +25,25 @@ namespace unison {
 
 /// What the sender is doing with the ball (agent/coordination: claims on the ball, the pass partner).
 struct SayIntent {
-  bool handling = false;        ///< executes a ball-handling task (go2ball, pass2player, dribble, ...)
-  int cost = 0;                 ///< [cycles, 0..58] its predicted cost c(r, a) for it (0 when holding the ball)
-  std::optional<Unum> pass_to{};///< pass2player: the receiver it chose (implies handling, cost 0)
+  bool handling = false;  ///< executes a ball-handling task (go2ball, pass2player, dribble, ...)
+  int cost = 0;           ///< [cycles, 0..58] its predicted cost c(r, a) for it (0 when holding the ball)
+  std::optional<Unum> pass_to{};  ///< pass2player: the receiver it chose (implies handling, cost 0)
   friend bool operator==(const SayIntent&, const SayIntent&) = default;
 };
 inline constexpr int kSayIntentMaxCost = 58;
 
 /// The key features a teammate broadcasts (the coordination issue reads them as evidence).
 struct TeamSay {
-  Vec2 sender_pos{};            ///< [m, global]
-  std::optional<Vec2> ball{};   ///< [m, global]
-  std::optional<Vec2> ball_vel{};  ///< [m/cycle, global]; only together with ball
-  bool stuck = false;           ///< the sender believes itself stuck (header letter upper case)
+  Vec2 sender_pos{};                  ///< [m, global]
+  std::optional<Vec2> ball{};         ///< [m, global]
+  std::optional<Vec2> ball_vel{};     ///< [m/cycle, global]; only together with ball
+  bool stuck = false;                 ///< the sender believes itself stuck (header letter upper case)
   std::optional<SayIntent> intent{};  ///< the trailing intent character, when sent
   friend bool operator==(const TeamSay&, const TeamSay&) = default;
 };
 
-/// At most 9 characters, 10 with an intent. Out-of-range values are clamped to the grid (pitch + 5 m margin, |v| <= 3).
+/// At most 9 characters, 10 with an intent. Out-of-range values are clamped to the grid (pitch + 5 m margin,
+/// |v| <= 3).
 std::string encode_say(const TeamSay& say);
 /// nullopt for anything that is not one of our messages (other teams' say, garbage).
 std::optional<TeamSay> decode_say(std::string_view text);

@@ -36,83 +36,84 @@ namespace unison {
 
 struct WorldModelConfig {
   LocalizationParams localization{};
-  int protocol_version = 18;          ///< the client's protocol (selects the see noise model)
-  bool gaussian_see = false;          ///< the client sent (gaussian_see): Gaussian landmark noise
-  double self_pos_sigma_growth = 0.05;///< [m/cycle] dead-reckoning uncertainty added per step
-  double self_head_sigma_growth = 2.0;///< [deg/cycle] body uncertainty added per step (turn noise)
-  double ball_vel_sigma_growth = 0.01;///< [m/cycle per cycle] ball velocity uncertainty added per step
-  double ball_pos_sigma_growth = 0.02;///< [m/cycle] ball position uncertainty added per predicted step
-  double kick_reach = 1.3;            ///< [m] a tracked player this close to the ball may kick it
-  double kick_vel_sigma = 0.5;        ///< [m/cycle] velocity uncertainty added per step then
-  double ball_gate_chi2 = 16.0;       ///< Mahalanobis^2 beyond which a sighting means the ball was kicked
-  double kick_reset_sigma = 2.0;      ///< [m/cycle] 1-sigma of the unseen kick once a sighting shows one
-  double own_kick_sigma_rate = 0.15;  ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
-  int ball_forget_cycles = 60;        ///< [cycles] the ball estimate is dropped after this long unseen
-  int player_forget_cycles = 40;      ///< [cycles] a tracked player unseen this long is dropped
-  double player_gate = 2.5;           ///< [m] association gate (+1.1 m per cycle of age)
-  double unseen_drop_dist = 25.0;     ///< [m] a track inside the view cone closer than this but not seen is dropped
-  int heard_forget_cycles = 50;       ///< [cycles] heard teammate information older than this is ignored
+  int protocol_version = 18;            ///< the client's protocol (selects the see noise model)
+  bool gaussian_see = false;            ///< the client sent (gaussian_see): Gaussian landmark noise
+  double self_pos_sigma_growth = 0.05;  ///< [m/cycle] dead-reckoning uncertainty added per step
+  double self_head_sigma_growth = 2.0;  ///< [deg/cycle] body uncertainty added per step (turn noise)
+  double ball_vel_sigma_growth = 0.01;  ///< [m/cycle per cycle] ball velocity uncertainty added per step
+  double ball_pos_sigma_growth = 0.02;  ///< [m/cycle] ball position uncertainty added per predicted step
+  double kick_reach = 1.3;              ///< [m] a tracked player this close to the ball may kick it
+  double kick_vel_sigma = 0.5;          ///< [m/cycle] velocity uncertainty added per step then
+  double ball_gate_chi2 = 16.0;         ///< Mahalanobis^2 beyond which a sighting means the ball was kicked
+  double kick_reset_sigma = 2.0;        ///< [m/cycle] 1-sigma of the unseen kick once a sighting shows one
+  double own_kick_sigma_rate = 0.15;    ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
+  int ball_forget_cycles = 60;          ///< [cycles] the ball estimate is dropped after this long unseen
+  int player_forget_cycles = 40;        ///< [cycles] a tracked player unseen this long is dropped
+  double player_gate = 2.5;             ///< [m] association gate (+1.1 m per cycle of age)
+  double unseen_drop_dist =
+      25.0;  ///< [m] a track inside the view cone closer than this but not seen is dropped
+  int heard_forget_cycles = 50;  ///< [cycles] heard teammate information older than this is ignored
 };
 
 /// Our own state: core/model's PlayerState (global pos/vel/body, neck relative to body, stamina).
 struct SelfEstimate {
   PlayerState state{};
-  double pos_sigma = 100.0;  ///< [m]
-  double head_sigma = 180.0; ///< [deg]
-  bool localized = false;    ///< at least one successful localization
-  Cycle last_fix = -1;       ///< time of the last successful localization
-  int fix_flags = 0;         ///< flags used by the last fix
+  double pos_sigma = 100.0;   ///< [m]
+  double head_sigma = 180.0;  ///< [deg]
+  bool localized = false;     ///< at least one successful localization
+  Cycle last_fix = -1;        ///< time of the last successful localization
+  int fix_flags = 0;          ///< flags used by the last fix
   ViewWidth view_width = ViewWidth::Normal;
   ViewQuality view_quality = ViewQuality::High;
   std::optional<double> focus_dist{};  ///< v18 focus point [m, deg relative to the head]
   double focus_dir = 0.0;
-  bool collided = false;     ///< sense_body collision of the last step
-  int tackle_expires = 0;    ///< [cycles] still frozen by a tackle
+  bool collided = false;   ///< sense_body collision of the last step
+  int tackle_expires = 0;  ///< [cycles] still frozen by a tackle
   int catch_count = 0;
   int kick_count = 0;
   [[nodiscard]] Angle head() const { return state.body + state.neck; }
 };
 
 struct BallEstimate {
-  BallState state{};          ///< [m, m/cycle, global]
+  BallState state{};  ///< [m, m/cycle, global]
   bool known = false;
-  int pos_age = 1000;         ///< [cycles] since the ball was last SEEN (a heard ball does not reset it)
-  int vel_age = 1000;         ///< [cycles] since its velocity was last measured (seen dist_chg/dir_chg)
-  int heard_age = 1000;       ///< [cycles] since a teammate's say last updated the estimate
-  double pos_sigma = 100.0;   ///< [m] 1-sigma: sqrt of the mean of the position variances
-  double vel_sigma = 10.0;    ///< [m/cycle] 1-sigma: sqrt of the mean of the velocity variances
+  int pos_age = 1000;        ///< [cycles] since the ball was last SEEN (a heard ball does not reset it)
+  int vel_age = 1000;        ///< [cycles] since its velocity was last measured (seen dist_chg/dir_chg)
+  int heard_age = 1000;      ///< [cycles] since a teammate's say last updated the estimate
+  double pos_sigma = 100.0;  ///< [m] 1-sigma: sqrt of the mean of the position variances
+  double vel_sigma = 10.0;   ///< [m/cycle] 1-sigma: sqrt of the mean of the velocity variances
   /// Full Kalman covariance of the state (px, py, vx, vy), row-major 4x4:
   /// [m^2], [m^2/cycle], [m^2/cycle^2]. The scalar cov_* below are its per-axis means.
   std::array<double, 16> cov{};
   double cov_pp = 1e4, cov_pv = 0.0, cov_vv = 100.0;
   Cycle seen_time = -1;
   std::optional<double> seen_dist{};  ///< [m] distance at the last sighting
-  bool from_heard = false;    ///< the last update came from a teammate's say
-  int resets = 0;             ///< sightings inconsistent with the prediction (kicks, collisions)
+  bool from_heard = false;            ///< the last update came from a teammate's say
+  int resets = 0;                     ///< sightings inconsistent with the prediction (kicks, collisions)
   /// min(pos_age, heard_age): cycles since any fresh information (seen or heard).
   [[nodiscard]] int info_age() const { return pos_age < heard_age ? pos_age : heard_age; }
 };
 
 struct PlayerEstimate {
-  Side side = Side::Neutral;        ///< Neutral: team not (yet) identified
+  Side side = Side::Neutral;  ///< Neutral: team not (yet) identified
   std::optional<Unum> unum{};
   bool goalie = false;
-  Vec2 pos{};                        ///< [m, global]
-  Vec2 vel{};                        ///< [m/cycle]
-  std::optional<Angle> body{};       ///< global body direction when seen close enough
-  int age = 0;                       ///< [cycles] since last seen (or heard)
+  Vec2 pos{};                   ///< [m, global]
+  Vec2 vel{};                   ///< [m/cycle]
+  std::optional<Angle> body{};  ///< global body direction when seen close enough
+  int age = 0;                  ///< [cycles] since last seen (or heard)
   Cycle last_seen = -1;
-  double pos_sigma = 1.0;            ///< [m]
-  bool kicking = false;              ///< `k` marker
-  bool tackling = false;             ///< `t` marker
-  bool heard = false;                ///< last update from a say
+  double pos_sigma = 1.0;  ///< [m]
+  bool kicking = false;    ///< `k` marker
+  bool tackling = false;   ///< `t` marker
+  bool heard = false;      ///< last update from a say
 };
 
 /// What a teammate said, with when we heard it.
 struct HeardTeammate {
   Unum unum = 0;
   Cycle time = -1;
-  std::optional<double> dir{};   ///< [deg] direction of the speaker relative to our head
+  std::optional<double> dir{};  ///< [deg] direction of the speaker relative to our head
   std::string text{};
   std::optional<TeamSay> say{};  ///< decoded, when it is one of ours
 };

@@ -11,8 +11,8 @@ namespace unison {
 
 /// What went wrong and where (file:line, token offset, ...), ready to print for a person.
 struct Error {
-  std::string message;   ///< e.g. "unexpected ')' at offset 17"
-  std::string where{};   ///< e.g. "formations/normal.conf:12" or "" when the caller adds it
+  std::string message;  ///< e.g. "unexpected ')' at offset 17"
+  std::string where{};  ///< e.g. "formations/normal.conf:12" or "" when the caller adds it
 
   [[nodiscard]] std::string to_string() const { return where.empty() ? message : where + ": " + message; }
   friend bool operator==(const Error&, const Error&) = default;
@@ -30,7 +30,7 @@ inline Unexpected unexpected(Error e) { return Unexpected{std::move(e)}; }
 template <typename T>
 class [[nodiscard]] Expected {
  public:
-  Expected(T value) : state_(std::move(value)) {}  // NOLINT: implicit like std::expected
+  Expected(T value) : state_(std::move(value)) {}         // NOLINT: implicit like std::expected
   Expected(Unexpected u) : state_(std::move(u.error)) {}  // NOLINT
 
   [[nodiscard]] bool has_value() const { return state_.index() == 0; }

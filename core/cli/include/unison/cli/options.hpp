@@ -21,12 +21,12 @@ namespace unison::cli {
 namespace po = boost::program_options;
 
 struct ParseSpec {
-  std::string_view program{};                                ///< e.g. "unison-player"
-  const po::options_description* visible = nullptr;          ///< printed by --help
-  const po::options_description* hidden = nullptr;           ///< e.g. the positional file list
+  std::string_view program{};                        ///< e.g. "unison-player"
+  const po::options_description* visible = nullptr;  ///< printed by --help
+  const po::options_description* hidden = nullptr;   ///< e.g. the positional file list
   const po::positional_options_description* positional = nullptr;
-  std::string_view config_option{};  ///< the option naming a config file ("config"), empty: none
-  std::string_view positional_name{};///< with positional: no such argument prints the help, exit 2
+  std::string_view config_option{};    ///< the option naming a config file ("config"), empty: none
+  std::string_view positional_name{};  ///< with positional: no such argument prints the help, exit 2
 };
 
 /// Parses into `vm` (and the variables bound to the options). Returns std::nullopt when the

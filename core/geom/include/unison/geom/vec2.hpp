@@ -39,9 +39,21 @@ struct Vec2 {
   Vec2 operator-() const { return {-x, -y}; }
   Vec2 operator*(double k) const { return {x * k, y * k}; }
   Vec2 operator/(double k) const { return {x / k, y / k}; }
-  Vec2& operator+=(const Vec2& o) { x += o.x; y += o.y; return *this; }
-  Vec2& operator-=(const Vec2& o) { x -= o.x; y -= o.y; return *this; }
-  Vec2& operator*=(double k) { x *= k; y *= k; return *this; }
+  Vec2& operator+=(const Vec2& o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  Vec2& operator-=(const Vec2& o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
+  Vec2& operator*=(double k) {
+    x *= k;
+    y *= k;
+    return *this;
+  }
   friend Vec2 operator*(double k, const Vec2& v) { return v * k; }
   friend bool operator==(const Vec2&, const Vec2&) = default;
 

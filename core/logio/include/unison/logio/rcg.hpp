@@ -46,10 +46,10 @@ class RcgVisitor {
  public:
   virtual ~RcgVisitor() = default;
   virtual void on_header(int /*version*/) {}
-  virtual void on_server_param(std::string_view /*text*/, const Expected<protocol::ServerParamMsg>& /*parsed*/,
-                               std::size_t /*line*/) {}
-  virtual void on_player_param(std::string_view /*text*/, const Expected<protocol::PlayerParamMsg>& /*parsed*/,
-                               std::size_t /*line*/) {}
+  virtual void on_server_param(std::string_view /*text*/,
+                               const Expected<protocol::ServerParamMsg>& /*parsed*/, std::size_t /*line*/) {}
+  virtual void on_player_param(std::string_view /*text*/,
+                               const Expected<protocol::PlayerParamMsg>& /*parsed*/, std::size_t /*line*/) {}
   virtual void on_player_type(std::string_view /*text*/, const Expected<protocol::PlayerTypeMsg>& /*parsed*/,
                               std::size_t /*line*/) {}
   virtual void on_playmode(const protocol::PlaymodeRecord& /*r*/, std::size_t /*line*/) {}
@@ -75,14 +75,15 @@ struct RcgSummary {
   std::size_t lines = 0;
   std::size_t server_params = 0, player_params = 0, player_types = 0;
   std::size_t playmodes = 0, teams = 0, shows = 0, msgs = 0, others = 0, bad_lines = 0;
-  Cycle last_time = 0;                          ///< time of the last show
+  Cycle last_time = 0;                            ///< time of the last show
   std::optional<protocol::TeamRecord> last_team;  ///< the final (team ...) line: the score
 };
 
 /// Reads a whole rcg, calling `visitor` for each record. Errors name "file:line" and the
 /// problem: "not an rcg file (no ULG header)", "binary rcg version 3 is not supported",
 /// "show: expected ...", "truncated gzip data (unexpected end of file)", "last line is cut".
-Expected<RcgSummary> read_rcg(const std::string& path, RcgVisitor& visitor, const RcgReadOptions& options = {});
+Expected<RcgSummary> read_rcg(const std::string& path, RcgVisitor& visitor,
+                              const RcgReadOptions& options = {});
 Expected<RcgSummary> read_rcg(std::istream& in, const std::string& name, RcgVisitor& visitor,
                               const RcgReadOptions& options = {});
 /// Reads from an open LineReader (the other two open one).
@@ -128,10 +129,12 @@ class RcgWriter {
 class RcgCopier : public RcgVisitor {
  public:
   explicit RcgCopier(RcgWriter& out) : out_(out) {}
-  void on_server_param(std::string_view text, const Expected<protocol::ServerParamMsg>&, std::size_t) override {
+  void on_server_param(std::string_view text, const Expected<protocol::ServerParamMsg>&,
+                       std::size_t) override {
     keep(out_.write_server_param(text));
   }
-  void on_player_param(std::string_view text, const Expected<protocol::PlayerParamMsg>&, std::size_t) override {
+  void on_player_param(std::string_view text, const Expected<protocol::PlayerParamMsg>&,
+                       std::size_t) override {
     keep(out_.write_player_param(text));
   }
   void on_player_type(std::string_view text, const Expected<protocol::PlayerTypeMsg>&, std::size_t) override {

@@ -54,7 +54,7 @@ class LineReader {
   std::string name_;
   Compression compression_ = Compression::None;
   std::string buf_;
-  std::size_t pos_ = 0;   ///< start of the unread part of buf_
+  std::size_t pos_ = 0;  ///< start of the unread part of buf_
   std::size_t line_ = 0;
   std::size_t bytes_ = 0;
   bool eof_ = false;

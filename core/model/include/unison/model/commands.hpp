@@ -21,8 +21,8 @@ struct LegDash {
 /// `(dash Power [Dir])` or bipedal `(dash (l P D) (r P D))` (rcssserver 19: either leg optional).
 struct Dash {
   double power = 0.0;
-  std::optional<double> dir{};      ///< [deg] relative to body; absent = 0 (and absent in text)
-  std::optional<LegDash> left{};    ///< bipedal form when left or right is set
+  std::optional<double> dir{};    ///< [deg] relative to body; absent = 0 (and absent in text)
+  std::optional<LegDash> left{};  ///< bipedal form when left or right is set
   std::optional<LegDash> right{};
   [[nodiscard]] bool bipedal() const { return left.has_value() || right.has_value(); }
   friend bool operator==(const Dash&, const Dash&) = default;

@@ -69,15 +69,15 @@ struct Pitch {
   static constexpr double kHalfWidth = ServerParams::kPitchWidth / 2.0;    ///< 34
   /// The unmarked strip around the pitch a player may stand on [m]; the outer flags sit on it.
   static constexpr double kMargin = ServerParams::kPitchMargin;
-  static constexpr double kPenaltyAreaLength = ServerParams::kPenaltyAreaLength;  ///< 16.5
+  static constexpr double kPenaltyAreaLength = ServerParams::kPenaltyAreaLength;          ///< 16.5
   static constexpr double kPenaltyAreaHalfWidth = ServerParams::kPenaltyAreaWidth / 2.0;  ///< 20.16
-  static constexpr double kGoalAreaLength = ServerParams::kGoalAreaLength;  ///< 5.5
-  static constexpr double kGoalAreaHalfWidth = ServerParams::kGoalAreaWidth / 2.0;  ///< 9.16
-  static constexpr double kGoalDepth = ServerParams::kGoalDepth;  ///< 2.44
-  static constexpr double kCenterCircleR = ServerParams::kCenterCircleR;  ///< 9.15
+  static constexpr double kGoalAreaLength = ServerParams::kGoalAreaLength;                ///< 5.5
+  static constexpr double kGoalAreaHalfWidth = ServerParams::kGoalAreaWidth / 2.0;        ///< 9.16
+  static constexpr double kGoalDepth = ServerParams::kGoalDepth;                          ///< 2.44
+  static constexpr double kCenterCircleR = ServerParams::kCenterCircleR;                  ///< 9.15
   static constexpr double kPenaltySpotDist = ServerParams::kPenaltySpotDist;  ///< from the goal line, 11
-  static constexpr double kCornerArcR = ServerParams::kCornerArcR;  ///< 1
-  static constexpr double kGoalPostRadius = ServerParams::kGoalPostRadius;  ///< 0.06
+  static constexpr double kCornerArcR = ServerParams::kCornerArcR;            ///< 1
+  static constexpr double kGoalPostRadius = ServerParams::kGoalPostRadius;    ///< 0.06
 
   /// The pitch inside the touch and goal lines.
   static Rect field() { return {{-kHalfLength, -kHalfWidth}, {kHalfLength, kHalfWidth}}; }

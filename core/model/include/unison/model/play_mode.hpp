@@ -150,10 +150,8 @@ constexpr bool is_stoppage(PlayMode m) {
     case PlayMode::FreeKickFaultLeft:
     case PlayMode::FreeKickFaultRight:
     case PlayMode::CatchFaultLeft:
-    case PlayMode::CatchFaultRight:
-      return true;
-    default:
-      return false;
+    case PlayMode::CatchFaultRight: return true;
+    default: return false;
   }
 }
 
@@ -172,10 +170,8 @@ constexpr bool is_set_play(PlayMode m) {
     case PlayMode::GoalKickLeft:
     case PlayMode::GoalKickRight:
     case PlayMode::IndFreeKickLeft:
-    case PlayMode::IndFreeKickRight:
-      return true;
-    default:
-      return false;
+    case PlayMode::IndFreeKickRight: return true;
+    default: return false;
   }
 }
 

@@ -72,9 +72,9 @@ struct PlayerState {
   double capacity = 130600.0;  ///< v13+ stamina capacity left (stamina_capacity at start)
 
   // Counters that span cycles.
-  int tackle_cycles = 0;  ///< [cycles] frozen after a tackle (tackle_cycles), counts down per step
-  int foul_cycles = 0;    ///< [cycles] frozen after being charged with a foul
-  int catch_ban = 0;      ///< [cycles] goalie may not catch while > 0 (catch_ban_cycle)
+  int tackle_cycles = 0;             ///< [cycles] frozen after a tackle (tackle_cycles), counts down per step
+  int foul_cycles = 0;               ///< [cycles] frozen after being charged with a foul
+  int catch_ban = 0;                 ///< [cycles] goalie may not catch while > 0 (catch_ban_cycle)
   int goalie_moves_since_catch = 0;  ///< moves used of goalie_max_moves since the last catch
 
   // Command bookkeeping of the current cycle (rcssserver M_command_done, M_turn_neck_done, legs).

@@ -31,8 +31,7 @@ class MemoryNetwork {
   /// Binds a transport at address:port (port 0 = the next free ephemeral port). Error when the
   /// endpoint is taken: "127.0.0.1:6000 is already bound". Transports share the switchboard
   /// state, so either may be destroyed first.
-  Expected<std::unique_ptr<MemoryTransport>> open(std::string address = "127.0.0.1",
-                                                  std::uint16_t port = 0);
+  Expected<std::unique_ptr<MemoryTransport>> open(std::string address = "127.0.0.1", std::uint16_t port = 0);
   /// Datagrams dropped because nobody was bound at the destination.
   [[nodiscard]] std::uint64_t dropped() const;
   /// Datagrams waiting in all queues.

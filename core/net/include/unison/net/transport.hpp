@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <vector>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "unison/base/expected.hpp"
 #include "unison/net/endpoint.hpp"
@@ -27,11 +27,11 @@ struct Datagram {
 
 /// Counters a transport keeps instead of throwing from the per-cycle loop.
 struct TransportStats {
-  std::uint64_t sent = 0;           ///< datagrams handed to the network
-  std::uint64_t received = 0;       ///< datagrams returned by receive/try_receive
-  std::uint64_t send_errors = 0;    ///< sends that failed (or, in memory, went to nobody)
-  std::uint64_t receive_errors = 0; ///< receive errors skipped (e.g. ICMP port unreachable)
-  std::uint64_t truncated = 0;      ///< received datagrams cut to the buffer size
+  std::uint64_t sent = 0;            ///< datagrams handed to the network
+  std::uint64_t received = 0;        ///< datagrams returned by receive/try_receive
+  std::uint64_t send_errors = 0;     ///< sends that failed (or, in memory, went to nobody)
+  std::uint64_t receive_errors = 0;  ///< receive errors skipped (e.g. ICMP port unreachable)
+  std::uint64_t truncated = 0;       ///< received datagrams cut to the buffer size
 };
 
 class Transport {
@@ -78,7 +78,8 @@ class ReadySet {
   /// A transport without a descriptor (in memory) is always 1, and with no descriptor at all the
   /// wait is at most 100 us, as in wait_any. All 1 when the set cannot be made (descriptor limit:
   /// then it waits with wait_any) or after an interrupted wait (EINTR), which returns at once.
-  std::span<const std::uint8_t> wait(std::span<Transport* const> transports, std::chrono::microseconds timeout);
+  std::span<const std::uint8_t> wait(std::span<Transport* const> transports,
+                                     std::chrono::microseconds timeout);
   /// The flags of the last wait came from the epoll set (false: all 1 for one of the reasons above).
   [[nodiscard]] bool selective() const { return selective_; }
 

@@ -20,7 +20,7 @@ namespace unison::net {
 
 struct UdpOptions {
   std::string bind_address = "127.0.0.1";  ///< numeric address or host name; "0.0.0.0" = all
-  std::uint16_t port = 0;                   ///< 0 = an ephemeral port chosen by the system
+  std::uint16_t port = 0;                  ///< 0 = an ephemeral port chosen by the system
   /// [bytes] receive buffer per datagram. 65536 holds any UDP datagram, so nothing is ever cut;
   /// a smaller value (rcssserver uses 8192) cuts longer datagrams and flags them truncated.
   std::size_t max_datagram = 65536;

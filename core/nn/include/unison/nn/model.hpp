@@ -32,8 +32,8 @@
 namespace unison {
 
 struct MlpModel {
-  std::string kind;         ///< what the network predicts, e.g. "projector" (P) or "dynamics" (Δ)
-  std::string feature_set;  ///< version string of the feature definition the inputs follow
+  std::string kind;               ///< what the network predicts, e.g. "projector" (P) or "dynamics" (Δ)
+  std::string feature_set;        ///< version string of the feature definition the inputs follow
   Eigen::VectorXd input_mean;     ///< per input, raw units
   Eigen::VectorXd input_scale;    ///< per input, 1/raw units
   Eigen::VectorXd output_scale;   ///< per output, raw units

@@ -85,9 +85,9 @@ struct Done {
 /// `(ear (off opp))`, `(ear (on our complete))`, `(ear (on))`; the coach/trainer form `(ear on)`.
 struct Ear {
   bool on = true;
-  bool parenthesized = true;              ///< false: coach/trainer `(ear on)`
-  std::optional<std::string> team{};      ///< our, opp, l, r or a team name
-  std::optional<std::string> mode{};      ///< partial or complete
+  bool parenthesized = true;          ///< false: coach/trainer `(ear on)`
+  std::optional<std::string> team{};  ///< our, opp, l, r or a team name
+  std::optional<std::string> mode{};  ///< partial or complete
   friend bool operator==(const Ear&, const Ear&) = default;
 };
 /// `(clang (ver 7 8))`
@@ -109,9 +109,9 @@ struct GaussianSee {
   friend bool operator==(const GaussianSee&, const GaussianSee&) = default;
 };
 
-using PlayerCommand = std::variant<PlayerInit, Reconnect, Bye, Dash, Turn, TurnNeck, Kick, Tackle, Catch, Move, Say,
-                                   ChangeView, ChangeFocus, AttentionTo, PointTo, SenseBodyRequest, ScoreRequest, Done,
-                                   Ear, Clang, SynchSee, Compression, GaussianSee>;
+using PlayerCommand = std::variant<PlayerInit, Reconnect, Bye, Dash, Turn, TurnNeck, Kick, Tackle, Catch,
+                                   Move, Say, ChangeView, ChangeFocus, AttentionTo, PointTo, SenseBodyRequest,
+                                   ScoreRequest, Done, Ear, Clang, SynchSee, Compression, GaussianSee>;
 
 std::string_view kind_name(const PlayerCommand& c);
 /// The body command (dash, turn, kick, tackle, catch, move) a player command is, if it is one.
@@ -182,11 +182,13 @@ struct TrainerMove {
   friend bool operator==(const TrainerMove&, const TrainerMove&) = default;
 };
 
-using CoachCommand = std::variant<CoachInit, Done, Bye, CoachChangePlayerType, CoachSay, Eye, Ear, Look, CheckBall,
-                                  TeamNames, Start, Recover, ChangeMode, TrainerMove, Compression, Reconnect>;
+using CoachCommand =
+    std::variant<CoachInit, Done, Bye, CoachChangePlayerType, CoachSay, Eye, Ear, Look, CheckBall, TeamNames,
+                 Start, Recover, ChangeMode, TrainerMove, Compression, Reconnect>;
 
 std::string_view kind_name(const CoachCommand& c);
-Expected<std::vector<CoachCommand>> parse_coach_commands(std::string_view text, CoachKind kind, int version = 18);
+Expected<std::vector<CoachCommand>> parse_coach_commands(std::string_view text, CoachKind kind,
+                                                         int version = 18);
 std::string to_string(const std::vector<CoachCommand>& cmds);
 void append(std::string& out, const CoachCommand& c);
 

@@ -61,8 +61,8 @@ struct ShowPoint {
 
 /// (c ...): the command counters rcssserver reports for each player.
 struct ShowCounts {
-  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0,
-      tackle = 0, pointto = 0, attentionto = 0;
+  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0, tackle = 0,
+      pointto = 0, attentionto = 0;
   std::optional<int> change_focus;  ///< monitor 5 / rcg 6 only
   friend bool operator==(const ShowCounts&, const ShowCounts&) = default;
 };
@@ -70,29 +70,29 @@ struct ShowCounts {
 /// Player state bits of the show's hex field (rcssserver types.h).
 namespace player_state {
 inline constexpr std::uint32_t kStand = 0x1, kKick = 0x2, kKickFault = 0x4, kGoalie = 0x8, kCatch = 0x10,
-                               kCatchFault = 0x20, kBallToPlayer = 0x40, kPlayerToBall = 0x80, kDiscard = 0x100,
-                               kLost = 0x200, kBallCollide = 0x400, kPlayerCollide = 0x800, kTackle = 0x1000,
-                               kTackleFault = 0x2000, kBackPass = 0x4000, kFreeKickFault = 0x8000,
-                               kPostCollide = 0x10000, kFoulCharged = 0x20000, kYellowCard = 0x40000,
-                               kRedCard = 0x80000;
+                               kCatchFault = 0x20, kBallToPlayer = 0x40, kPlayerToBall = 0x80,
+                               kDiscard = 0x100, kLost = 0x200, kBallCollide = 0x400, kPlayerCollide = 0x800,
+                               kTackle = 0x1000, kTackleFault = 0x2000, kBackPass = 0x4000,
+                               kFreeKickFault = 0x8000, kPostCollide = 0x10000, kFoulCharged = 0x20000,
+                               kYellowCard = 0x40000, kRedCard = 0x80000;
 }  // namespace player_state
 
 /// One ((side unum) type state x y vx vy body neck [px py] (v q w) [(fp d dir)] (s ...) [(f s u)] (c ...)).
 struct ShowPlayer {
   PlayerId id;
-  int type = 0;             ///< heterogeneous player type id
-  std::uint32_t state = 0;  ///< player_state bits; 0 = not on the field
-  double x = 0, y = 0;      ///< [m]
-  double vx = 0, vy = 0;    ///< [m/cycle]
-  double body = 0;          ///< [deg] global body direction
-  double neck = 0;          ///< [deg] neck relative to body
-  std::optional<ShowPoint> point;  ///< pointing target, while the arm points
-  bool high_quality = true;        ///< view quality h / l
-  double view_width = 90;          ///< [deg] 60 / 90 / 120 / 180 as rcssserver 19 prints it
+  int type = 0;                               ///< heterogeneous player type id
+  std::uint32_t state = 0;                    ///< player_state bits; 0 = not on the field
+  double x = 0, y = 0;                        ///< [m]
+  double vx = 0, vy = 0;                      ///< [m/cycle]
+  double body = 0;                            ///< [deg] global body direction
+  double neck = 0;                            ///< [deg] neck relative to body
+  std::optional<ShowPoint> point;             ///< pointing target, while the arm points
+  bool high_quality = true;                   ///< view quality h / l
+  double view_width = 90;                     ///< [deg] 60 / 90 / 120 / 180 as rcssserver 19 prints it
   std::optional<ShowFocusPoint> focus_point;  ///< monitor 5 / rcg 6 only
   double stamina = 0, effort = 0, recovery = 0;
-  std::optional<double> capacity;   ///< stamina capacity: monitor 4+ / rcg 5+
-  std::optional<PlayerId> focus;    ///< (f side unum): the player's attentionto target
+  std::optional<double> capacity;  ///< stamina capacity: monitor 4+ / rcg 5+
+  std::optional<PlayerId> focus;   ///< (f side unum): the player's attentionto target
   ShowCounts counts;
   friend bool operator==(const ShowPlayer&, const ShowPlayer&) = default;
 };
@@ -115,7 +115,7 @@ struct ShowRecord {
   std::optional<PlayMode> playmode;  ///< (pm N): monitor shows only, not game logs
   std::optional<TeamScores> teams;   ///< (tm ...): monitor shows only
   ShowBall ball;
-  std::vector<ShowPlayer> players;   ///< in the order sent (rcssserver: l1..l11, r1..r11)
+  std::vector<ShowPlayer> players;  ///< in the order sent (rcssserver: l1..l11, r1..r11)
   friend bool operator==(const ShowRecord&, const ShowRecord&) = default;
 };
 

@@ -29,8 +29,8 @@ enum class ObjectKind : std::uint8_t { Flag, Goal, Line, Ball, Player };
 /// cone but within visible_distance.
 struct ObjectName {
   ObjectKind kind = ObjectKind::Flag;
-  bool out_of_view = false;           ///< capital name (F)/(G)/(B)/(P)
-  std::string id{};                   ///< flags/goals/lines: the tokens after f/g/l joined by ' ' ("c t", "r", "t l 10")
+  bool out_of_view = false;  ///< capital name (F)/(G)/(B)/(P)
+  std::string id{};  ///< flags/goals/lines: the tokens after f/g/l joined by ' ' ("c t", "r", "t l 10")
   std::optional<std::string> team{};  ///< players: team name when seen (quoted in the text)
   std::optional<Unum> unum{};         ///< players: uniform number when seen
   bool goalie = false;                ///< players: "goalie" marker
@@ -44,19 +44,20 @@ struct ObjectName {
 /// ... body head | ... body head point_dir; then the v13+ marker `t` (tackling) or `k` (kicked).
 struct SeenObject {
   ObjectName name{};
-  std::optional<double> dist{};      ///< [m]
-  double dir = 0.0;                  ///< [deg]
-  std::optional<double> dist_chg{};  ///< [m/cycle]
-  std::optional<double> dir_chg{};   ///< [deg/cycle]
-  std::optional<double> body{};      ///< [deg] body direction relative to the observer's head
-  std::optional<double> head{};      ///< [deg] head direction relative to the observer's head
-  std::optional<double> point_dir{}; ///< [deg] pointing direction
-  bool tackle = false;               ///< `t`
-  bool kick = false;                 ///< `k`
+  std::optional<double> dist{};       ///< [m]
+  double dir = 0.0;                   ///< [deg]
+  std::optional<double> dist_chg{};   ///< [m/cycle]
+  std::optional<double> dir_chg{};    ///< [deg/cycle]
+  std::optional<double> body{};       ///< [deg] body direction relative to the observer's head
+  std::optional<double> head{};       ///< [deg] head direction relative to the observer's head
+  std::optional<double> point_dir{};  ///< [deg] pointing direction
+  bool tackle = false;                ///< `t`
+  bool kick = false;                  ///< `k`
   friend bool operator==(const SeenObject&, const SeenObject&) = default;
 };
 
-/// `(see 12 ((f c) 49.4 48) ((g r) 92.8 23) ((b) 3.3 12 0 0) ((p "HELIOS_B" 3) 10.2 -5 0 0 180 170) ((l t) 33.1 -80))`
+/// `(see 12 ((f c) 49.4 48) ((g r) 92.8 23) ((b) 3.3 12 0 0) ((p "HELIOS_B" 3) 10.2 -5 0 0 180 170) ((l
+/// t) 33.1 -80))`
 struct See {
   Cycle time = 0;
   std::vector<SeenObject> objects{};
@@ -75,9 +76,9 @@ struct GlobalObject {
   std::optional<double> body{};
   std::optional<double> neck{};
   std::optional<double> point_dir{};
-  bool tackle = false;  ///< `t`
-  bool kick = false;    ///< `k`
-  bool foul = false;    ///< `f` (v14+: foul charged)
+  bool tackle = false;     ///< `t`
+  bool kick = false;       ///< `k`
+  bool foul = false;       ///< `f` (v14+: foul charged)
   Card card = Card::None;  ///< `y` / `r`
   friend bool operator==(const GlobalObject&, const GlobalObject&) = default;
 };
@@ -94,8 +95,8 @@ struct SeeGlobal {
 // ---------------------------------------------------------------- sense_body
 
 struct ArmState {
-  int movable = 0;  ///< [cycles] until the arm can move
-  int expires = 0;  ///< [cycles] until the pointing expires
+  int movable = 0;           ///< [cycles] until the arm can move
+  int expires = 0;           ///< [cycles] until the pointing expires
   double target_dist = 0.0;  ///< [m]
   double target_dir = 0.0;   ///< [deg]
   int count = 0;
@@ -114,9 +115,9 @@ struct SenseBody {
   double stamina = 0.0;
   double effort = 0.0;
   std::optional<double> stamina_capacity{};  ///< v13+
-  double speed = 0.0;      ///< [m/cycle]
-  double speed_dir = 0.0;  ///< [deg] relative to the head
-  double head_angle = 0.0; ///< [deg] relative to the body
+  double speed = 0.0;                        ///< [m/cycle]
+  double speed_dir = 0.0;                    ///< [deg] relative to the head
+  double head_angle = 0.0;                   ///< [deg] relative to the body
   int kick = 0, dash = 0, turn = 0, say = 0, turn_neck = 0, catch_count = 0, move = 0, change_view = 0;
   std::optional<int> change_focus{};  ///< v18+
   ArmState arm{};
@@ -142,13 +143,13 @@ struct FullstatePlayer {
   Unum unum = 0;
   bool goalie = false;
   int type = 0;
-  double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;  ///< [m, m/cycle] global frame
-  double body = 0.0, neck = 0.0;                ///< [deg] global body, neck relative to body
-  std::optional<double> point_dist{};           ///< arm pointing target [m] (when pointing)
-  std::optional<double> point_dir{};            ///< [deg]
+  double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;      ///< [m, m/cycle] global frame
+  double body = 0.0, neck = 0.0;                    ///< [deg] global body, neck relative to body
+  std::optional<double> point_dist{};               ///< arm pointing target [m] (when pointing)
+  std::optional<double> point_dir{};                ///< [deg]
   bool tackle = false, kick = false, foul = false;  ///< `t` / `k` / `f`
   Card card = Card::None;                           ///< `y` / `r`
-  std::optional<double> focus_dist{};  ///< v18 (focus_point D A)
+  std::optional<double> focus_dist{};               ///< v18 (focus_point D A)
   std::optional<double> focus_dir{};
   double stamina = 0.0, effort = 0.0, recovery = 0.0;
   std::optional<double> capacity{};  ///< v13+
@@ -186,13 +187,13 @@ struct Hear {
   enum class From : std::uint8_t { Referee, Self, Player, Teammate, Opponent, Coach, ObservedPlayer };
   Cycle time = 0;
   From from = From::Referee;
-  bool time_after_sender = false;   ///< trainer form `(hear referee T msg)`
-  std::optional<double> dir{};      ///< [deg] Player/Teammate/Opponent full form
-  std::optional<Unum> unum{};       ///< Teammate, ObservedPlayer
-  std::string sender{};             ///< Coach: "online_coach_left" ...; ObservedPlayer: team name
-  bool goalie = false;              ///< ObservedPlayer
+  bool time_after_sender = false;        ///< trainer form `(hear referee T msg)`
+  std::optional<double> dir{};           ///< [deg] Player/Teammate/Opponent full form
+  std::optional<Unum> unum{};            ///< Teammate, ObservedPlayer
+  std::string sender{};                  ///< Coach: "online_coach_left" ...; ObservedPlayer: team name
+  bool goalie = false;                   ///< ObservedPlayer
   std::optional<std::string> message{};  ///< content (without quotes when quoted)
-  bool quoted = true;               ///< false: referee atom or raw clang s-expression
+  bool quoted = true;                    ///< false: referee atom or raw clang s-expression
   friend bool operator==(const Hear&, const Hear&) = default;
 };
 
@@ -201,8 +202,8 @@ struct Hear {
 /// Player init reply `(init l 11 before_kick_off)`; online coach `(init l ok)`; trainer `(init ok)`.
 struct InitReply {
   std::optional<Side> side{};
-  std::optional<Unum> unum{};       ///< players only
-  std::string play_mode{};          ///< players; "ok" for coaches (kept as the literal)
+  std::optional<Unum> unum{};  ///< players only
+  std::string play_mode{};     ///< players; "ok" for coaches (kept as the literal)
   friend bool operator==(const InitReply&, const InitReply&) = default;
 };
 /// `(reconnect l play_on)`
@@ -271,9 +272,9 @@ struct ClangVer {
   friend bool operator==(const ClangVer&, const ClangVer&) = default;
 };
 
-using ServerMessage = std::variant<InitReply, ReconnectReply, ServerParamMsg, PlayerParamMsg, PlayerTypeMsg, See,
-                                   SenseBody, Hear, Fullstate, Think, Ok, ErrorMsg, Warning, ChangePlayerType,
-                                   Score, SeeGlobal, ClangVer>;
+using ServerMessage =
+    std::variant<InitReply, ReconnectReply, ServerParamMsg, PlayerParamMsg, PlayerTypeMsg, See, SenseBody,
+                 Hear, Fullstate, Think, Ok, ErrorMsg, Warning, ChangePlayerType, Score, SeeGlobal, ClangVer>;
 
 /// The message's kind as its head word ("see", "sense_body", "ok look" is "ok_look").
 std::string_view kind_name(const ServerMessage& m);

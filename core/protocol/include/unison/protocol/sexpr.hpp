@@ -31,8 +31,8 @@ enum class TokenKind : std::uint8_t {
 
 struct Token {
   TokenKind kind = TokenKind::End;
-  std::string_view text{};  ///< view into the input (Open/Close: the bracket itself)
-  std::uint32_t offset = 0; ///< byte offset in the input of the token's first byte
+  std::string_view text{};   ///< view into the input (Open/Close: the bracket itself)
+  std::uint32_t offset = 0;  ///< byte offset in the input of the token's first byte
 };
 
 namespace detail {
@@ -54,7 +54,9 @@ struct CharClasses {
   }
 };
 inline constexpr CharClasses kCharClasses{};
-inline bool has_class(char ch, std::uint8_t cls) { return (kCharClasses.c[static_cast<unsigned char>(ch)] & cls) != 0; }
+inline bool has_class(char ch, std::uint8_t cls) {
+  return (kCharClasses.c[static_cast<unsigned char>(ch)] & cls) != 0;
+}
 }  // namespace detail
 
 /// Non-allocating tokenizer over a string_view (which must outlive the tokens). next() is defined
@@ -139,7 +141,9 @@ class Lexer {
   [[nodiscard]] std::uint32_t position() const { return pos_; }
   /// Continues reading at byte `offset` (clamped to the input), e.g. at the offset of a node of an
   /// SExprTree built over the same input.
-  void seek(std::uint32_t offset) { pos_ = offset < in_.size() ? offset : static_cast<std::uint32_t>(in_.size()); }
+  void seek(std::uint32_t offset) {
+    pos_ = offset < in_.size() ? offset : static_cast<std::uint32_t>(in_.size());
+  }
 
  private:
   Token string_token(std::uint32_t quote);  ///< "..." starting at `quote` (rare: out of line)
@@ -269,7 +273,6 @@ class SExprTree {
 
 /// Parses a whole text into a tree.
 Expected<SExprTree> parse_sexpr(std::string_view text);
-
 
 /// Numbers as rcssserver writes them ("12", "-0.5", "1e-05", "0.0008"); the whole string must be
 /// the number. Exactly rounded.

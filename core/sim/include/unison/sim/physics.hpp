@@ -114,16 +114,18 @@ bool apply_turn_neck(PlayerState& p, const TurnNeck& cmd, const ServerParams& sp
 
 /// Whether rcssserver lets kicks (and tackles) move the ball in this play mode.
 bool ball_kicks_allowed(PlayMode mode);
-bool ball_kickable(const PlayerState& p, const BallState& ball, const PlayerType& type, const ServerParams& sp);
+bool ball_kickable(const PlayerState& p, const BallState& ball, const PlayerType& type,
+                   const ServerParams& sp);
 
 struct KickResult {
-  bool taken = false;    ///< the command was accepted (a main command)
-  bool kicked = false;   ///< the ball got an acceleration
-  Vec2 accel{};          ///< [m/cycle^2] pushed into the ball (before ball_accel_max capping)
+  bool taken = false;                 ///< the command was accepted (a main command)
+  bool kicked = false;                ///< the ball got an acceleration
+  Vec2 accel{};                       ///< [m/cycle^2] pushed into the ball (before ball_accel_max capping)
   double effective_power_rate = 0.0;  ///< kick_power_rate * (1 - 0.25 dir/pi - 0.25 dist/margin)
 };
 /// Effective kick power rate for the ball at `ball_pos` relative to the player (Player::kick).
-double kick_power_rate(const PlayerState& p, const Vec2& ball_pos, const PlayerType& type, const ServerParams& sp);
+double kick_power_rate(const PlayerState& p, const Vec2& ball_pos, const PlayerType& type,
+                       const ServerParams& sp);
 /// (kick P D): pushes accel = P * rate in direction body + D into the ball, plus the v12 kick noise
 /// of magnitude up to kick_rand * P/maxpower * (pos_rate + speed_rate). A failed kick (not
 /// kickable or forbidden mode) still takes the command and sets the "k" marker.
@@ -133,18 +135,18 @@ KickResult apply_kick(PlayerState& p, BallState& ball, const Kick& cmd, const Pl
 /// Tackle failure probability (x/tackle_dist)^e + (|y|/tackle_width)^e with (x,y) the ball in the
 /// body frame, e = tackle_exponent or foul_exponent; nullopt when the ball is behind and
 /// tackle_back_dist is 0 (always a fault). Values >= 1 mean certain failure.
-std::optional<double> tackle_fail_probability(const PlayerState& p, const Vec2& ball_pos, const ServerParams& sp,
-                                              bool foul);
+std::optional<double> tackle_fail_probability(const PlayerState& p, const Vec2& ball_pos,
+                                              const ServerParams& sp, bool foul);
 /// Ball acceleration of a successful v12+ tackle with argument `angle_deg` (noise-free).
 Vec2 tackle_accel(const PlayerState& p, const Vec2& ball_pos, double angle_deg, const ServerParams& sp);
 
 struct TackleResult {
   bool taken = false;
-  bool success = false;  ///< the Bernoulli draw succeeded
-  bool foul = false;     ///< the foul flag was set and an opponent could kick the ball
+  bool success = false;      ///< the Bernoulli draw succeeded
+  bool foul = false;         ///< the foul flag was set and an opponent could kick the ball
   bool ball_pushed = false;  ///< success in a mode where tackles move the ball
   double fail_probability = 1.0;
-  Vec2 accel{};          ///< pushed into the ball
+  Vec2 accel{};  ///< pushed into the ball
 };
 /// (tackle A [foul]) with the v12+ angle model. Freezes the player for tackle_cycles whatever the
 /// outcome (0 after a successful foul tackle). `opponent_can_kick`: some enabled opponent has the
@@ -181,7 +183,8 @@ struct MoveResult {
 /// (move X Y) in own-side coordinates: works before kick-off and after a goal, and for the goalie
 /// holding the ball in a free kick (at most goalie_max_moves). Elsewhere it is ignored and does
 /// NOT take the main command. The caller resolves collisions after a before-kick-off move.
-MoveResult apply_move(PlayerState& p, const Move& cmd, const ServerParams& sp, PlayMode mode, bool holds_ball);
+MoveResult apply_move(PlayerState& p, const Move& cmd, const ServerParams& sp, PlayMode mode,
+                      bool holds_ball);
 
 // ---------------------------------------------------------------------------------------------
 // Per-cycle bookkeeping and stamina.

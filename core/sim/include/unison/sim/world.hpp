@@ -23,12 +23,14 @@ namespace unison::sim {
 struct SimParams {
   const ServerParams& server;
   std::span<const PlayerType> types;
-  [[nodiscard]] const PlayerType& type_of(const PlayerState& p) const { return types[static_cast<std::size_t>(p.type_id)]; }
+  [[nodiscard]] const PlayerType& type_of(const PlayerState& p) const {
+    return types[static_cast<std::size_t>(p.type_id)];
+  }
 };
 
 struct WorldState {
-  Cycle time = 0;          ///< rcssserver's time (does not advance before kick-off / in stoppages)
-  int stoppage_time = 0;   ///< cycles of stopped time since the last time step
+  Cycle time = 0;         ///< rcssserver's time (does not advance before kick-off / in stoppages)
+  int stoppage_time = 0;  ///< cycles of stopped time since the last time step
   PlayMode mode = PlayMode::BeforeKickOff;
   BallState ball{};
   std::vector<PlayerState> players;           ///< up to 22, in connection order
@@ -40,7 +42,7 @@ struct WorldState {
 /// The commands one player sent in a cycle: at most one main command and one turn_neck
 /// (rcssserver ignores later ones; apply_command enforces that too).
 struct PlayerCommands {
-  std::size_t player = 0;                ///< index into WorldState::players
+  std::size_t player = 0;  ///< index into WorldState::players
   std::optional<BodyCommand> body{};
   std::optional<TurnNeck> turn_neck{};
 };
@@ -54,7 +56,8 @@ struct CommandOutcome {
 };
 
 /// Applies one main command of player `idx` now (as rcssserver does when it parses it).
-CommandOutcome apply_command(WorldState& w, std::size_t idx, const BodyCommand& cmd, const SimParams& prm, Rng& rng);
+CommandOutcome apply_command(WorldState& w, std::size_t idx, const BodyCommand& cmd, const SimParams& prm,
+                             Rng& rng);
 bool apply_command(WorldState& w, std::size_t idx, const TurnNeck& cmd, const SimParams& prm);
 
 /// Runs the physics part of Stadium::step on w (after this cycle's commands).
@@ -69,8 +72,8 @@ void step(WorldState& w, std::span<const PlayerCommands> commands, const SimPara
 void place_ball(WorldState& w, Vec2 pos, Vec2 vel);
 /// Player to pos [global]; body and vel optional (kept otherwise, accel kept), then resolves
 /// overlaps at once (movePlayer calls collisions()).
-void place_player(WorldState& w, std::size_t idx, Vec2 pos, std::optional<Angle> body, std::optional<Vec2> vel,
-                  const SimParams& prm, Rng& rng);
+void place_player(WorldState& w, std::size_t idx, Vec2 pos, std::optional<Angle> body,
+                  std::optional<Vec2> vel, const SimParams& prm, Rng& rng);
 /// Resolves all overlaps in w now (Stadium::collisions()).
 bool resolve_collisions(WorldState& w, const SimParams& prm, Rng& rng);
 

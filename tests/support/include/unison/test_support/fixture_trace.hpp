@@ -19,10 +19,10 @@ namespace unison::test_support {
 struct TraceLine {
   enum class Kind { Comment, FromServer, FromClient };
   Kind kind = Kind::Comment;
-  int line = 0;                 ///< 1-based line number in the file
-  std::string client{};         ///< "t", "l1", ... (empty for comments)
+  int line = 0;                  ///< 1-based line number in the file
+  std::string client{};          ///< "t", "l1", ... (empty for comments)
   std::optional<Cycle> cycle{};  ///< FromClient: the cycle the harness sent it in
-  std::string text{};           ///< the datagram, or the comment without "# "
+  std::string text{};            ///< the datagram, or the comment without "# "
   [[nodiscard]] bool is_trainer() const { return client == "t"; }
 };
 

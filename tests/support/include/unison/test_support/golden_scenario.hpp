@@ -18,20 +18,20 @@ namespace unison::test_support {
 struct ScenarioEvent {
   enum class Kind { Trainer, PlayerDatagram, Fullstate };
   Kind kind = Kind::Trainer;
-  int line = 0;          ///< line in the recording
-  std::string client{};  ///< "t", "l1", ...
-  protocol::CoachCommand trainer{};                 ///< Trainer: one command (a datagram gives one event each)
+  int line = 0;                      ///< line in the recording
+  std::string client{};              ///< "t", "l1", ...
+  protocol::CoachCommand trainer{};  ///< Trainer: one command (a datagram gives one event each)
   std::vector<protocol::PlayerCommand> commands{};  ///< PlayerDatagram: in datagram order
   std::string datagram{};                           ///< PlayerDatagram: as sent
   protocol::Fullstate fullstate{};                  ///< Fullstate: as `client` received it
 };
 
 struct GoldenScenario {
-  std::string name{};        ///< file name without extension
-  std::string server_cmd{};  ///< the "# SERVER_CMD ..." header line
-  bool referee = false;      ///< server::coach_w_referee=true (referee active)
-  ServerParams sp{};         ///< the first (server_param ...) a client received
-  PlayerType type0{};        ///< (player_type (id 0) ...)
+  std::string name{};                          ///< file name without extension
+  std::string server_cmd{};                    ///< the "# SERVER_CMD ..." header line
+  bool referee = false;                        ///< server::coach_w_referee=true (referee active)
+  ServerParams sp{};                           ///< the first (server_param ...) a client received
+  PlayerType type0{};                          ///< (player_type (id 0) ...)
   std::vector<protocol::Fullstate> initial{};  ///< the fullstates of the last cycle before "# BEGIN scenario"
   std::vector<ScenarioEvent> events{};         ///< from "# BEGIN scenario" to "# END"
 };

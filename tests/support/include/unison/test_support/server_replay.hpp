@@ -22,7 +22,7 @@ namespace unison::test_support {
 /// One datagram our server sent to a replayed client (trailing NULs stripped).
 struct ReplayedMessage {
   std::string text{};
-  bool after_begin = false;    ///< drained after the "# BEGIN scenario" line was reached
+  bool after_begin = false;  ///< drained after the "# BEGIN scenario" line was reached
   /// harness cycles (trainer dones) after BEGIN when drained: the sensors sent after the step
   /// of the setup cycle (the first recorded after BEGIN) have 1
   int cycles_after_begin = 0;

@@ -45,13 +45,13 @@ enum class TouchKind : std::uint8_t { Kick, Tackle, Catch };
 struct Touch {
   TouchKind kind = TouchKind::Kick;
   PlayerId player;
-  bool success = true;     ///< false: KICK_FAULT / TACKLE_FAULT / CATCH_FAULT (not a touch of the ball)
-  std::size_t frame = 0;   ///< the show that holds the result (the kick bit)
-  Cycle time = 0;          ///< time of the step (the show before `frame`): the rcl time of the command
+  bool success = true;    ///< false: KICK_FAULT / TACKLE_FAULT / CATCH_FAULT (not a touch of the ball)
+  std::size_t frame = 0;  ///< the show that holds the result (the kick bit)
+  Cycle time = 0;         ///< time of the step (the show before `frame`): the rcl time of the command
   int stime = 0;
-  PlayMode mode = PlayMode::Null;  ///< play mode when the touch was made
-  double ball_x = 0, ball_y = 0;   ///< the ball where it was touched (the show before `frame`) [m]
-  double ball_vx = 0, ball_vy = 0; ///< the ball's velocity right after the touch [m/cycle]
+  PlayMode mode = PlayMode::Null;   ///< play mode when the touch was made
+  double ball_x = 0, ball_y = 0;    ///< the ball where it was touched (the show before `frame`) [m]
+  double ball_vx = 0, ball_vy = 0;  ///< the ball's velocity right after the touch [m/cycle]
 };
 
 struct TouchOptions {

@@ -50,7 +50,7 @@ struct BallFrame {
 /// One show of the rcg.
 struct Frame {
   Cycle time = 0;
-  int stime = 0;  ///< index among the shows of the same time (rcssserver's stoppage counter)
+  int stime = 0;                   ///< index among the shows of the same time (rcssserver's stoppage counter)
   PlayMode mode = PlayMode::Null;  ///< the play mode in force when this show was written
   int score_l = 0, score_r = 0;    ///< the score in force
   BallFrame ball;
@@ -95,12 +95,14 @@ struct GameLog {
   int score_l = 0, score_r = 0;       ///< from the last (team ...) record
   std::optional<std::string> result;  ///< the (msg ... "(result ...)") text, if any
   std::vector<Frame> frames;
-  std::vector<PlayerCommand> commands;  ///< rcl only, in file order
-  std::vector<RefereeCall> referee;     ///< rcl only
+  std::vector<PlayerCommand> commands;    ///< rcl only, in file order
+  std::vector<RefereeCall> referee;       ///< rcl only
   std::vector<CommBreakdown> breakdowns;  ///< unison-server's comm breakdown windows, in order
   std::vector<Warning> warnings;
   [[nodiscard]] bool has_rcl() const { return !rcl_path.empty(); }
-  [[nodiscard]] const std::string& team_name(Side s) const { return s == Side::Right ? right_name : left_name; }
+  [[nodiscard]] const std::string& team_name(Side s) const {
+    return s == Side::Right ? right_name : left_name;
+  }
   /// Whether cycle t lies in a communication breakdown window.
   [[nodiscard]] bool in_breakdown(Cycle t) const {
     for (const auto& b : breakdowns)

@@ -51,10 +51,10 @@ struct MatchStats {
   bool finished = false;  ///< time_over reached (false: a partial log)
   std::string result;     ///< the result message, if any
   int play_on_cycles = 0;
-  int neutral_cycles = 0;  ///< play_on shows nobody dominated
+  int neutral_cycles = 0;          ///< play_on shows nobody dominated
   std::array<TeamStats, 2> teams;  ///< [0] left, [1] right
-  int touches = 0;  ///< successful touches
-  int contested_steps = 0;  ///< steps in which both teams touched the ball
+  int touches = 0;                 ///< successful touches
+  int contested_steps = 0;         ///< steps in which both teams touched the ball
   bool from_rcl = false;
   [[nodiscard]] const TeamStats& team(Side s) const { return teams[s == Side::Right ? 1 : 0]; }
   [[nodiscard]] double possession(Side s) const {
@@ -62,7 +62,8 @@ struct MatchStats {
   }
 };
 
-MatchStats compute_stats(const GameLog& game, const std::vector<Touch>& touches, const std::vector<Event>& events);
+MatchStats compute_stats(const GameLog& game, const std::vector<Touch>& touches,
+                         const std::vector<Event>& events);
 
 /// The per-play_on-show dominating side (Left, Right, Neutral; Neutral outside play_on), index = frame.
 std::vector<Side> dominance(const GameLog& game, const std::vector<Touch>& touches);

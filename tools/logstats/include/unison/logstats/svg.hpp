@@ -12,13 +12,14 @@
 namespace unison::logstats {
 
 struct SvgOptions {
-  double scale = 8.0;       ///< px per metre
-  double heat_cell = 3.0;   ///< [m] heat-map cell size
+  double scale = 8.0;      ///< px per metre
+  double heat_cell = 3.0;  ///< [m] heat-map cell size
   bool ball_path = true;
   bool heat_map = true;
   Side side = Side::Neutral;  ///< Neutral: both teams' heat maps and arrows; else only that team's
 };
 
-void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>& events, const SvgOptions& o = {});
+void write_svg(std::ostream& out, const GameLog& game, const std::vector<Event>& events,
+               const SvgOptions& o = {});
 
 }  // namespace unison::logstats

@@ -33,7 +33,7 @@ ErrorSummary summarize_errors(std::vector<double>& values);
 struct WmErrorGroup {
   std::string team;
   Side side = Side::Neutral;
-  std::string version;  ///< "18", "19" or "unknown" (the decision log has no `version`)
+  std::string version;      ///< "18", "19" or "unknown" (the decision log has no `version`)
   std::size_t records = 0;  ///< play_on records compared
   ErrorSummary self_pos, body, ball_pos, ball_vel;
 };

@@ -54,7 +54,7 @@ using logstats::GameLog;
 
 struct GameFiles {
   std::string dir;
-  std::string rcg, rcl;                     ///< rcl empty when there is none
+  std::string rcg, rcl;                    ///< rcl empty when there is none
   std::vector<std::string> decision_logs;  ///< *.jsonl / *.jsonl.gz of the game folder
 };
 
@@ -100,7 +100,7 @@ struct Go2BallStats {
   long go2ball_runs = 0, go2ball_run_cycles = 0;
   long stuck_cycles = 0, stuck_chosen = 0, stuck_self = 0;
   long assignment_cycles = 0;  ///< cycles with at least one record carrying `assignment`
-  long missing = 0;            ///< player-cycles without a record (a player of the team that logged nothing at t)
+  long missing = 0;  ///< player-cycles without a record (a player of the team that logged nothing at t)
   Go2BallStats& operator+=(const Go2BallStats& o);
 };
 
@@ -155,7 +155,7 @@ std::vector<TeamAggregate> aggregate(const std::vector<GameResult>& games);
 nlohmann::json to_json(const GameResult& g);
 nlohmann::json to_json(const TeamAggregate& a, double cycle_seconds = 0.1);
 /// Readable table of the aggregates (and of each game when `per_game`).
-void write_report(std::ostream& out, const std::vector<GameResult>& games, const std::vector<TeamAggregate>& teams,
-                  bool per_game, double cycle_seconds = 0.1);
+void write_report(std::ostream& out, const std::vector<GameResult>& games,
+                  const std::vector<TeamAggregate>& teams, bool per_game, double cycle_seconds = 0.1);
 
 }  // namespace unison::passstats

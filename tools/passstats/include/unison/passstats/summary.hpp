@@ -49,8 +49,8 @@ struct GameSummary {
   int cycles = 0;
   double wall_s = 0;
   std::optional<long long> seed;
-  bool ok = true;        ///< false: the game did not finish (server failed, no rcg)
-  std::string error;     ///< why, when !ok
+  bool ok = true;     ///< false: the game did not finish (server failed, no rcg)
+  std::string error;  ///< why, when !ok
 };
 
 /// True for the summary.json of a whole run (it has "games"), which sits above the games' own.
