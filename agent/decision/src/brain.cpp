@@ -472,6 +472,25 @@ void Brain::goalie_play(const WorldModel& wm, Decision& d) {
   d.action = "goalie_position";
 }
 
+namespace {
+
+/// Someone (this agent or a player of either side seen in the last 3 cycles) may kick the ball
+/// next step: it is within kickable reach of the ball's next position, plus a step of running.
+/// Its velocity can then change in a way that only a sighting shows.
+bool kick_soon(const WorldModel& wm) {
+  const auto& ball = wm.ball();
+  if (!ball.known) return false;
+  const Vec2 next = ball.state.pos + ball.state.vel;
+  const PlayerType& t = wm.my_type();
+  const double reach = t.kickable_margin + t.player_size + wm.server_params().ball_size + 1.0;
+  if (wm.self().state.pos.dist(next) < reach) return true;
+  for (const auto& p : wm.players())
+    if (p.age <= 3 && (p.pos + p.vel).dist(next) < reach) return true;
+  return false;
+}
+
+}  // namespace
+
 void Brain::neck_and_view(const WorldModel& wm, Decision& d) {
   const SkillContext c = skill_context(wm);
   // (move) does not turn; a move mode step does not move the player either.
@@ -486,7 +505,7 @@ void Brain::neck_and_view(const WorldModel& wm, Decision& d) {
   if (d.neck && std::fabs(d.neck->moment) < 0.5) d.neck.reset();
   std::optional<double> dist;
   if (ball.known) dist = ball.state.pos.dist(c.self.pos);
-  const ViewWidth w = skills::choose_view_width(dist, ball.known ? ball.info_age() : 1000);
+  const ViewWidth w = skills::choose_view_width(dist, ball.known ? ball.info_age() : 1000, kick_soon(wm));
   if (w != wm.self().view_width) d.view = w;
 }
 

@@ -166,9 +166,10 @@ TurnNeck neck_scan(const SkillContext& c, Angle /*body_next*/, Cycle time) {
   return TurnNeck{want - c.self.neck.deg()};
 }
 
-ViewWidth choose_view_width(std::optional<double> ball_dist, int ball_age) {
+ViewWidth choose_view_width(std::optional<double> ball_dist, int ball_age, bool kick_soon) {
   if (!ball_dist || ball_age > 5) return ViewWidth::Wide;
   if (*ball_dist < 12.0 && ball_age <= 2) return ViewWidth::Narrow;
+  if (kick_soon && *ball_dist < kWatchKickDist && ball_age <= 2) return ViewWidth::Narrow;
   return ViewWidth::Normal;
 }
 

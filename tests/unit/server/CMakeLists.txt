@@ -5,7 +5,7 @@ unison_add_test(server_server_test SOURCES server_test.cpp DEPS unison::server u
 unison_add_test(server_referee_golden_test SOURCES referee_golden_test.cpp DEPS unison::server unison::test_support)
 unison_add_test(server_referee_rules_test SOURCES referee_rules_test.cpp DEPS unison::server)
 # Trainer, online coach and substitutions against golden/errors/errors.txt (E1 coach probes, E2a, E2b).
-unison_add_test(server_coach_trainer_test SOURCES coach_trainer_test.cpp DEPS unison::server unison::net)
+unison_add_test(server_coach_trainer_test SOURCES coach_trainer_test.cpp DEPS unison::server unison::net unison::test_support_server)
 # The golden physics/referee scenarios replayed through the whole server (trainer + players).
 unison_add_test(server_golden_replay_test SOURCES golden_replay_test.cpp DEPS unison::server unison::test_support_server)
 # The sensor recordings (golden/sensors): our see/sense_body against the real ones and the ground truth.

@@ -28,6 +28,7 @@
 #include "unison/server/options.hpp"
 #include "unison/server/server.hpp"
 #include "unison/server/substitution.hpp"
+#include "unison/test_support/server_replay.hpp"
 
 namespace unison::server {
 namespace {
@@ -124,27 +125,14 @@ std::vector<RecordedRun> load_runs() {
 }
 
 /// Options from a recorded SERVER_CMD line (quotes stripped), logging off, a fixed seed.
+/// The recorded server's options (test_support::golden_server_options), with the mini server's
+/// own waiting defaults: these probes run in real time.
 Options options_of(const std::string& cmd) {
-  std::vector<std::string> words;
-  std::string w;
-  for (char c : cmd) {
-    if (c == ' ') {
-      if (!w.empty()) words.push_back(w);
-      w.clear();
-    } else if (c != '\'') {
-      w += c;
-    }
-  }
-  if (!w.empty()) words.push_back(w);
-  std::vector<std::string_view> args;
-  for (std::size_t i = 1; i < words.size(); ++i)
-    if (words[i].find("log") == std::string::npos) args.push_back(words[i]);
-  auto o = parse_command_line(std::span<const std::string_view>(args));
+  auto o = test_support::golden_server_options(cmd);
   EXPECT_TRUE(o) << cmd;
   Options opt = o ? *o : Options{};
-  opt.server.game_logging = false;
-  opt.server.text_logging = false;
-  opt.mini.seed = 1;
+  opt.mini.synch_timeout_ms = Options{}.mini.synch_timeout_ms;
+  opt.mini.before_kick_off_step_ms = Options{}.mini.before_kick_off_step_ms;
   return opt;
 }
 

@@ -302,6 +302,10 @@ TEST(Skills, TackleCatchGoalieNeckView) {
   EXPECT_EQ(choose_view_width(std::nullopt, 0), ViewWidth::Wide);
   EXPECT_EQ(choose_view_width(5.0, 0), ViewWidth::Narrow);
   EXPECT_EQ(choose_view_width(30.0, 1), ViewWidth::Normal);
+  // A ball someone can kick next step is watched every cycle up to kWatchKickDist.
+  EXPECT_EQ(choose_view_width(30.0, 1, true), ViewWidth::Narrow);
+  EXPECT_EQ(choose_view_width(kWatchKickDist + 1.0, 1, true), ViewWidth::Normal);
+  EXPECT_EQ(choose_view_width(30.0, 6, true), ViewWidth::Wide);
 }
 
 }  // namespace

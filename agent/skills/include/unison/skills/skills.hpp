@@ -133,7 +133,12 @@ Angle body_after(const SkillContext& c, const std::optional<BodyCommand>& cmd);
 TurnNeck neck_to_point(const SkillContext& c, Angle body_next, const Vec2& point);
 /// Sweep the neck left-right over the neck range (period 4 cycles at wide view).
 TurnNeck neck_scan(const SkillContext& c, Angle body_next, Cycle time);
-/// Narrow when the ball is close and known (see every cycle), wide when it is lost, else normal.
-ViewWidth choose_view_width(std::optional<double> ball_dist, int ball_age);
+/// Narrow (a see every cycle in synch_see) when the ball is close and known, or when a kick can
+/// change its course next step (`kick_soon`) and it is within kWatchKickDist; wide when it is
+/// lost, else normal (a see every second cycle).
+ViewWidth choose_view_width(std::optional<double> ball_dist, int ball_age, bool kick_soon = false);
+/// [m] Up to this distance a ball about to be kicked is watched with the narrow view: a kick
+/// between two sees of the normal view is the largest part of the ball estimate's error.
+inline constexpr double kWatchKickDist = 40.0;
 
 }  // namespace unison::skills
