@@ -138,9 +138,14 @@ play_one() {
     server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2))
     server::synch_mode="$synch" server::auto_mode=true
     server::nr_extra_halfs=0 server::penalty_shoot_outs=false
-    server::game_log_dir="$dir" server::text_log_dir="$dir"
-    server::team_l_start="$lc" server::team_r_start="$rc")
-  [ -z "$server" ] && cmd+=(mini::seed="$seed")
+    server::game_log_dir="$dir" server::text_log_dir="$dir")
+  if [ -z "$server" ]; then
+    cmd+=(server::team_l_start="$lc" server::team_r_start="$rc" mini::seed="$seed")
+  else
+    # rcssserver joins its arguments into one string and quotes an argument with spaces as a whole,
+    # which its parser then rejects: the value goes quoted in the argument after "name=".
+    cmd+=(server::team_l_start= "'$lc'" server::team_r_start= "'$rc'")
+  fi
   cmd+=("${server_opts[@]+"${server_opts[@]}"}")
   local run_cmd=("${cmd[@]}")
   if [ "$isolate" = yes ]; then
