@@ -11,5 +11,12 @@ echo "== 22 scripted clients, full match"
 echo "== Unison vs Solo, full match"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-"$root/scripts/match.sh" --bin "$root/build/bin" --no-stats --port 6700 --out "$out" >/dev/null 2>&1
+# CPU time of the whole match (server, 22 players, coaches; every descendant) with perf stat when
+# it is there: unlike the wall time, it barely depends on what else the machine runs.
+pre=()
+command -v perf > /dev/null && pre=(perf stat -x, -e task-clock,context-switches -o "$out/perf.csv" --)
+"${pre[@]+"${pre[@]}"}" "$root/scripts/match.sh" --bin "$root/build/bin" --no-stats --port 6700 --out "$out" >/dev/null 2>&1
 grep -h 'match over' "$out"/001/server.log
+if [ -s "$out/perf.csv" ]; then
+  awk -F, '/task-clock/ {printf "CPU %.1f s (user+sys, all processes)", $1 / 1000} /context-switches/ {printf ", %d context switches\n", $1}' "$out/perf.csv"
+fi

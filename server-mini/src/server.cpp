@@ -204,9 +204,12 @@ void Server::send(Client& c, std::string_view text) {
 
 void Server::flush(Client& c) {
   c.hold = false;
-  for (std::size_t i = 0; i < c.outbox_n; ++i)
-    if (c.connected) (void)c.socket->send(c.peer, c.outbox[i]);  // UDP: failures are counted, never fatal
-  c.outbox_n = 0;
+  // One burst (UDP: one sendmmsg): the client finds all of its messages queued when it wakes;
+  // sent one by one, the woken client often preempted the server after the first sendto, read
+  // that datagram alone, slept again and was woken once more per datagram.
+  if (c.connected && c.outbox_n > 0)
+    (void)c.socket->send_burst(c.peer, std::span<const std::string>(c.outbox.data(), c.outbox_n));
+  c.outbox_n = 0;  // UDP: failures are counted by the transport, never fatal
 }
 
 void Server::send_init_params(Client& c) {

@@ -195,7 +195,14 @@ RunSummary PlayerClient::run(const std::atomic<bool>* stop) {
     if (dg) {
       last_heard = Clock::now();
       handle_datagram(dg->data);
-      while (auto more = transport_.try_receive()) handle_datagram(more->data);
+      // The rest of the burst the transport already holds (UDP reads a burst with one
+      // recvmmsg); whatever arrives later wakes the next receive(), which waits before reading,
+      // so no read that finds nothing is made per wake-up.
+      while (transport_.has_queued()) {
+        auto more = transport_.try_receive();
+        if (!more) break;
+        handle_datagram(more->data);
+      }
     }
     if (!synch_ && decide_by_ && Clock::now() >= *decide_by_ && decided_sense_ != sense_count_) act();
     if (Clock::now() - last_heard > std::chrono::milliseconds(options_.server_timeout_ms)) {

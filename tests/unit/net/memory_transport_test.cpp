@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <thread>
+#include <vector>
 
 using namespace std::chrono_literals;
 using unison::net::Endpoint;
@@ -30,6 +32,22 @@ TEST(MemoryTransport, DeliversInOrderWithSender) {
   EXPECT_EQ(d2->from, c2->local_endpoint());
   EXPECT_FALSE(server->try_receive().has_value());
   EXPECT_EQ(server->stats().received, 3u);
+}
+
+// Transport::send_burst's default: one send() per datagram, in order; a burst to nobody is lost
+// like UDP (handed over, each datagram counted as a send error).
+TEST(MemoryTransport, BurstIsOneSendEach) {
+  MemoryNetwork net;
+  auto server = std::move(net.open("127.0.0.1", 6000)).value();
+  auto c = std::move(net.open()).value();
+  const std::vector<std::string> burst{"(sense_body 1)", "(see 1)", "(think)"};
+  EXPECT_EQ(server->send_burst(c->local_endpoint(), burst), 3u);
+  std::string got;
+  while (auto d = c->try_receive()) got += d->data;
+  EXPECT_EQ(got, "(sense_body 1)(see 1)(think)");
+  EXPECT_EQ(server->send_burst(Endpoint{"127.0.0.1", 1}, burst), 3u);
+  EXPECT_EQ(server->stats().sent, 3u);
+  EXPECT_EQ(server->stats().send_errors, 3u);
 }
 
 TEST(MemoryTransport, ReplyPortAndDrops) {

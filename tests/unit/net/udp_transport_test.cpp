@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <unordered_set>
+#include <vector>
 
 using namespace std::chrono_literals;
 using unison::net::Endpoint;
@@ -208,4 +209,41 @@ TEST(ReadySet, FlagsOnlyTheReadableSockets) {
   ASSERT_EQ(grown.size(), 6u);
   EXPECT_EQ(grown[5], 1);
   EXPECT_EQ(grown[0], 0);
+}
+
+// The server's sensor bursts: send_burst hands 150 datagrams to the kernel in sendmmsg chunks of
+// 64; the receiver takes them with recvmmsg 8 at a time and hands them out one by one, in order,
+// each with its sender, and has_queued() tells when datagrams already read are still held.
+TEST(UdpTransport, BurstsKeepOrderAndSenders) {
+  auto tx = open_or_die();
+  auto tx2 = open_or_die();
+  auto rx = open_or_die();
+  std::vector<std::string> burst;
+  for (int i = 0; i < 150; ++i) burst.push_back("(msg " + std::to_string(i) + ")" + std::string(1, '\0'));
+  EXPECT_EQ(tx.send_burst(rx.local_endpoint(), burst), burst.size());
+  EXPECT_EQ(tx.stats().sent, burst.size());
+  EXPECT_EQ(tx.send_burst(rx.local_endpoint(), std::span<const std::string>{}), 0u);
+  ASSERT_TRUE(tx2.send(rx.local_endpoint(), "(other)"));
+  EXPECT_FALSE(rx.has_queued());  // nothing read from the socket yet
+  std::size_t got = 0, held = 0;
+  while (auto d = rx.receive(got < burst.size() ? 1000ms : 0ms)) {
+    if (got < burst.size()) {
+      ASSERT_EQ(d->data, burst[got]) << "datagram " << got;
+      EXPECT_EQ(d->from, tx.local_endpoint());
+    } else {
+      EXPECT_EQ(d->data, "(other)");
+      EXPECT_EQ(d->from, tx2.local_endpoint());  // the cached sender text follows a new sender
+    }
+    ++got;
+    if (rx.has_queued()) ++held;
+  }
+  EXPECT_EQ(got, burst.size() + 1);
+  EXPECT_GT(held, 100u);  // most were handed out from recvmmsg batches, not read one by one
+  EXPECT_FALSE(rx.has_queued());
+  EXPECT_EQ(rx.stats().received, burst.size() + 1);
+  std::printf("[ burst ] %zu datagrams in order, %zu handed out from a batch already read\n", got, held);
+  // An unresolvable destination fails the whole burst and counts every datagram.
+  const std::vector<std::string> two{"a", "b"};
+  EXPECT_EQ(tx.send_burst(Endpoint{"no.such.host.invalid", 1}, two), 0u);
+  EXPECT_EQ(tx.stats().send_errors, 2u);
 }

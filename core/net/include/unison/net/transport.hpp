@@ -41,6 +41,12 @@ class Transport {
   /// Sends one datagram. An error names the destination and the system's reason; UDP gives no
   /// delivery guarantee, so success only means "handed to the network".
   virtual Expected<void> send(const Endpoint& to, std::string_view data) = 0;
+  /// Sends `datagrams` to one destination, in order and back to back: the same datagrams as one
+  /// send() each, but UDP hands a whole burst to the kernel with one sendmmsg(2), so that the
+  /// receiver finds it queued when it wakes (one wake-up per burst instead of, when the woken
+  /// receiver preempts the sender after a sendto, one per datagram) and the sender makes one
+  /// system call. Returns how many were handed to the network; failures are counted in stats().
+  virtual std::size_t send_burst(const Endpoint& to, std::span<const std::string> datagrams);
   /// The next datagram if one is waiting, without blocking.
   virtual std::optional<Datagram> try_receive() = 0;
   /// The next datagram, waiting at most `timeout`; nullopt on timeout. timeout 0 = try_receive.

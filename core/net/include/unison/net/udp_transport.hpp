@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "unison/base/expected.hpp"
@@ -38,11 +39,17 @@ class UdpTransport final : public Transport {
   ~UdpTransport() override;
 
   Expected<void> send(const Endpoint& to, std::string_view data) override;
+  /// One sendmmsg(2) per 64 datagrams; a full send buffer is waited for as in send().
+  std::size_t send_burst(const Endpoint& to, std::span<const std::string> datagrams) override;
+  /// Reads with recvmmsg(2), up to 8 datagrams a call, and hands them out one at a time: a
+  /// client woken by a burst (sense_body, see, think) drains it with one system call.
   std::optional<Datagram> try_receive() override;
   std::optional<Datagram> receive(std::chrono::milliseconds timeout) override;
   [[nodiscard]] Endpoint local_endpoint() const override;
   [[nodiscard]] TransportStats stats() const override;
   [[nodiscard]] int poll_descriptor() const override;
+  /// True when the last read took more datagrams from the socket than were handed out yet.
+  [[nodiscard]] bool has_queued() const override;
 
  private:
   struct Impl;
