@@ -17,6 +17,23 @@ bool better_claim(const Entry& a, const Entry& b) {
 
 }  // namespace
 
+bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p) {
+  if (mine.task != Task::ReceivePass || !mine.partner || own.mode != PlayMode::PlayOn || !own.ball_known)
+    return false;
+  const Mate* passer = own.mate(*mine.partner);
+  const Mate* self = own.mate(own.viewer);
+  if (!passer || !self || !passer->claim || passer->claim->pass_to != own.viewer) return false;
+  const Vec2 vel = own.ball.vel;
+  if (vel.length() < p.claim_hold_speed) return false;
+  // The pass itself, not the first kick of a multi-kick pass (which keeps the ball at the passer
+  // and leaves the receiver's receive_pass valid): the ball heads for this agent and leaves the
+  // passer's reach next step.
+  const Vec2 to_me = self->state.pos - own.ball.pos;
+  if (std::fabs((to_me.dir() - vel.dir()).deg()) > p.pass_played_cone) return false;
+  const double reach = m.type_of(*passer).kickable_area(m.prm().server.ball_size);
+  return passer->state.pos.dist(own.ball.pos + vel) > reach;
+}
+
 TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,
                            const FormationSet& f, const CoordParams& p, bool always_recompute) {
   TeamDecision d;
@@ -116,6 +133,17 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         }
       }
     }
+    if (!frozen && pass_played(own, d.mine, m, p)) {
+      // The cycle after the pass: the passer said it passes to this agent and the ball flies (the
+      // passer's said post-kick ball or an own sighting), while this view may still see the passer
+      // at the ball. The ball is this agent's: it goes to it (the others yield to the passer's claim
+      // until they hear this agent's).
+      const TeamAssignment a = assign_team_ball_to(own, m, f, p, me);
+      if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
+        d.mine = *x;
+        d.took_over = true;
+      }
+    }
   } else if (d.mine.task == Task::Go2Ball) {
     // Conflicts on the ball, seen through the simulation.
     for (const auto& e : sim) {
@@ -206,7 +234,12 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
   mem_.setplay_elapsed = static_cast<int>(wm.time() - mode_start_);
   // 2.-4. Views, assignments, own part.
   TeamView own = build_own_view(wm, mem_, params_.view);
-  own.claims_on = comm;
+  for (Unum u = 1; u <= kMaxPlayers && comm && !own.hearing; ++u)
+    own.hearing = u != me && wm.heard_age(u) <= params_.view.hearing_window;
+  // The said intents resolve ball conflicts only while says arrive: in a breakdown every agent
+  // still has its own claim but hears none, and each would keep the ball as the unchallenged
+  // incumbent; the mental simulation resolves the conflicts then, as without communication.
+  own.claims_on = own.hearing;
   std::vector<TeamView> views;
   views.reserve(own.mates.size());
   for (const auto& m : own.mates)

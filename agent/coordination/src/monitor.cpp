@@ -1,5 +1,8 @@
 #include "unison/coordination/monitor.hpp"
 
+#include "unison/base/rng.hpp"
+#include "unison/sim/physics.hpp"
+
 namespace unison::coordination {
 
 bool StuckDetector::update(const predictor::Dynamics& delta, const predictor::MotionState& before,
@@ -79,6 +82,25 @@ bool handler_slot(Cycle time) { return time % 3 != 0; }
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball) {
   if (handler_slot(time)) return i_handle_ball;
   return static_cast<Unum>((time / 3) % kMaxPlayers) + 1 == me;
+}
+
+std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const BallState& ball,
+                                              const Kick& kick, const PlayerType& type,
+                                              const ServerParams& sp) {
+  PlayerState p = self;
+  BallState b = ball;
+  b.accel = {};
+  ZeroNoiseRng rng;
+  if (!sim::apply_kick(p, b, kick, type, sp, PlayMode::PlayOn, rng).kicked) return std::nullopt;
+  BallState next = b;
+  sim::move_ball(next, sp, rng);
+  sim::move_player(p, type, sp, rng);
+  KickedBall k;
+  k.said.pos = ball.pos;
+  // The velocity of the step (next.pos - pos): decay applies after the move in rcssserver.
+  k.said.vel = next.pos - ball.pos;
+  k.leaves = p.pos.dist(next.pos) > type.kickable_area(sp.ball_size);
+  return k;
 }
 
 }  // namespace unison::coordination

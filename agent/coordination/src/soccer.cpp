@@ -217,6 +217,11 @@ bool has_ball(const TeamView& v, const Mate& r, const CostModel& m, const CoordP
   if (r.unum != v.viewer && r.claim && r.claim->age == 0 && r.claim->handling &&
       (r.claim->pass_to || r.claim->cost <= 0.0) && v.ball.vel.length() < p.claim_hold_speed)
     margin = std::max(margin, p.claim_hold_margin);
+  // Without a said claim: a teammate that handled the ball last cycle in this view (went to it or
+  // held it) holds a slow ball within this view's uncertainty of it (the viewer's ball may be some
+  // cycles old while the holder stops it: the receiver of its pass must see it hold the ball).
+  if (r.unum != v.viewer && is_ball_handling(r.previous) && v.ball.vel.length() < p.claim_hold_speed)
+    margin = std::max(margin, kHolderMargin + std::min(p.holder_sigma_max, v.ball_sigma));
   return r.state.pos.dist(v.ball.pos) <= m.type_of(r).kickable_area(m.prm().server.ball_size) + margin;
 }
 
@@ -277,32 +282,49 @@ std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const Cost
   }
   const double holder_x = to_own(v, r.state.pos).x;
   const bool pressed = nearest_opp_dist(v, r.state.pos) < p.pressure_dist;
-  std::optional<PassChoice> best;
-  for (const auto& k : v.mates) {
-    if (k.unum == r.unum || k.stuck || k.goalie || !k.known || k.sigma > p.receiver_max_sigma) continue;
+  // The score of k as a receiver when it passes every test with `slack` [m] to spare (a negative
+  // slack relaxes them), else nothing.
+  const auto score_of = [&](const Mate& k, double slack) -> std::optional<double> {
+    if (k.unum == r.unum || k.stuck || k.goalie || !k.known || k.sigma > p.receiver_max_sigma) return {};
     const double dist = k.state.pos.dist(ball);
-    if (dist < p.pass_min || dist > p.pass_max) continue;
+    if (dist < p.pass_min + slack || dist > p.pass_max - slack) return {};
     const double kx = to_own(v, k.state.pos).x;
-    if (!(kx >= holder_x + p.pass_gain || (pressed && kx >= holder_x - p.pass_back_max))) continue;
-    if (nearest_opp_dist(v, k.state.pos) < p.receiver_free) continue;
+    if (!(kx >= holder_x + p.pass_gain + slack || (pressed && kx >= holder_x - p.pass_back_max + slack)))
+      return {};
+    const double free = nearest_opp_dist(v, k.state.pos);
+    if (free < p.receiver_free + slack) return {};
     const Vec2 dir = (k.state.pos - ball) / dist;
-    bool open = true;
     for (const auto& o : v.opps) {
       const Vec2 rel = o.pos - ball;
       const double along = rel.dot(dir);
       if (along < 0.0 || along > dist + 1.0) continue;
-      if (std::fabs(rel.cross(dir)) < p.lane_width + p.lane_growth * along) {
-        open = false;
-        break;
-      }
+      if (std::fabs(rel.cross(dir)) < p.lane_width + slack + p.lane_growth * along) return {};
     }
-    if (!open) continue;
-    double score = kx - 0.1 * dist + 0.3 * std::min(8.0, nearest_opp_dist(v, k.state.pos));
+    double score = kx - 0.1 * dist + 0.3 * std::min(8.0, free);
     // Keep the receiver chosen last cycle (so that the receiver's receive_pass stays valid).
     if (r.previous == Task::Pass2Player && r.previous_partner == k.unum) score += 3.0;
     // ... and the one it said (the receiver heard it and waits for this pass).
     if (r.claim && r.claim->pass_to == k.unum) score += 8.0;
-    if (!best || score > best->score) best = PassChoice{k.unum, k.state.pos, score};  // ties: lower unum
+    return score;
+  };
+  std::optional<PassChoice> best;
+  if (r.unum != v.viewer) {
+    // A teammate's pass as this view predicts it: its best candidate.
+    for (const auto& k : v.mates)
+      if (const auto sc = score_of(k, 0.0); sc && (!best || *sc > best->score))
+        best = PassChoice{k.unum, k.state.pos, *sc};  // ties: lower unum
+    return best;
+  }
+  // The viewer's own pass: a clear choice (see pass_silent_margin).
+  const double slack = v.hearing ? 0.0 : p.pass_silent_slack;
+  const double margin = v.hearing ? p.pass_heard_margin : p.pass_silent_margin;
+  for (const auto& k : v.mates)
+    if (const auto sc = score_of(k, slack); sc && (!best || *sc > best->score))
+      best = PassChoice{k.unum, k.state.pos, *sc};
+  if (!best || margin <= 0.0) return best;
+  for (const auto& k : v.mates) {
+    if (k.unum == best->receiver) continue;
+    if (const auto sc = score_of(k, -slack); sc && *sc > best->score - margin) return std::nullopt;
   }
   return best;
 }

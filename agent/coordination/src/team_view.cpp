@@ -68,8 +68,11 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
       // Not seen this cycle: it went on with its task since (the track only knows its decayed
       // velocity, which a running player renews every cycle).
       // Not for go2ball: believing a teammate runs to the ball because we assigned it would
-      // confirm itself (and leave the ball to nobody when it does not).
-      if (const auto& tgt = mem.previous_target[iu]; e->age > 0 && tgt && mem.previous[iu] != Task::Go2Ball) {
+      // confirm itself (and leave the ball to nobody when it does not). Not for pass2player: its
+      // target is where the ball is kicked to (the receiver), while the passer stays at the ball
+      // (moving it away would make the pass infeasible in this view and the receiver not wait).
+      if (const auto& tgt = mem.previous_target[iu];
+          e->age > 0 && tgt && mem.previous[iu] != Task::Go2Ball && mem.previous[iu] != Task::Pass2Player) {
         const Task prev = mem.previous[iu];
         const double speed = (prev == Task::GoHome || prev == Task::SetPlay || prev == Task::Goalie)
                                  ? p.home_speed

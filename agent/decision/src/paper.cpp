@@ -70,6 +70,7 @@ void Brain::play_paper(const WorldModel& wm, Decision& d) {
   }
   d.assignment = std::move(team);
   paper_prev_task_ = paper_task_;
+  paper_prev_partner_ = paper_partner_;
   paper_task_ = td.mine.task;
   paper_partner_ = td.mine.partner;
   paper_cost_ = td.mine.cost;
@@ -144,9 +145,15 @@ void Brain::execute_task(const WorldModel& wm, const coordination::TeamDecision&
       }
       break;
     case Task::Pass2Player:
-      if (kickable && me.target && paper_prev_task_ != Task::Pass2Player) {
-        // The first cycle of a pass: keep the ball and say the receiver (paper_say), so that the
-        // receiver, hearing it, decides receive_pass in the cycle of the kick; not when pressed.
+      // Announced: the same pass was said last cycle, in a ball handler's slot when teammates hear
+      // us (in the other slots another teammate speaks too and a listener hears only one).
+      if (kickable && me.target &&
+          !(paper_prev_task_ == Task::Pass2Player && paper_prev_partner_ == me.partner &&
+            (!comm_ || pass_announced_ == me.partner))) {
+        // The first cycle of a pass (or of a pass to another receiver than the one said last
+        // cycle, or said when another teammate spoke too): keep the ball and say the receiver
+        // (paper_say), so that the receiver, hearing it, decides receive_pass in the cycle of the
+        // kick; not when pressed.
         bool pressed = false;
         for (const auto& p : wm.players())
           pressed = pressed || (p.side == opposite(us) && p.age <= 2 &&
@@ -270,24 +277,41 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // passer speaks whenever it passes (the receiver must hear it before the kick).
   if (!wm.self().localized) {
     coord_->note_said(std::nullopt, wm.time());
+    pass_announced_.reset();
     return;
   }
   const bool handles = paper_task_ && coordination::is_ball_handling(*paper_task_);
   const bool passes = paper_task_ == Task::Pass2Player && paper_partner_;
   const bool challenges = paper_challenge_.has_value() && !handles;
-  if (!passes && !challenges && !coordination::speaks_now(wm.time(), wm.unum(), handles)) {
+  const auto& b = wm.ball();
+  // A kick this cycle: the ball it sends (coordination::ball_after_own_kick). A kick that plays
+  // the ball away is said at once, whatever the schedule, so that the teammates learn of it one
+  // cycle later instead of when they next see the ball (the receiver of a pass goes to it, the
+  // others stop believing the kicker holds it).
+  std::optional<coordination::KickedBall> kicked;
+  if (d.body && b.known && wm.play_mode() == PlayMode::PlayOn)
+    if (const auto* k = std::get_if<Kick>(&*d.body))
+      kicked =
+          coordination::ball_after_own_kick(wm.self().state, b.state, *k, wm.my_type(), wm.server_params());
+  const bool kicks_away = kicked && kicked->leaves;
+  if (!passes && !challenges && !kicks_away && !coordination::speaks_now(wm.time(), wm.unum(), handles)) {
     coord_->note_said(std::nullopt, wm.time());
+    pass_announced_.reset();
     return;
   }
-  const auto& b = wm.ball();
   TeamSay s{wm.self().state.pos, std::nullopt, std::nullopt, coord_->stuck()};
-  if (b.known && b.pos_age <= 1 && !b.from_heard) {
+  if (kicked) {
+    s.ball = kicked->said.pos;
+    s.ball_vel = kicked->said.vel;
+  } else if (b.known && b.pos_age <= 1 && !b.from_heard) {
     s.ball = b.state.pos;
     s.ball_vel = b.state.vel;
   }
   SayIntent in;
-  // The ball leaves with a shot or a clearance, and a tackle freezes the player: its claim ends now.
-  const bool leaves = d.action == "shoot" || d.action == "clear" || d.action == "tackle";
+  // The ball leaves with a shot or a clearance (not the first kick of a two-kick plan, after which
+  // the ball is still at the foot), and a tackle freezes the player: its claim ends now.
+  const bool leaves =
+      ((d.action == "shoot" || d.action == "clear") && (!kicked || kicked->leaves)) || d.action == "tackle";
   in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
   if (challenges && wm.play_mode() == PlayMode::PlayOn) {
     in.handling = true;
@@ -300,6 +324,8 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
                                                                 static_cast<double>(kSayIntentMaxCost))));
     if (passes) in.pass_to = paper_partner_;
   }
+  pass_announced_.reset();
+  if (in.pass_to && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
   s.intent = in;
   coord_->note_said(in, wm.time());
   d.say = encode_say(s);

@@ -27,8 +27,12 @@ TEST(MentalSimulation, SameInputsGiveTheSameAssignmentOnEveryAgent) {
   CoordParams p;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> x(-45.0, 45.0), y(-30.0, 30.0), v(-1.5, 1.5);
-  int situations = 0, compared = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  int situations = 0, compared = 0, compared_silent = 0;
+  // Hearing: every agent's own assignment is the same. Silent: the viewer's own pass needs a
+  // margin that the other views do not ask (best_pass), so only the simulated team (each
+  // teammate's part from its own view) is the same on every agent.
+  for (int trial = 0; trial < 80; ++trial) {
+    const bool hearing = trial % 2 == 0;
     const auto t = random_team(rng);
     std::vector<Vec2> opps;
     for (int i = 0; i < 8; ++i) opps.push_back({x(rng), y(rng)});
@@ -39,10 +43,14 @@ TEST(MentalSimulation, SameInputsGiveTheSameAssignmentOnEveryAgent) {
     std::optional<TeamAssignment> first;
     std::optional<std::vector<Entry>> first_team;
     for (Unum agent = 1; agent <= 11; ++agent) {
-      const auto own = view(agent, t, ball, bv, opps);
+      auto own = view(agent, t, ball, bv, opps);
+      own.hearing = hearing;
       std::vector<TeamView> mates;
       for (const auto& m : own.mates)
-        if (m.unum != agent) mates.push_back(view(m.unum, t, ball, bv, opps));
+        if (m.unum != agent) {
+          mates.push_back(view(m.unum, t, ball, bv, opps));
+          mates.back().hearing = hearing;
+        }
       const auto m = env.model();  // each agent its own cost model (cache)
       const auto a = assign_team(own, m, test::formations(), p);
       const auto d = simulate_team(own, mates, m, test::formations(), p, /*always_recompute=*/true);
@@ -59,17 +67,25 @@ TEST(MentalSimulation, SameInputsGiveTheSameAssignmentOnEveryAgent) {
       }
       ASSERT_EQ(a.entries.size(), first->entries.size());
       for (std::size_t i = 0; i < a.entries.size(); ++i) {
+        EXPECT_EQ(d.team[i].task, (*first_team)[i].task) << "trial " << trial << " agent " << agent;
+        EXPECT_EQ(d.team[i].partner, (*first_team)[i].partner);
+        if (!hearing) {
+          ++compared_silent;
+          continue;
+        }
         EXPECT_EQ(a.entries[i].task, first->entries[i].task) << "trial " << trial << " agent " << agent;
         EXPECT_EQ(a.entries[i].partner, first->entries[i].partner);
         EXPECT_EQ(a.entries[i].cost, first->entries[i].cost);
-        EXPECT_EQ(d.team[i].task, (*first_team)[i].task);
         ++compared;
       }
       EXPECT_FALSE(d.yielded);
     }
     ++situations;
   }
-  std::printf("%d situations x 11 agents: %d team entries compared, all equal\n", situations, compared);
+  std::printf(
+      "%d situations x 11 agents: %d team entries compared (hearing), %d simulated ones (silent), all "
+      "equal\n",
+      situations, compared, compared_silent);
 }
 
 TEST(MentalSimulation, TeammateViewWithItsOwnBallChangesItsPart) {
@@ -231,6 +247,63 @@ TEST(Claims, SaidPassPartnerIsTheReceiverInEveryView) {
   EXPECT_FALSE(d10.yielded);
   EXPECT_EQ(d10.mine.task, Task::Go2Ball);
   std::printf("%d views agree on the said receiver\n", views);
+}
+
+}  // namespace
+}  // namespace unison::coordination
+
+// ------------------------------------------------------------------ the cycle after a pass
+namespace unison::coordination {
+namespace {
+
+using test::mate;
+using test::view;
+
+/// 4 passes to 9 (said last cycle); the ball is 1 m from 4, still within what the others' views
+/// count as 4 holding it (kickable area + the holder margin), 6 is a third field player.
+struct PassScene {
+  std::vector<Mate> mates() const {
+    std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(4, {0, 0}, 0.0), mate(6, {2, -9}, 90.0),
+                        mate(9, {14, 4}, 180.0)};
+    t[1].claim = Claim{0, true, 0.0, Unum{9}};
+    t[1].previous = Task::Pass2Player;
+    t[3].previous = Task::ReceivePass;
+    t[3].previous_partner = 4;
+    return t;
+  }
+  TeamDecision decide(Unum me, Vec2 ball_vel, const CostModel& m) const {
+    auto own = view(me, mates(), {0.9, 0.3}, ball_vel);
+    own.claims_on = true;
+    own.time = 101;
+    return simulate_team(own, {}, m, test::formations(), CoordParams{});
+  }
+};
+
+TEST(PassPlayed, TheReceiverGoesToTheKickedBallTheOthersLeaveIt) {
+  test::Env env;
+  const auto m = env.model();
+  const PassScene s;
+  // Held (the pass_prepare cycle): 4 holds the ball in 9's view, 9 waits for the pass.
+  const auto held = s.decide(9, {0.0, 0.0}, m);
+  EXPECT_EQ(held.mine.task, Task::ReceivePass);
+  EXPECT_FALSE(pass_played(view(9, s.mates(), {0.9, 0.3}), held.mine, m, CoordParams{}));
+  // Kicked (the passer said the post-kick ball): 9's view still counts 4 at the ball (pass2player,
+  // receive_pass), but the ball flies: 9 goes to it.
+  // The first kick of a multi-kick pass moves the ball fast but not towards 9 (the passer kicks
+  // again next cycle): 9 keeps waiting for the pass.
+  EXPECT_EQ(s.decide(9, {0.2, -1.2}, m).mine.task, Task::ReceivePass);
+  const Vec2 kicked{1.9, 0.55};
+  const auto d9 = s.decide(9, kicked, m);
+  EXPECT_EQ(test::entry(d9.own, 9).task, Task::ReceivePass);
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+  EXPECT_TRUE(d9.took_over);
+  // The third player does not go (the passer's claim), so exactly one of 6 and 9 handles it.
+  const auto d6 = s.decide(6, kicked, m);
+  EXPECT_FALSE(is_ball_handling(d6.mine.task));
+  std::printf("pass played: held -> %s, kicked -> %s (own view %s), third -> %s\n",
+              std::string(task_name(held.mine.task)).c_str(), std::string(task_name(d9.mine.task)).c_str(),
+              std::string(task_name(test::entry(d9.own, 9).task)).c_str(),
+              std::string(task_name(d6.mine.task)).c_str());
 }
 
 }  // namespace

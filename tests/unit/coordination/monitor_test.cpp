@@ -171,3 +171,52 @@ TEST(SayCodec, IntentRoundTripsInTheTenthCharacter) {
 
 }  // namespace
 }  // namespace unison
+
+// ------------------------------------------------------------------ the kicker's said ball
+#include "unison/base/rng.hpp"
+#include "unison/sim/physics.hpp"
+
+namespace unison::coordination {
+namespace {
+
+TEST(KickedBall, TheListenersStepOfTheSaidBallIsTheKickedBallsStep) {
+  // The listener moves the said ball one free step (world_model's heard ball): that must give the
+  // ball the kick makes, for kicks that play it away and for a soft one that keeps it at the foot.
+  const ServerParams sp{};
+  const PlayerType type{};
+  PlayerState self;
+  self.pos = {10.0, 5.0};
+  self.body = Angle::deg(30.0);
+  int checked = 0, away = 0;
+  for (double power : {5.0, 40.0, 100.0})
+    for (double dir : {-60.0, 0.0, 45.0}) {
+      const BallState ball{{10.4, 5.3}, {0.1, -0.05}, {}};
+      const auto k = ball_after_own_kick(self, ball, Kick{power, dir}, type, sp);
+      ASSERT_TRUE(k.has_value());
+      EXPECT_EQ(k->said.pos, ball.pos);
+      // The truth: the kick, noise-free, then one step.
+      PlayerState p = self;
+      BallState truth = ball;
+      ZeroNoiseRng rng;
+      sim::apply_kick(p, truth, Kick{power, dir}, type, sp, PlayMode::PlayOn, rng);
+      sim::move_ball(truth, sp, rng);
+      BallState heard{k->said.pos, k->said.vel, {}};
+      sim::move_ball(heard, sp, rng);
+      EXPECT_NEAR(heard.pos.dist(truth.pos), 0.0, 1e-9) << power << " " << dir;
+      EXPECT_NEAR(heard.vel.dist(truth.vel), 0.0, 1e-9) << power << " " << dir;
+      if (power >= 100.0) {
+        EXPECT_TRUE(k->leaves) << dir;
+      }
+      if (power <= 5.0) {
+        EXPECT_FALSE(k->leaves) << dir;
+      }
+      away += k->leaves;
+      ++checked;
+    }
+  // Out of reach: no kick, nothing to say.
+  EXPECT_FALSE(ball_after_own_kick(self, BallState{{14.0, 5.0}, {}, {}}, Kick{100, 0}, type, sp).has_value());
+  std::printf("kicked-ball says checked: %d kicks, %d play the ball away\n", checked, away);
+}
+
+}  // namespace
+}  // namespace unison::coordination

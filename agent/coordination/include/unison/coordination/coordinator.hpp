@@ -47,6 +47,14 @@ struct TeamDecision {
   int views_computed = 0;             ///< teammate views whose assignment had to be recomputed
 };
 
+/// The pass to the viewer has been played (the claim rule of the cycle after a pass): its own part
+/// is receive_pass from `mine.partner`, that passer's fresh said intent is a pass to the viewer and
+/// the ball moves at least claim_hold_speed towards the viewer (within pass_played_cone) and leaves
+/// the passer's kickable area next step (kicked away, not held or prepared by a first kick). Then
+/// the receiver goes to the ball although its view may still show the passer at it (communication
+/// on only).
+bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p);
+
 /// Pure core: own view + the teammates' views (any order; a view equal to `own` except for its
 /// viewer is not recomputed unless `always_recompute`).
 TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,

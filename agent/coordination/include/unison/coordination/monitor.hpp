@@ -20,6 +20,7 @@
 
 #include "unison/base/ids.hpp"
 #include "unison/model/commands.hpp"
+#include "unison/model/state.hpp"
 #include "unison/predictor/dynamics.hpp"
 #include "unison/worldmodel/world_model.hpp"
 
@@ -93,5 +94,20 @@ class DeadDetector {
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball);
 /// The cycles that belong to the ball handler (time % 3 != 0).
 bool handler_slot(Cycle time);
+
+/// The ball a kicker tells its teammates in the cycle of its kick (the say is heard next cycle and
+/// the listener moves the said ball one free step: world_model / build_teammate_view): the
+/// position now and the velocity the kick gives it (rcssserver: the kick's acceleration, capped at
+/// ball_accel_max, is added to the velocity before the step), so that the listeners learn of the
+/// kick one cycle after it instead of when they next see the ball. `leaves`: the ball is out of
+/// the kicker's kickable area after the step (the kick plays it away: a shot's or a clearance's
+/// claim ends; the first kick of a two-kick plan keeps it).
+struct KickedBall {
+  BallState said{};     ///< [m, m/cycle] position now, velocity right after the kick
+  bool leaves = false;  ///< not kickable by the kicker next cycle (its own motion included)
+};
+std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const BallState& ball,
+                                              const Kick& kick, const PlayerType& type,
+                                              const ServerParams& sp);
 
 }  // namespace unison::coordination

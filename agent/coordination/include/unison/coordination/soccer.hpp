@@ -27,16 +27,31 @@ enum class Method { Greedy, Optimal };
 
 struct CoordParams {
   ViewParams view{};
-  double shoot_dist = 22.0;           ///< [m] shoot2goal feasible when the goal centre is closer
-  double pass_min = 5.0;              ///< [m]
-  double pass_max = 32.0;             ///< [m]
-  double lane_width = 1.6;            ///< [m] an opponent closer to the pass line blocks it ...
-  double lane_growth = 0.09;          ///< [m/m] ... plus this per metre along the line
-  double receiver_free = 2.5;         ///< [m] a receiver with an opponent this close is not a target
-  double pass_gain = 4.0;             ///< [m] a pass must advance the ball this much (own-frame x) ...
-  double pressure_dist = 4.0;         ///< [m] ... unless an opponent is this close to the holder
-  double pass_back_max = 12.0;        ///< [m] under pressure, a pass may go back at most this far
-  double receiver_max_sigma = 4.0;    ///< [m] only teammates believed this well are pass targets
+  double shoot_dist = 22.0;         ///< [m] shoot2goal feasible when the goal centre is closer
+  double pass_min = 5.0;            ///< [m]
+  double pass_max = 32.0;           ///< [m]
+  double lane_width = 1.6;          ///< [m] an opponent closer to the pass line blocks it ...
+  double lane_growth = 0.09;        ///< [m/m] ... plus this per metre along the line
+  double receiver_free = 2.5;       ///< [m] a receiver with an opponent this close is not a target
+  double pass_gain = 4.0;           ///< [m] a pass must advance the ball this much (own-frame x) ...
+  double pressure_dist = 4.0;       ///< [m] ... unless an opponent is this close to the holder
+  double pass_back_max = 12.0;      ///< [m] under pressure, a pass may go back at most this far
+  double receiver_max_sigma = 4.0;  ///< [m] only teammates believed this well are pass targets
+  // A silent pass (the receiver cannot hear who is meant: communication off or broken down,
+  // TeamView::hearing false) is matched only when the receiver's own view, built from other
+  // sightings, picks the same receiver. The passer therefore plays it only when its choice is
+  // robust to the difference of two views: its receiver passes every test with this slack to
+  // spare, and beats every teammate that passes them with this slack against it by the margin.
+  // Off by default: measured over 3 games --comm=off (seeds 1-3), margin 2.5 / slack 0.8 gave the
+  // same pass-match (68%, 15/22 and 14/21) as none (68%, 23/34) with a third fewer passes: the
+  // silent mismatches come mostly from the holder itself (which view believes it holds the ball,
+  // shoots or is pressed), not from near-tied receivers.
+  double pass_silent_margin = 0.0;    ///< [score ~ m of own-frame x] over the runner-up when silent
+                                      ///  (2.5 was tried)
+  double pass_heard_margin = 0.0;     ///< [score] the same when the receiver hears the said receiver
+  double pass_silent_slack = 0.0;     ///< [m] on the receiver's free space, the lane width and the
+                                      ///  pass gain / distance limits (0.8 was tried: the views'
+                                      ///  position error of a teammate seen recently)
   double dribble_space = 5.0;         ///< [m] dribble feasible when no opponent this close ahead ...
   double dribble_cone = 60.0;         ///< [deg] ... inside this half-angle towards the goal
   double dribble_step = 8.0;          ///< [m] the dribble target: this far ahead
@@ -55,8 +70,13 @@ struct CoordParams {
   double claim_hold_margin = 1.0;     ///< [m] a teammate that said it is at the ball / passes holds it
                                       ///  in every view while the ball is this close beyond its kickable area
   double claim_hold_speed = 0.8;      ///< [m/cycle] ... and slower than this (a held ball, not a kicked one)
-  double claim_take_margin = 3.0;     ///< [cycles] a newcomer takes the ball from a teammate that said it
-                                      ///  handles it only when it is faster by more than this
+  double pass_played_cone =
+      25.0;  ///< [deg] a pass played to the viewer heads for it within this (pass_played)
+  double holder_sigma_max = 1.0;   ///< [m] a teammate that handled the ball last cycle holds a slow
+                                   ///  ball within its kickable area + the view's ball sigma, at
+                                   ///  most this much (has_ball)
+  double claim_take_margin = 3.0;  ///< [cycles] a newcomer takes the ball from a teammate that said it
+                                   ///  handles it only when it is faster by more than this
   Method method = Method::Greedy;
 };
 
@@ -142,7 +162,8 @@ double move_lower_bound(const Mate& r, const Vec2& target, const PlayerType& typ
 Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p);
 /// The mate controls the ball in this view (the viewer: exact kickable area; others: within the
 /// kickable area of their type by their believed distance, or within claim_hold_margin more when
-/// it said last cycle that it is at the ball or passes).
+/// it said last cycle that it is at the ball or passes, or within the view's ball sigma (at most
+/// holder_sigma_max) more when it handled the ball last cycle in this view and the ball is slow).
 bool has_ball(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p = {});
 /// F(r, get_unstuck): only a stuck robot; F(r, a) = false for every other a when r is stuck.
 bool feasible_get_unstuck(const Mate& r);
@@ -151,7 +172,12 @@ bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const 
 /// F(r, pass2player(k)) for the k best_pass() chooses: controls the ball and some teammate is in
 /// range with a clear lane, free of opponents, and the pass gains ground (or r is pressed). A
 /// teammate other than the viewer that said last cycle it passes to k passes to k (its choice was
-/// made in its own view; the others take it as evidence rather than recompute it).
+/// made in its own view; the others take it as evidence rather than recompute it). The viewer's
+/// own pass (r is the viewer) must be a clear choice: k passes the tests with pass_silent_slack to
+/// spare and its score beats every candidate passing them with the slack granted by the margin
+/// (pass_silent_margin when the view is not hearing, else pass_heard_margin); the other views
+/// predict r's pass as their best candidate without margin, so that a receiver that is clearly
+/// best in the passer's view is also the best in its own.
 std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const CostModel& m,
                                     const CoordParams& p);
 /// F(r, dribble): controls the ball, play-on, and no opponent close in the cone to the goal.

@@ -61,8 +61,13 @@ struct TeamView {
   double ball_sigma = 100.0;   ///< [m]
   std::vector<Mate> mates;     ///< alive teammates (the viewer included), sorted by unum
   std::vector<Opponent> opps;  ///< opponents believed (tracks of the other side)
-  bool claims_on = false;      ///< teammates' said intents are heard (communication on): the
-                               ///  coordinator resolves ball conflicts by them (coordinator.hpp)
+  bool claims_on = false;      ///< teammates' said intents are heard (communication on and
+                               ///  `hearing`): the coordinator resolves ball conflicts by them
+                               ///  (coordinator.hpp)
+  bool hearing = false;        ///< communication on and a teammate was heard lately
+                               ///  (ViewParams::hearing_window): what this agent says is heard
+                               ///  too (a breakdown silences both ways), so a pass receiver
+                               ///  learns the receiver from the passer's say (best_pass)
 
   [[nodiscard]] const Mate* mate(Unum u) const;
   [[nodiscard]] int index_of(Unum u) const;  ///< -1 when not in the view
@@ -92,6 +97,10 @@ struct ViewParams {
   double home_speed = 0.5;                ///< [m/cycle] the same for gohome / set_play
   int claim_max_age = 1;                  ///< [cycles] said intents older than this are not used (the
                                           ///  ball handler speaks 2 cycles of 3: speaks_now)
+  int hearing_window = 6;                 ///< [cycles] a view is `hearing` while some teammate was heard
+                                          ///  this recently (speaks_now: the ball handler 2 cycles of 3,
+                                          ///  one other every third; the own turn and a cycle without a
+                                          ///  handler leave gaps of up to 5 cycles)
 };
 
 /// The viewer's own view, from its world model.

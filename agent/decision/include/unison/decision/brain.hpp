@@ -145,6 +145,9 @@ class Brain {
   std::optional<coordination::Task> paper_task_{};       ///< this cycle's own task (for the say schedule)
   std::optional<coordination::Task> paper_prev_task_{};  ///< last cycle's own task (pass commitment)
   std::optional<Unum> paper_partner_{};                  ///< this cycle's own partner (said with pass2player)
+  std::optional<Unum> paper_prev_partner_{};             ///< last cycle's own partner (pass commitment)
+  std::optional<Unum> pass_announced_{};     ///< the receiver said last cycle in a ball handler's slot
+                                             ///  (coordination::handler_slot: no other teammate spoke)
   std::optional<double> paper_cost_{};       ///< [cycles] this cycle's own cost (said with the claim)
   std::optional<double> paper_challenge_{};  ///< [cycles] this cycle's challenge on the ball (said)
   PlayMode last_mode_ = PlayMode::Null;
