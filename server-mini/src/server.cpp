@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "coach/scan.hpp"
 #include "server_internal.hpp"
 #include "unison/protocol/monitor.hpp"
 #include "unison/protocol/sexpr.hpp"
@@ -22,26 +23,9 @@ std::uint64_t clock_seed() {
   return static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
 }
 
-/// rcssserver's say character set (player.cpp say): [-0-9a-zA-Z ().+*/?<>_].
-bool say_char_ok(char c) {
-  const auto u = static_cast<unsigned char>(c);
-  if (std::isalnum(u)) return true;
-  switch (c) {
-    case '-':
-    case ' ':
-    case '(':
-    case ')':
-    case '.':
-    case '+':
-    case '*':
-    case '/':
-    case '?':
-    case '<':
-    case '>':
-    case '_': return true;
-    default: return false;
-  }
-}
+/// rcssserver's say character set (player.cpp say): [-0-9a-zA-Z ().+*/?<>_], the command-name
+/// set plus the space and the parentheses.
+bool say_char_ok(char c) { return detail::command_char(c) || c == ' ' || c == '(' || c == ')'; }
 
 /// The top-level (...) groups of a datagram, so that the commands before a bad one still run
 /// (rcssserver executes each command as it parses it). nullopt when text outside parentheses
