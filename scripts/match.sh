@@ -283,6 +283,9 @@ running_cycles() {  # cycles reached by the games still running (their incomplet
   echo "$sum"
 }
 progress() {
+  # Only when it is shown: its tail/grep/awk pipelines, once a second, cost ~5% of a 2-core
+  # machine during a match (forks are expensive on a VM), which the players then lack.
+  [ -t 2 ] || [ "${1:-}" = force ] || return 0
   local el rc_now total rate eta
   el=$(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.1f", b-a}')
   rc_now=$(running_cycles)

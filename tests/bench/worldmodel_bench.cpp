@@ -18,7 +18,7 @@ void run(benchmark::State& state, bool seeded) {
     state.SkipWithError("fixture missing");
     return;
   }
-  std::size_t i = 0, flags = 0, n = 0;
+  std::size_t i = 0, flags = 0, n = 0, iterations = 0;
   for (auto _ : state) {
     const auto& fr = fs[i++ % fs.size()];
     unison::LocalizationInput in;
@@ -29,11 +29,13 @@ void run(benchmark::State& state, bool seeded) {
       in.seed = unison::PoseSeed{fr.true_pos + unison::Vec2{0.5, -0.3},
                                  unison::Angle::deg(fr.true_body_deg + fr.true_neck_deg + 3), 1.0, 10.0};
     auto r = unison::localize(in);
+    if (r) iterations += static_cast<std::size_t>(r->iterations);
     benchmark::DoNotOptimize(r);
     flags += fr.flags.size();
     ++n;
   }
   state.counters["flags_per_see"] = static_cast<double>(flags) / static_cast<double>(n);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(n);
 }
 
 void BM_LocalizeUnseeded(benchmark::State& s) { run(s, false); }

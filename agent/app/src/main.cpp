@@ -144,7 +144,9 @@ int main(int argc, char** argv) {
       s.synch ? "synch" : "real-time", s.decisions, s.datagrams, s.garbage, s.server_errors, s.sent);
   const auto& ws = client.world().stats();
   std::fprintf(stderr,
-               "  world model: %d sees (%d localized, %d failed), %d sense_bodies, %d hears (%d team says)\n",
-               ws.sees, ws.localizations, ws.localization_failures, ws.sense_bodies, ws.hears, ws.heard_says);
+               "  world model: %d sees (%d localized, %d failed, %d solved again unseeded), %d sense_bodies, "
+               "%d hears (%d team says)\n",
+               ws.sees, ws.localizations, ws.localization_failures, ws.relocalizations, ws.sense_bodies, ws.hears,
+               ws.heard_says);
   return 0;
 }

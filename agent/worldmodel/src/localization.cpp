@@ -14,10 +14,12 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
+/// a wrapped to [-pi, pi): a minus a whole number of turns, so its derivative is 1 (Jets too) and
+/// it costs a floor instead of the sin, cos and atan2 of atan2(sin a, cos a).
 template <typename T>
 T wrap(const T& a) {
-  using std::atan2, std::cos, std::sin;
-  return atan2(sin(a), cos(a));
+  using std::floor;
+  return a - T(2.0 * kPi) * floor((a + T(kPi)) / T(2.0 * kPi));
 }
 
 /// The head angle lives on the circle: Plus/Minus wrap to (-pi, pi], so the solver never
@@ -129,13 +131,15 @@ std::vector<double> line_sights(double dir_deg) {
 
 Vec2 relative(const FlagObservation& f) { return Vec2::polar(f.dist, Angle::deg(f.dir)); }
 
-/// Weighted position given a head angle: each flag says pos = F - R(head) * rel.
-Vec2 position_for_head(std::span<const FlagObservation> flags, double head) {
+/// Weighted position given a head angle: each flag says pos = F - R(head) * rel, with rel[i] =
+/// relative(flags[i]) computed once per see.
+Vec2 position_for_head(std::span<const FlagObservation> flags, std::span<const Vec2> rel, double head) {
   Vec2 sum{};
   double wsum = 0.0;
-  for (const FlagObservation& f : flags) {
-    const double w = 1.0 / (1.0 + f.dist * f.dist);
-    sum += (f.pos - relative(f).rotated(Angle::rad(head))) * w;
+  const Angle h = Angle::rad(head);
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    const double w = 1.0 / (1.0 + flags[i].dist * flags[i].dist);
+    sum += (flags[i].pos - rel[i].rotated(h)) * w;
     wsum += w;
   }
   return sum / wsum;
@@ -208,6 +212,8 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     double normal = 0.0;                    ///< the line normal it assumed
   };
   std::vector<Candidate> heads;
+  std::vector<Vec2> rel(flags.size());
+  std::transform(flags.begin(), flags.end(), rel.begin(), relative);
   const Vec2 ref = in.seed ? in.seed->pos : Vec2{};
   for (const LineObservation& l : in.lines) {
     for (double sight : line_sights(l.dir)) {
@@ -222,12 +228,12 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     double best = -1.0;
     for (std::size_t i = 0; i < flags.size(); ++i)
       for (std::size_t j = i + 1; j < flags.size(); ++j) {
-        const double d = relative(flags[i]).dist(relative(flags[j]));
+        const double d = rel[i].dist(rel[j]);
         if (d > best && flags[i].pos.dist(flags[j].pos) > 1.0) best = d, bi = i, bj = j;
       }
     if (best > 0.0) {
       const Vec2 g = flags[bj].pos - flags[bi].pos;
-      const Vec2 r = relative(flags[bj]) - relative(flags[bi]);
+      const Vec2 r = rel[bj] - rel[bi];
       heads.push_back({Angle::normalize_rad(std::atan2(g.y, g.x) - std::atan2(r.y, r.x))});
     }
   }
@@ -240,7 +246,7 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     const Rect allowed = Pitch::field_with_margin();
     for (const Candidate& cand : heads) {
       const double h = cand.head;
-      const Vec2 p = position_for_head(flags, h);
+      const Vec2 p = position_for_head(flags, rel, h);
       double c = candidate_cost(flags, p, h);
       // A line candidate must put the player on the side of the line its normal assumed, and
       // every pose must be where rcssserver keeps players.
@@ -272,12 +278,12 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
   };
   const double inv_sa = 1.0 / (params.dir_sigma * kDeg);
   auto* loss_flag = new ceres::HuberLoss(params.robust_k);
-  std::vector<ceres::ResidualBlockId> flag_blocks;
+  std::vector<ceres::ResidualBlockId> blocks;  // the flags' first, then lines and prior
   for (const FlagObservation& f : flags) {
     const double sd = flag_dist_sigma(f.dist, focus_distance(f.pos), params);
     auto* cost = new ceres::AutoDiffCostFunction<FlagResidual, 2, 2, 1>(
         new FlagResidual{f.pos.x, f.pos.y, f.dist, f.dir * kDeg, 1.0 / sd, inv_sa});
-    flag_blocks.push_back(problem.AddResidualBlock(cost, loss_flag, pos, &head));
+    blocks.push_back(problem.AddResidualBlock(cost, loss_flag, pos, &head));
   }
   LocalizationResult res;
   res.flags_used = static_cast<int>(flags.size());
@@ -291,26 +297,27 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     }
     if (best > 20.0 * kDeg) continue;  // inconsistent with the flags: wrong side guess or bad data
     ++res.lines_used;
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LineDirResidual, 1, 1>(
-                                 new LineDirResidual{Angle::normalize_rad(n - sight), inv_sa}),
-                             new ceres::HuberLoss(params.robust_k), &head);
+    blocks.push_back(
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LineDirResidual, 1, 1>(
+                                     new LineDirResidual{Angle::normalize_rad(n - sight), inv_sa}),
+                                 new ceres::HuberLoss(params.robust_k), &head));
     if (l.dist && std::fabs(sight) < params.max_line_sight * kDeg) {
       auto* c = new ceres::AutoDiffCostFunction<LineDistResidual, 1, 2, 1>(
           new LineDistResidual{l.vertical, l.coord, n, *l.dist, 1.0 / line_dist_sigma(*l.dist, params)});
-      problem.AddResidualBlock(c, new ceres::HuberLoss(params.robust_k), pos, &head);
+      blocks.push_back(problem.AddResidualBlock(c, new ceres::HuberLoss(params.robust_k), pos, &head));
     }
   }
   if (in.seed) {
-    problem.AddResidualBlock(
+    blocks.push_back(problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<PriorResidual, 3, 2, 1>(new PriorResidual{
             in.seed->pos.x, in.seed->pos.y, in.seed->head.rad(), 1.0 / std::max(in.seed->pos_sigma, 1e-3),
             1.0 / (std::max(in.seed->head_sigma, 1e-3) * kDeg)}),
-        nullptr, pos, &head);
+        nullptr, pos, &head));
   }
   if (flags.empty() && !in.seed) return unexpected("lines alone do not fix the position");
 
   ceres::Solver::Options opt;
-  opt.linear_solver_type = ceres::DENSE_QR;
+  opt.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: a 3x3 J^T J
   opt.max_num_iterations = params.max_iterations;
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;
@@ -326,19 +333,27 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
   res.body = res.head - in.neck;
   res.iterations = static_cast<int>(summary.iterations.size());
 
-  // Covariance ~ (J^T J)^-1 of the normalized residuals, without the robust loss.
-  ceres::Problem::EvaluateOptions eo;
-  eo.apply_loss_function = false;
-  double cost = 0.0;
-  std::vector<double> residuals;
-  ceres::CRSMatrix jac;
-  problem.Evaluate(eo, &cost, &residuals, nullptr, &jac);
-  res.chi2 = 2.0 * cost;
+  // Covariance ~ (J^T J)^-1 of the normalized residuals, without the robust loss; block by block
+  // (Problem::Evaluate would build a second program and evaluator for it). Outliers: flag blocks
+  // whose squared normalized residual exceeds k^2.
   Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
-  for (int row = 0; row < jac.num_rows; ++row) {
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (int k = jac.rows[row]; k < jac.rows[row + 1]; ++k) g[jac.cols[k]] = jac.values[k];
-    jtj += g * g.transpose();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const ceres::ResidualBlockId id = blocks[b];
+    double r[3] = {0, 0, 0}, jp[3 * 2] = {}, jh[3] = {}, cost = 0.0;
+    const bool on_pos = problem.GetCostFunctionForResidualBlock(id)->parameter_block_sizes().size() == 2;
+    double* jac_on_pos[2] = {jp, jh};
+    double* jac_on_head[1] = {jh};
+    if (!problem.EvaluateResidualBlockAssumingParametersUnchanged(id, false, &cost, r,
+                                                                  on_pos ? jac_on_pos : jac_on_head))
+      continue;
+    res.chi2 += 2.0 * cost;
+    const int rows = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
+    for (int row = 0; row < rows; ++row) {
+      const Eigen::Vector3d g = on_pos ? Eigen::Vector3d{jp[2 * row], jp[2 * row + 1], jh[row]}
+                                       : Eigen::Vector3d{0.0, 0.0, jh[row]};
+      jtj += g * g.transpose();
+    }
+    if (b < flags.size() && r[0] * r[0] + r[1] * r[1] > params.robust_k * params.robust_k) ++res.outliers;
   }
   const Eigen::Matrix3d cov = jtj.inverse();
   if (cov.allFinite()) {
@@ -346,11 +361,6 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     res.head_sigma = std::sqrt(std::max(cov(2, 2), 0.0)) / kDeg;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov.topLeftCorner<2, 2>());
     res.pos_sigma = std::sqrt(std::max(es.eigenvalues().maxCoeff(), 0.0));
-  }
-  // Outliers: flag blocks whose squared normalized residual exceeds k^2.
-  for (std::size_t i = 0; i < flags.size(); ++i) {
-    const double r0 = residuals[2 * i], r1 = residuals[2 * i + 1];
-    if (r0 * r0 + r1 * r1 > params.robust_k * params.robust_k) ++res.outliers;
   }
   return res;
 }

@@ -395,6 +395,7 @@ void WorldModel::localize_from_see(const protocol::See& see) {
   };
   if (in.seed && (!r || inconsistent(*r))) {
     in.seed.reset();
+    ++stats_.relocalizations;
     auto u = localize(in, prm);
     if (u && (!r || u->chi2 < r->chi2)) r = std::move(u);
   }

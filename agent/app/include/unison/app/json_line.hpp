@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -44,7 +45,7 @@ class JsonLine {
   }
   JsonLine& value(long long v) {
     comma();
-    fmt::format_to(std::back_inserter(out_), "{}", v);
+    append_formatted(v);
     return *this;
   }
   JsonLine& value(int v) { return value(static_cast<long long>(v)); }
@@ -55,7 +56,7 @@ class JsonLine {
     if (!std::isfinite(v))
       out_ += "null";
     else
-      fmt::format_to(std::back_inserter(out_), "{}", v);
+      append_formatted(v);
     return *this;
   }
   JsonLine& null() {
@@ -75,6 +76,14 @@ class JsonLine {
   }
 
  private:
+  /// A number through a stack buffer: fmt into a back_inserter of the string pushed each
+  /// character separately (measurable in a player's profile).
+  template <typename N>
+  void append_formatted(N v) {
+    char buf[40];
+    const auto r = fmt::format_to_n(buf, sizeof buf, "{}", v);
+    out_.append(buf, std::min(r.size, sizeof buf));
+  }
   JsonLine& open(char c) {
     comma();
     out_ += c;
@@ -96,6 +105,14 @@ class JsonLine {
   }
   void string_literal(std::string_view s) {
     out_ += '"';
+    // Keys and most values need no escape: one append.
+    if (std::none_of(s.begin(), s.end(), [](char ch) {
+          return ch == '"' || ch == '\\' || static_cast<unsigned char>(ch) < 0x20;
+        })) {
+      out_.append(s);
+      out_ += '"';
+      return;
+    }
     for (const char ch : s) {
       const auto c = static_cast<unsigned char>(ch);
       switch (ch) {

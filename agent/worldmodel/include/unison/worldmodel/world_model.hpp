@@ -122,6 +122,7 @@ struct HeardTeammate {
 struct WorldModelStats {
   int sense_bodies = 0, sees = 0, hears = 0, fullstates = 0;
   int localizations = 0, localization_failures = 0;
+  int relocalizations = 0;  ///< sees solved a second time without the seed (the seeded fix was inconsistent)
   int players_created = 0, players_dropped = 0;
   int heard_says = 0;
 };

@@ -16,7 +16,9 @@ struct Vec2 {
 
   static Vec2 polar(double r, Angle dir) { return {r * dir.cos(), r * dir.sin()}; }
 
-  [[nodiscard]] double length() const { return std::hypot(x, y); }
+  /// sqrt(x^2 + y^2) as rcssserver's PVector::r() (not std::hypot: several times slower, and a
+  /// last-bit difference from the server's arithmetic).
+  [[nodiscard]] double length() const { return std::sqrt(x * x + y * y); }
   [[nodiscard]] double length2() const { return x * x + y * y; }
   [[nodiscard]] double dist(const Vec2& o) const { return (*this - o).length(); }
   [[nodiscard]] double dist2(const Vec2& o) const { return (*this - o).length2(); }
