@@ -167,6 +167,11 @@ play_one() {
     run_cmd=(unshare --net --map-root-user --pid --fork --kill-child
              sh -c 'ip link set lo up && exec "$@"' isolate "${cmd[@]}")
   fi
+  if [ -n "$server" ] && [ -z "${USER:-}${USERNAME:-}${RCSS_CONF_DIR:-}" ]; then
+    # rcssserver expands ~/.rcssserver through $USER; without it, it writes its config files into
+    # a folder literally named '~' in the working directory. RCSS_CONF_DIR points it into the game.
+    run_cmd=(env RCSS_CONF_DIR="$dir/rcssserver-conf" "${run_cmd[@]}")
+  fi
   local begin end spid status=0
   begin=$(now)
   # setsid: the server leads its own process group; its team commands inherit it (rcssserver) or get
