@@ -1,5 +1,7 @@
 #include "unison/test_support/fixture_trace.hpp"
 
+#include <cstdlib>
+
 #include <charconv>
 
 #include "unison/logio/text_file.hpp"
@@ -63,5 +65,39 @@ Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path) {
   if (reader->error()) return unexpected(*reader->error());
   return out;
 }
+
+std::string unescape_bytes(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\\' && i + 1 < s.size()) {
+      if (s[i + 1] == '\\') {
+        out += '\\';
+        ++i;
+        continue;
+      }
+      if (s[i + 1] == 'n') {
+        out += '\n';
+        ++i;
+        continue;
+      }
+      if (s[i + 1] == 'x' && i + 3 < s.size()) {
+        out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
+        i += 3;
+        continue;
+      }
+    }
+    out += s[i];
+  }
+  return out;
+}
+
+std::string transcript_field(const std::string& line, const std::string& key) {
+  const auto p = line.find(key + "=");
+  if (p == std::string::npos) return {};
+  const auto e = line.find(' ', p);
+  return line.substr(p + key.size() + 1, e - p - key.size() - 1);
+}
+
+int port_of(const std::string& addr) { return std::atoi(addr.substr(addr.rfind(':') + 1).c_str()); }
 
 }  // namespace unison::test_support

@@ -28,44 +28,15 @@
 #include "unison/server/options.hpp"
 #include "unison/server/server.hpp"
 #include "unison/server/substitution.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 #include "unison/test_support/server_replay.hpp"
 
 namespace unison::server {
 namespace {
 
-std::string unescape(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '\\' && i + 1 < s.size()) {
-      if (s[i + 1] == '\\') {
-        out += '\\';
-        ++i;
-        continue;
-      }
-      if (s[i + 1] == 'n') {
-        out += '\n';
-        ++i;
-        continue;
-      }
-      if (s[i + 1] == 'x' && i + 3 < s.size()) {
-        out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
-        i += 3;
-        continue;
-      }
-    }
-    out += s[i];
-  }
-  return out;
-}
-
-std::string field(const std::string& line, const std::string& key) {
-  const auto p = line.find(key + "=");
-  if (p == std::string::npos) return {};
-  const auto e = line.find(' ', p);
-  return line.substr(p + key.size() + 1, e - p - key.size() - 1);
-}
-
-int port_of(const std::string& addr) { return std::atoi(addr.substr(addr.rfind(':') + 1).c_str()); }
+using test_support::port_of;
+using test_support::transcript_field;
+using test_support::unescape_bytes;
 
 /// A socket bound at `port` (0: the next ephemeral one).
 std::unique_ptr<net::MemoryTransport> open_at(net::MemoryNetwork& net, std::uint16_t port = 0) {
@@ -107,16 +78,17 @@ std::vector<RecordedRun> load_runs() {
       continue;
     } else if (line.starts_with("SEND ")) {
       Probe& p = runs.back().probes.back();
-      p.from = field(line, "from");
-      p.to_port = port_of(field(line, "to"));
-      p.payload = unescape(line.substr(line.find("bytes=") + 6));
+      p.from = transcript_field(line, "from");
+      p.to_port = port_of(transcript_field(line, "to"));
+      p.payload = unescape_bytes(line.substr(line.find("bytes=") + 6));
       p.payload_cut = line.find("more bytes]") != std::string::npos;
     } else if (line.starts_with("RECV on=") && line.find(" from=") != std::string::npos) {
-      std::string b = unescape(line.substr(line.find("bytes=") + 6));
+      std::string b = unescape_bytes(line.substr(line.find("bytes=") + 6));
       while (!b.empty() && b.back() == '\0') b.pop_back();
-      runs.back().probes.back().recvs.push_back(Recv{field(line, "on"), port_of(field(line, "from")), b});
+      runs.back().probes.back().recvs.push_back(
+          Recv{transcript_field(line, "on"), port_of(transcript_field(line, "from")), b});
     } else if (std::smatch m; std::regex_match(line, m, other)) {
-      std::string b = unescape(m[3].str());
+      std::string b = unescape_bytes(m[3].str());
       while (!b.empty() && b.back() == '\0') b.pop_back();
       runs.back().probes.back().recvs.push_back(Recv{m[1].str(), std::atoi(m[2].str().c_str()), b});
     }

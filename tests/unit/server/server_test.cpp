@@ -33,31 +33,7 @@ namespace {
 std::string fixture(const std::string& rel) { return std::string(UNISON_FIXTURES_DIR) + "/" + rel; }
 
 using test_support::read_text_lines;
-
-std::string unescape(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '\\' && i + 1 < s.size()) {
-      if (s[i + 1] == '\\') {
-        out += '\\';
-        ++i;
-        continue;
-      }
-      if (s[i + 1] == 'n') {
-        out += '\n';
-        ++i;
-        continue;
-      }
-      if (s[i + 1] == 'x' && i + 3 < s.size()) {
-        out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
-        i += 3;
-        continue;
-      }
-    }
-    out += s[i];
-  }
-  return out;
-}
+using test_support::unescape_bytes;
 
 /// A server on an in-memory network, with helpers to play a client.
 struct Rig {
@@ -230,9 +206,9 @@ std::vector<Probe> connected_player_probes() {
     if (!active) continue;
     if (line.starts_with("SEND from=A1 ")) {
       probes.back().to_init_port = line.find("to=127.0.0.1:6000 ") != std::string::npos;
-      probes.back().bytes = unescape(line.substr(line.find("bytes=") + 6));
+      probes.back().bytes = unescape_bytes(line.substr(line.find("bytes=") + 6));
     } else if (line.starts_with("RECV on=A1 from=")) {
-      std::string b = unescape(line.substr(line.find("bytes=") + 6));
+      std::string b = unescape_bytes(line.substr(line.find("bytes=") + 6));
       if (!b.empty() && b.back() == '\0') b.pop_back();
       if (!periodic(b)) probes.back().replies.push_back(b);
     }

@@ -3,6 +3,7 @@
 // goes through parse_player_init / parse_reconnect / TeamRegistry, and the replies must be the
 // recorded ones, byte for byte.
 #include "unison/server/session.hpp"
+#include "unison/test_support/fixture_trace.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,37 +17,8 @@
 namespace unison::server {
 namespace {
 
-std::string unescape(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '\\' && i + 1 < s.size()) {
-      if (s[i + 1] == '\\') {
-        out += '\\';
-        ++i;
-        continue;
-      }
-      if (s[i + 1] == 'n') {
-        out += '\n';
-        ++i;
-        continue;
-      }
-      if (s[i + 1] == 'x' && i + 3 < s.size()) {
-        out += static_cast<char>(std::stoi(std::string(s.substr(i + 2, 2)), nullptr, 16));
-        i += 3;
-        continue;
-      }
-    }
-    out += s[i];
-  }
-  return out;
-}
-
-std::string field(const std::string& line, const std::string& key) {
-  const auto p = line.find(key + "=");
-  if (p == std::string::npos) return {};
-  const auto e = line.find(' ', p);
-  return line.substr(p + key.size() + 1, e - p - key.size() - 1);
-}
+using test_support::transcript_field;
+using test_support::unescape_bytes;
 
 struct Probe {
   std::string run, label, from, to, payload;
@@ -63,11 +35,12 @@ std::vector<Probe> load_probes() {
     else if (line.starts_with("### "))
       out.push_back(Probe{run, line.substr(4), {}, {}, {}, {}});
     else if (line.starts_with("SEND ") && !out.empty()) {
-      out.back().from = field(line, "from");
-      out.back().to = field(line, "to");
-      out.back().payload = unescape(line.substr(line.find("bytes=") + 6));
-    } else if (line.starts_with("RECV on=") && !out.empty() && field(line, "on") == out.back().from) {
-      std::string b = unescape(line.substr(line.find("bytes=") + 6));
+      out.back().from = transcript_field(line, "from");
+      out.back().to = transcript_field(line, "to");
+      out.back().payload = unescape_bytes(line.substr(line.find("bytes=") + 6));
+    } else if (line.starts_with("RECV on=") && !out.empty() &&
+               transcript_field(line, "on") == out.back().from) {
+      std::string b = unescape_bytes(line.substr(line.find("bytes=") + 6));
       while (!b.empty() && b.back() == '\0') b.pop_back();
       out.back().replies.push_back(b);
     }

@@ -33,6 +33,16 @@ std::vector<std::string> read_text_lines(const std::string& path);
 /// Every line of a recording. Errors name "file:line".
 Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path);
 
+/// The recorded datagram of a session transcript line ("... bytes=TEXT") with its escapes undone:
+/// backslash-n (newline), two backslashes (one) and backslash-x-HH (a non-printable byte).
+std::string unescape_bytes(std::string_view s);
+
+/// The value of "key=VALUE" in a session transcript line (up to the next space); empty if absent.
+std::string transcript_field(const std::string& line, const std::string& key);
+
+/// The port of "ADDRESS:PORT".
+int port_of(const std::string& addr);
+
 /// "l1" -> (Left, 1); nullopt for the trainer or anything else.
 std::optional<PlayerId> client_player(std::string_view client);
 
