@@ -7,3 +7,6 @@ unison_add_executable(unison-player SOURCES src/main.cpp
                       DEPS unison::player_client unison::cli)
 target_compile_definitions(unison-player PRIVATE UNISON_DEFAULT_FORMATIONS="${CMAKE_SOURCE_DIR}/formations"
                                                 UNISON_DEFAULT_MODELS="${CMAKE_SOURCE_DIR}/learning/models")
+# Offline replay of a player's world model on its recorded datagrams (--transcript).
+unison_add_executable(unison-wmreplay SOURCES src/wm_replay.cpp
+                      DEPS unison::player_client unison::logio)

@@ -2,6 +2,7 @@
 
 #include "unison/app/json_line.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -83,6 +84,9 @@ void DecisionLog::append_record(std::string& out, const WorldModel& wm, const De
     j.field("x", r3(b.state.pos.x)).field("y", r3(b.state.pos.y));
     j.field("vx", r3(b.state.vel.x)).field("vy", r3(b.state.vel.y));
     j.field("age", b.pos_age).field("vel_age", b.vel_age).field("sigma", r3(b.pos_sigma));
+    j.field("vsigma", r3(b.vel_sigma))
+        .field("heard_age", std::min(b.heard_age, 1000))
+        .field("from_heard", b.from_heard);
     j.end_object();
   } else {
     j.null();
@@ -121,6 +125,7 @@ void DecisionLog::append_record(std::string& out, const WorldModel& wm, const De
   } else {
     j.null();
   }
+  if (d.assignment) j.field("rule", d.rule);
   j.field("stuck", d.stuck);
   j.key("dead").begin_array();
   for (const Unum u : d.dead) j.value(u);

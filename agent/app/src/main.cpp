@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
     ("gaussian-see", po::bool_switch(&o.gaussian_see), "ask rcssserver 19 for Gaussian observation noise")
     ("config", po::value(&config), "read options from this file (name = value lines)")
     ("log-dir", po::value(&o.log_dir), "write the decision log (JSON Lines) into this folder")
+    ("transcript", po::bool_switch(&o.transcript),
+     "with --log-dir: also write every datagram received and sent (<team>-<unum>.msgs, for unison-wmreplay)")
     ("ready-file", po::value(&o.ready_file), "create this file once the server accepted the init")
     ("strategy", po::value(&strategy)->default_value(strategy),
      "paper (the coordination paper: prioritized assignment by mental simulation) | default | solo")

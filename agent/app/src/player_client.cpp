@@ -99,6 +99,15 @@ Expected<void> PlayerClient::connect(const std::atomic<bool>* stop) {
             dlog_.emplace(std::move(*dl));
           else
             log_.warn("client", "no decision log: {}", dl.error().to_string());
+          if (options_.transcript) {
+            const std::string path =
+                options_.log_dir + "/" + options_.team + "-" + std::to_string(wm_.unum()) + ".msgs";
+            transcript_.open(path);
+            if (!transcript_) log_.warn("client", "cannot write the transcript {}", path);
+            transcript_ << "# version " << options_.version << " gaussian " << options_.gaussian_see
+                        << " comm " << options_.comm << " goalie " << options_.goalie << "\n< " << text
+                        << "\n";
+          }
         }
         return {};
       }
@@ -125,6 +134,7 @@ void PlayerClient::act() {
   const auto cmds = commands_of(d, synch_);
   const std::string text = protocol::to_string(cmds);
   if (!text.empty()) send(text);
+  if (transcript_.is_open()) transcript_ << "> " << text << "\n";
   brain_.note_sent(wm_, d.body);
   wm_.on_commands_sent(d.body, d.neck);
   ++summary_.decisions;
@@ -136,6 +146,7 @@ bool PlayerClient::handle_datagram(std::string_view data) {
   // rcssserver NUL-terminates its datagrams: read up to the first NUL.
   const auto nul = data.find('\0');
   if (nul != std::string_view::npos) data = data.substr(0, nul);
+  if (transcript_.is_open()) transcript_ << "< " << data << "\n";
   auto msg = protocol::parse_server_message(data, options_.version);
   if (!msg) {
     ++summary_.garbage;
@@ -213,6 +224,7 @@ RunSummary PlayerClient::run(const std::atomic<bool>* stop) {
   }
   summary_.synch = synch_;
   if (dlog_) dlog_->flush();
+  if (transcript_.is_open()) transcript_.flush();
   return summary_;
 }
 

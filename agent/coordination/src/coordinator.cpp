@@ -18,9 +18,13 @@ bool better_claim(const Entry& a, const Entry& b) {
 }  // namespace
 
 bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p) {
-  if (mine.task != Task::ReceivePass || !mine.partner || own.mode != PlayMode::PlayOn || !own.ball_known)
-    return false;
-  const Mate* passer = own.mate(*mine.partner);
+  if (own.mode != PlayMode::PlayOn || !own.ball_known) return false;
+  // The passer: the own view's (receive_pass from it), else the teammate that said it passes to
+  // this agent (the own view, seeing the ball fly, may no longer make this agent the receiver).
+  const Mate* passer = mine.task == Task::ReceivePass && mine.partner ? own.mate(*mine.partner) : nullptr;
+  if (!passer)
+    for (const auto& x : own.mates)
+      if (x.unum != own.viewer && x.claim && x.claim->pass_to == own.viewer) passer = &x;
   const Mate* self = own.mate(own.viewer);
   if (!passer || !self || !passer->claim || passer->claim->pass_to != own.viewer) return false;
   const Vec2 vel = own.ball.vel;
@@ -68,10 +72,12 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     std::vector<const Mate*> claimants;
     for (const auto& m8 : own.mates)
       if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me && !m8.frozen &&
-          !m8.stuck)
+          !m8.stuck && m8.restart != RestartKick::Done)  // (our restart kicker may not play the ball)
         claimants.push_back(&m8);
     // (A pass claim is no claim on the ball once the pass is played: the receiver goes.)
     const bool i_claimed = self && self->claim && self->claim->handling && !self->claim->pass_to;
+    d.i_claimed = i_claimed;
+    for (const Mate* c : claimants) d.claimants.push_back(c->unum);
     // Both said they handle the ball: the lower said cost (less the cycles since) keeps it, then
     // the lower number, which both compute alike from the same two messages.
     const auto beats = [&](const Mate* c) {
@@ -103,6 +109,30 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         }
       }
     }
+    if (d.mine.task == Task::Go2Ball && claimants.empty() && !i_claimed && own.mode == PlayMode::PlayOn &&
+        own.silent_yields < p.silent_yield_max) {
+      // Nobody said a claim yet: the simulation shows who else goes. The order (holding the ball
+      // in its view, handled the ball last cycle, number) is computed alike by both sides from
+      // their memories of last cycle's team assignment, so that of two newcomers that see each
+      // other go exactly one yields.
+      const auto rank = [&](Unum u, Task now) {
+        const Mate* x = own.mate(u);
+        const int r = needs_ball(now) ? 0 : (x && is_ball_handling(x->previous)) ? 1 : 2;
+        return std::pair{r, u};
+      };
+      const auto my_rank = rank(me, d.mine.task);
+      for (const auto& e : sim) {
+        const Mate* j = own.mate(e.unum);
+        if (!is_ball_handling(e.task) || !j || j->frozen || j->stuck) continue;
+        if (rank(e.unum, e.task) < my_rank) {
+          const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, me);
+          if (const Entry* x = a.of(me)) d.mine = *x;
+          d.yielded = true;
+          d.sim_yielded = true;
+          break;
+        }
+      }
+    }
     if (!is_ball_handling(d.mine.task) && own.mode == PlayMode::PlayOn && d.mine.task != Task::GetUnstuck &&
         !frozen && d.mine.task != Task::ReceivePass && i_win) {  // a pass to it comes first
       // The incumbent: it said it handles the ball and no other claim beats it, so nobody else
@@ -124,7 +154,10 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
       const auto hs = d.own.ball_handlers();
       if (hs.size() == 1 && hs.front() != me) {
         const Mate* j = own.mate(hs.front());
-        if (j && is_ball_handling(j->previous) && !(j->claim && j->claim->handling)) {
+        // Two cycles of belief: one alone may be a simulation error of last cycle while j only
+        // now starts to go (a newcomer that has had no speaking slot yet), and both would go.
+        if (j && is_ball_handling(j->previous) && j->handling_for >= p.takeover_belief &&
+            !(j->claim && j->claim->handling)) {
           const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, j->unum);
           if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
             d.mine = *x;
@@ -211,12 +244,17 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
     }
   }
   // The said intents (key features): the teammates' heard ones, and what this agent said itself.
+  // A ball handler speaks in every handler slot (speaks_now): a claim older than the last handler
+  // slot was not renewed then, so its sender no longer handles the ball (silence withdraws it;
+  // its own claim alike, so that both sides drop it in the same cycle).
+  const auto withdrawn = [&](int age) { return age >= 1 && handler_slot(wm.time() - 1); };
   for (Unum u = 1; u <= kMaxPlayers; ++u) {
     auto& c = mem_.claim[static_cast<std::size_t>(u)];
     c.reset();
     if (u == me) {
       const int age = static_cast<int>(wm.time() - said_time_) - 1;
-      if (comm && said_ && age >= 0 && age <= params_.view.claim_max_age)
+      if (comm && said_ && age >= 0 && age <= params_.view.claim_max_age &&
+          !(said_->handling && withdrawn(age)))
         c = Claim{age, said_->handling, static_cast<double>(said_->cost), said_->pass_to};
       continue;
     }
@@ -224,38 +262,97 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
     if (!comm || !h || !h->say || !h->say->intent) continue;
     const int age = static_cast<int>(wm.time() - h->time);
     if (age < 0 || age > params_.view.claim_max_age) continue;
+    if (h->say->intent->handling && withdrawn(age)) continue;
     c = Claim{age, h->say->intent->handling, static_cast<double>(h->say->intent->cost),
               h->say->intent->pass_to};
   }
+  bool restart_began = false;
   if (wm.play_mode() != last_mode_) {
+    restart_began = wm.play_mode() == PlayMode::PlayOn && our_restart(last_mode_, wm.side());
     last_mode_ = wm.play_mode();
     mode_start_ = wm.time();
   }
   mem_.setplay_elapsed = static_cast<int>(wm.time() - mode_start_);
   // 2.-4. Views, assignments, own part.
   TeamView own = build_own_view(wm, mem_, params_.view);
+  update_restart_kicker(wm, own, restart_began);
   for (Unum u = 1; u <= kMaxPlayers && comm && !own.hearing; ++u)
     own.hearing = u != me && wm.heard_age(u) <= params_.view.hearing_window;
   // The said intents resolve ball conflicts only while says arrive: in a breakdown every agent
   // still has its own claim but hears none, and each would keep the ball as the unchallenged
   // incumbent; the mental simulation resolves the conflicts then, as without communication.
   own.claims_on = own.hearing;
+  own.silent_yields = silent_yields_;
   std::vector<TeamView> views;
   views.reserve(own.mates.size());
   for (const auto& m : own.mates)
     if (m.unum != me) views.push_back(build_teammate_view(own, wm, m.unum, comm, params_.view));
   const CostModel cm(projector_, wm.sim_params());
+  for (auto& v : views) v.silent_yields = silent_yields_;
   TeamDecision d = simulate_team(own, views, cm, formations_, params_);
+  silent_yields_ = d.sim_yielded ? silent_yields_ + 1 : 0;
   // The team assignment is next cycle's "current task" of everyone (stability bonus).
   mem_.previous.fill(Task::NoOperation);
   mem_.previous_partner.fill(std::nullopt);
   mem_.previous_target.fill(std::nullopt);
+  std::array<int, kMaxPlayers + 1> handling_for{};
+  for (const auto& e : d.team)
+    if (is_ball_handling(e.task))
+      handling_for[static_cast<std::size_t>(e.unum)] =
+          mem_.handling_for[static_cast<std::size_t>(e.unum)] + 1;
+  mem_.handling_for = handling_for;
   for (const auto& e : d.team) {
     mem_.previous[static_cast<std::size_t>(e.unum)] = e.task;
     mem_.previous_partner[static_cast<std::size_t>(e.unum)] = e.partner;
     if (e.target) mem_.previous_target[static_cast<std::size_t>(e.unum)] = e.target->pos;
   }
   return d;
+}
+
+void Coordinator::update_restart_kicker(const WorldModel& wm, TeamView& own, bool began) {
+  // Our restart kick (rcssserver FreeKickRef): the kick that ends our set play binds its kicker,
+  // the teammate nearest the ball (by this view) among those that handled it in last cycle's team
+  // assignment, until another player touches the ball (seen within touch_dist of it), the play
+  // mode changes or restart_max_cycles pass.
+  const Unum me = wm.unum();
+  if (own.mode != PlayMode::PlayOn) {
+    mem_.restart_kicker = 0;
+    mem_.restart_left = false;
+    return;
+  }
+  if (began) {
+    mem_.restart_kicker = 0;
+    mem_.restart_left = false;
+    double best = 1e9;
+    for (const auto& x : own.mates) {
+      if (!is_ball_handling(mem_.previous[static_cast<std::size_t>(x.unum)]) || !(x.known || x.unum == me))
+        continue;
+      if (const double d = x.state.pos.dist(own.ball.pos); d < best) {
+        best = d;
+        mem_.restart_kicker = x.unum;
+      }
+    }
+  }
+  const Unum k = mem_.restart_kicker;
+  if (!k || !own.ball_known) return;
+  bool touched = wm.time() - mode_start_ > params_.restart_max_cycles;
+  for (const auto& e : wm.players()) {
+    // A teammate track without a number may be the kicker itself.
+    if (e.side == wm.side() && (!e.unum || *e.unum == k)) continue;
+    if (e.age <= 1 && e.pos.dist(own.ball.pos) < params_.touch_dist) touched = true;
+  }
+  if (k != me && wm.self().state.pos.dist(own.ball.pos) < params_.touch_dist) touched = true;
+  const Mate* kicker = own.mate(k);
+  if (touched || !kicker) {
+    mem_.restart_kicker = 0;
+    mem_.restart_left = false;
+    return;
+  }
+  const CostModel cm(projector_, wm.sim_params());
+  const double reach = cm.type_of(*kicker).kickable_area(wm.server_params().ball_size);
+  if (kicker->state.pos.dist(own.ball.pos) > reach + (k == me ? 0.0 : 0.2)) mem_.restart_left = true;
+  for (auto& x : own.mates)
+    if (x.unum == k) x.restart = mem_.restart_left ? RestartKick::Done : RestartKick::Compound;
 }
 
 void Coordinator::note_said(const std::optional<SayIntent>& intent, Cycle time) {

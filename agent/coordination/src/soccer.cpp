@@ -266,6 +266,8 @@ Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p
   return ours <= theirs + p.control_margin ? Phase::Offense : Phase::Defense;
 }
 
+bool our_restart(PlayMode mode, Side us) { return mode != PlayMode::PlayOn && kicking_side(mode) == us; }
+
 bool feasible_get_unstuck(const Mate& r) { return r.stuck; }
 
 bool feasible_shoot(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p) {
@@ -549,7 +551,9 @@ struct Evaluator {
       if (robot_of_slot[static_cast<std::size_t>(b)] >= 0 &&
           needs_ball(slots[static_cast<std::size_t>(b)].task))
         ball_assigned = true;
-    const bool barred = excluded == r.unum || (only && *only != r.unum);
+    // Our restart kicker may not touch the ball again once it left it (free_kick_fault), nor run
+    // to it while it is still at its foot (a dash ends the compound kick).
+    const bool barred = excluded == r.unum || (only && *only != r.unum) || r.restart == RestartKick::Done;
     const bool holds = holder[static_cast<std::size_t>(ri)] != 0 && !barred && !ball_assigned;
     // A teammate that said it passes does not shoot, dribble or clear in this view.
     const bool said_pass = r.unum != v.viewer && r.claim && r.claim->pass_to && r.claim->age == 0;
@@ -583,7 +587,7 @@ struct Evaluator {
         if (holds && !said_pass && feasible_clear(v, r, m)) c = at_ball();
         break;
       case Task::Go2Ball: {
-        if (barred) break;
+        if (barred || r.restart != RestartKick::None) break;
         const auto& ic = intercept_of(ri);
         if (!ic || !feasible_go2ball(v, r, ball_assigned, phase, ic->point)) break;
         q_target = stand_at(ic->point, opp_goal(v));

@@ -45,6 +45,7 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
     Mate m;
     m.unum = u;
     m.previous = mem.previous[iu];
+    m.handling_for = mem.handling_for[iu];
     m.previous_partner = mem.previous_partner[iu];
     m.stuck = mem.stuck[iu];
     if (const auto& c = mem.claim[iu]; c && c->age <= p.claim_max_age) m.claim = c;

@@ -54,6 +54,16 @@ void Brain::note_sent(const WorldModel& wm, const std::optional<BodyCommand>& bo
 void Brain::play_paper(const WorldModel& wm, Decision& d) {
   const coordination::TeamDecision td = coord_->decide(wm, comm_);
   d.stuck = coord_->stuck();
+  // Why the own part is what it is (diagnosis: scripts/handler_classes.py).
+  d.rule = td.sim_yielded ? "sim_yield"
+           : td.yielded   ? "yield"
+           : td.took_over ? "take"
+           : td.kept      ? "keep"
+                          : "";
+  if (td.challenge) d.rule += "+challenge";
+  if (td.i_claimed) d.rule += "+claimed";
+  for (std::size_t i = 0; i < td.claimants.size(); ++i)
+    d.rule += (i == 0 ? " c:" : ",") + std::to_string(td.claimants[i]);
   d.dead = coord_->dead();
   const bool play_on = wm.play_mode() == PlayMode::PlayOn;
   std::vector<TeamTask> team;
@@ -75,6 +85,9 @@ void Brain::play_paper(const WorldModel& wm, Decision& d) {
   paper_partner_ = td.mine.partner;
   paper_cost_ = td.mine.cost;
   paper_challenge_ = td.challenge;
+  paper_mate_holds_ = false;
+  for (const auto& e : td.team)
+    paper_mate_holds_ = paper_mate_holds_ || (e.unum != wm.unum() && coordination::needs_ball(e.task));
   execute_task(wm, td, d);
   if (!play_on && td.mine.task != Task::Goalie) {
     d.task = "set_play";
@@ -294,7 +307,13 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
       kicked =
           coordination::ball_after_own_kick(wm.self().state, b.state, *k, wm.my_type(), wm.server_params());
   const bool kicks_away = kicked && kicked->leaves;
-  if (!passes && !challenges && !kicks_away && !coordination::speaks_now(wm.time(), wm.unum(), handles)) {
+  // The round-robin turn (not a ball handler's slot) is skipped while a teammate holds the ball:
+  // its kick is said whatever the schedule (kicks_away, a pass), and a listener hears only one
+  // teammate per cycle, so a round-robin say would hide the kick from half of the team (the pass
+  // receiver among them).
+  const bool rr_silent = !handles && !coordination::handler_slot(wm.time()) && paper_mate_holds_;
+  if (!passes && !challenges && !kicks_away &&
+      (rr_silent || !coordination::speaks_now(wm.time(), wm.unum(), handles))) {
     coord_->note_said(std::nullopt, wm.time());
     pass_announced_.reset();
     return;

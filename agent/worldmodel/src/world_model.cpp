@@ -509,7 +509,9 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     const double own = std::hypot(0.01, self_.state.vel.length() * (head_rad + 0.5 * kDeg));
     r_vel = polar_cov(e, r_rad, r_tan) + iso(own);
   }
-  const int k = ball_.pos_age;  // cycles predicted since the last sighting (0: several sees a cycle)
+  // Cycles predicted since the last information, seen or heard (0: several sees a cycle): a
+  // kick can only have happened since then.
+  const int k = config_.soft_reset_after_heard ? ball_.info_age() : ball_.pos_age;
   bool consistent = ball_.known;
   // A player seen next to the ball with the kick (or tackle) marker kicked it in the last step:
   // treat the sighting like an inconsistent one (the velocity changed by an unknown amount).
@@ -541,7 +543,7 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     const double sum = kick_steps >= 1 ? (1.0 - std::pow(dec, kick_steps)) / (1.0 - dec) : 0.0;
     const double sum_all = k >= 1 ? (1.0 - std::pow(dec, k)) / (1.0 - dec) : 0.0;
     const bool soft =
-        ball_.known && !ball_.from_heard && k >= 1 && k <= 3 &&
+        ball_.known && (config_.soft_reset_after_heard || !ball_.from_heard) && k >= 1 && k <= 3 &&
         meas.dist(ball_.state.pos) <= server_.ball_speed_max * sum_all + 3.0 * std::sqrt(r_pos.trace());
     if (soft) {
       const double kv = config_.kick_reset_sigma * config_.kick_reset_sigma;
@@ -708,11 +710,22 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
         ZeroNoiseRng rng;
         sim::move_ball(b, server_, rng);
         const double d = h.say->sender_pos.dist(*h.say->ball);
-        const double sig = 0.03 * d + 0.1;
-        const double vsig = 0.006 * d + 0.06;
+        const double sig = config_.heard_pos_sigma_base + config_.heard_pos_sigma_rate * d;
+        const double vsig = config_.heard_vel_sigma_base + config_.heard_vel_sigma_rate * d;
+        // A speaker at the ball is its kicker (or holder): it says the ball its own kick sends
+        // (coordination::ball_after_own_kick), which no sighting of ours can know yet.
+        const bool at_ball = d < config_.kick_reach;
+        const double own_d = self_.state.pos.dist(ball_.state.pos);
         // Weaker evidence than our own sighting: fused when consistent; it replaces our
         // estimate only when that is less certain (the speaker saw a kick we did not).
-        const bool better = !ball_.known || ball_.pos_sigma > sig;
+        bool better = !ball_.known || ball_.pos_sigma > sig;
+        // Inconsistent with a sighting of ours as recent as the speaker's (both saw the ball last
+        // cycle): one of us missed a kick. Ours stands when we measured the velocity ourselves
+        // then (dist_chg) or are the nearer observer; the speaker's stale belief must not
+        // overwrite a kick we saw (the speaker learns of it only from its next sighting).
+        if (config_.heard_defers_to_own && ball_.known && !at_ball && ball_.pos_age <= 1 &&
+            !ball_.from_heard && (ball_.vel_age <= 1 || own_d <= d))
+          better = false;
         const bool consistent = ball_.known &&
                                 ball_mahalanobis(ball_, 0, b.pos, iso(sig)) < config_.ball_gate_chi2 &&
                                 ball_mahalanobis(ball_, 2, b.vel, iso(vsig)) < config_.ball_gate_chi2;

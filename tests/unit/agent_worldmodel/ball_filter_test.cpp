@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,8 @@ struct Scenario {
   /// Called before each step with the cycle index: may kick the ball (set its velocity) or
   /// return a command for the observer.
   std::function<std::optional<BodyCommand>(int, server::Match&)> before_step{};
+  /// Called after the step's sense_body, before its see: a teammate's say heard this cycle.
+  std::function<std::optional<protocol::Hear>(int, const server::Match&)> hear{};
 };
 
 /// Runs one scenario; errors of every cycle after `skip` (seen or predicted).
@@ -79,6 +82,8 @@ Errors run(const Scenario& sc, std::uint64_t seed, WorldModel* out = nullptr) {
     m.step();
     PlayerState& p = *m.player(PlayerId{Side::Left, 7});
     wm.on_sense_body(server::make_sense_body(m, p, s));
+    if (sc.hear)
+      if (auto h = sc.hear(c, m)) wm.on_hear(*h);
     if (c % every == 0) {
       const auto see = server::make_see(m, p, s, rng);
       wm.on_see(see);
@@ -286,6 +291,107 @@ TEST(BallFilter, HeardBallIsWeakerEvidenceAndDoesNotCountAsSeen) {
   EXPECT_NEAR(b.state.pos.x, 13.5, 0.3);  // moved one step with its velocity (said last cycle)
   EXPECT_NEAR(b.state.pos.y, 2.0, 0.3);
   EXPECT_TRUE(b.from_heard);
+}
+
+/// A teammate's say as the listener receives it at `time`.
+protocol::Hear teammate_hear(Cycle time, Unum unum, const TeamSay& say) {
+  protocol::Hear h;
+  h.time = time;
+  h.from = protocol::Hear::From::Teammate;
+  h.unum = unum;
+  h.dir = 0.0;
+  h.message = encode_say(say);
+  return h;
+}
+
+TEST(BallFilter, StaleHeardBallDoesNotOverwriteAKickWeMeasured) {
+  // 12-18 m away (dist_chg always given) the observer sees a kick by another player; the next cycle
+  // a teammate 3 m from the ball (not at it: not the kicker) says what it believed before the
+  // kick. Both saw the ball last cycle, but we measured the new velocity: ours must stand.
+  Scenario sc;
+  sc.observer = Vec2{-10.0, 0.0};
+  sc.ball = Vec2{8.0, -6.0};
+  sc.ball_vel = Vec2{0.0, 0.3};
+  sc.cycles = 19;  // normal view: a see every 2nd cycle, the last at cycle 18 (after the kick)
+  sc.skip = 0;
+  sc.before_step = [](int c, server::Match& m) -> std::optional<BodyCommand> {
+    if (c == 17) m.ball().vel = Vec2{-1.5, 1.0};
+    return std::nullopt;
+  };
+  int kept = 0, replaced_before = 0;
+  double err = 0.0;
+  for (int seed = 0; seed < 20; ++seed) {
+    WorldModel wm;
+    run(sc, 1100 + static_cast<std::uint64_t>(seed), &wm);
+    protocol::SenseBody sb;
+    sb.time = wm.time() + 1;
+    wm.on_sense_body(sb);
+    const Vec2 v_own = wm.ball().state.vel;
+    // The old belief: still rolling slowly, where the ball would be without the kick.
+    TeamSay say;
+    say.ball = wm.ball().state.pos - wm.ball().state.vel * 3.0 + Vec2{0.0, 0.3} * 3.0;
+    say.ball_vel = Vec2{0.0, 0.3 * 0.94};
+    say.sender_pos = *say.ball + Vec2{3.0, 0.0};
+    if (wm.ball().pos_sigma > 0.03 * 3.0 + 0.1) ++replaced_before;  // the old rule's "better"
+    wm.on_hear(teammate_hear(wm.time(), 9, say));
+    if (!wm.ball().from_heard) ++kept;
+    err += wm.ball().state.vel.dist(v_own);
+  }
+  std::printf(
+      "[ stale heard ball ] own estimate kept %d/20 (the old rule would have replaced it %d/20), "
+      "mean velocity change %.3f m/cycle\n",
+      kept, replaced_before, err / 20.0);
+  EXPECT_EQ(kept, 20);
+  EXPECT_LT(err / 20.0, 0.1);
+}
+
+TEST(BallFilter, HeardKickOfAFarBallIsKeptThroughOurNextSightings) {
+  // A still ball 35 m away (no dist_chg at that distance most of the time); a teammate at the
+  // ball kicks it and says the ball it sends (coordination::ball_after_own_kick: the position
+  // before the kick and the step's velocity), heard the next cycle before our own sighting.
+  // The velocity must come from the say (our far sightings only see a displacement with +-5 %
+  // radial noise) and survive the sightings that follow; without the say it is much worse.
+  const Vec2 kick_vel{1.2, 1.6};  // towards/across the observer's line of sight
+  const auto scenario = [&](bool say) {
+    Scenario sc;
+    sc.observer = Vec2{-30.0, -5.0};
+    sc.ball = Vec2{5.0, -8.0};
+    sc.cycles = 26;
+    sc.skip = 0;
+    auto pre = std::make_shared<Vec2>();
+    sc.before_step = [pre, kick_vel](int c, server::Match& m) -> std::optional<BodyCommand> {
+      if (c == 15) {
+        *pre = m.ball().pos;
+        m.ball().vel = kick_vel;
+      }
+      return std::nullopt;
+    };
+    if (say)
+      sc.hear = [pre, kick_vel](int c, const server::Match& m) -> std::optional<protocol::Hear> {
+        if (c != 15) return std::nullopt;
+        TeamSay s;
+        s.ball = *pre;
+        s.ball_vel = kick_vel;
+        s.sender_pos = *pre - Vec2{0.6, 0.0};
+        return teammate_hear(m.time(), 9, s);
+      };
+    return sc;
+  };
+  double with = 0.0, without = 0.0;
+  int n = 0;
+  for (int seed = 0; seed < 20; ++seed) {
+    const Errors a = run(scenario(true), 1300 + static_cast<std::uint64_t>(seed));
+    const Errors b = run(scenario(false), 1300 + static_cast<std::uint64_t>(seed));
+    for (std::size_t i = 15; i < a.vel.size() && i < b.vel.size(); ++i)
+      with += a.vel[i], without += b.vel[i], ++n;
+  }
+  std::printf(
+      "[ heard far kick ] velocity error the 10 cycles after the kick: with the kicker's say %.3f, "
+      "without %.3f m/cycle (%d cycles)\n",
+      with / n, without / n, n);
+  ASSERT_GT(n, 150);
+  EXPECT_LT(with / n, 0.1);
+  EXPECT_LT(with / n, 0.5 * without / n);
 }
 
 TEST(BallFilter, GaussianSeeProtocol19) {

@@ -219,6 +219,32 @@ TEST(Claims, IncumbentKeepsTheBallWhileNobodyElseClaims) {
   EXPECT_EQ(off.mine.task, Task::Go2Ball);
 }
 
+TEST(Claims, SilentHandlerIsTakenOverOnlyAfterTakeoverBeliefCycles) {
+  test::Env env;
+  const auto m = env.model();
+  // (takeover_belief 2; the default 1 takes over after one cycle.) 4 is the handler of 9's view and was believed to handle the ball last cycle, but said nothing.
+  // One cycle of belief may be last cycle's simulation error while 4 only now starts (it had no
+  // slot to say so yet): 9 waits. After two cycles 4's claim would have been heard: 9 takes it.
+  auto t = two_chasers();
+  t[1].previous = Task::Go2Ball;
+  t[1].handling_for = 1;
+  CoordParams p;
+  p.takeover_belief = 2;
+  const auto decide9 = [&] {
+    auto own = view(9, t, {0, 0});
+    own.claims_on = true;
+    own.time = 101;
+    return simulate_team(own, {}, m, test::formations(), p);
+  };
+  const auto wait = decide9();
+  EXPECT_FALSE(is_ball_handling(wait.mine.task));
+  EXPECT_FALSE(wait.took_over);
+  t[1].handling_for = 2;
+  const auto take = decide9();
+  EXPECT_EQ(take.mine.task, Task::Go2Ball);
+  EXPECT_TRUE(take.took_over);
+}
+
 TEST(Claims, SaidPassPartnerIsTheReceiverInEveryView) {
   test::Env env;
   const auto m = env.model();
@@ -304,6 +330,137 @@ TEST(PassPlayed, TheReceiverGoesToTheKickedBallTheOthersLeaveIt) {
               std::string(task_name(held.mine.task)).c_str(), std::string(task_name(d9.mine.task)).c_str(),
               std::string(task_name(test::entry(d9.own, 9).task)).c_str(),
               std::string(task_name(d6.mine.task)).c_str());
+}
+
+TEST(PassPlayed, TheSaidReceiverGoesEvenWhenItsOwnViewNoLongerHasThePass) {
+  test::Env env;
+  const auto m = env.model();
+  // The ball has flown 3 m from 4 towards 9: in 9's view nobody holds it any more, so its own
+  // assignment has no pass (no receive_pass) and the ball goes to 6, nearer it now. 4 said last
+  // cycle it passes to 9: 9 goes to the pass, 6 yields to 4's claim.
+  const PassScene s;
+  const auto decide_at = [&](Unum me) {
+    auto t = s.mates();
+    t[2].state.pos = {6.5, 2.6};  // 6 on the ball's path
+    auto own = view(me, t, {3.5, 1.0}, {1.9, 0.55});
+    own.claims_on = true;
+    own.time = 101;
+    return simulate_team(own, {}, m, test::formations(), CoordParams{});
+  };
+  const auto d9 = decide_at(9);
+  EXPECT_NE(test::entry(d9.own, 9).task, Task::ReceivePass);
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+  EXPECT_TRUE(d9.took_over);
+  EXPECT_FALSE(is_ball_handling(decide_at(6).mine.task));
+  std::printf("pass played, ball already away from the passer: said receiver -> %s (own view %s)\n",
+              std::string(task_name(d9.mine.task)).c_str(), std::string(task_name(test::entry(d9.own, 9).task)).c_str());
+}
+
+}  // namespace
+}  // namespace unison::coordination
+
+// ------------------------------------------------------------------ before any claim is said
+namespace unison::coordination {
+namespace {
+
+using test::mate;
+using test::view;
+
+/// `me`'s decision when its own view has the ball at `mine` and its simulation of the other
+/// chaser's view has it at `theirs` (the other said its ball more precisely), nobody said a claim.
+TeamDecision silent_decide(Unum me, std::vector<Mate> t, const CostModel& m, Vec2 mine, Vec2 theirs,
+                           int silent_yields = 0) {
+  auto own = view(me, t, mine);
+  own.claims_on = true;
+  own.hearing = true;
+  own.time = 101;
+  own.silent_yields = silent_yields;
+  const Unum other = me == 4 ? 9 : 4;
+  auto vj = view(other, t, theirs);
+  vj.claims_on = true;
+  vj.hearing = true;
+  vj.time = 101;
+  vj.ball_sigma = 0.05;
+  const std::vector<TeamView> views{vj};
+  return simulate_team(own, views, m, test::formations(), CoordParams{});
+}
+
+std::vector<Mate> silent_chasers() {
+  return {mate(1, {-49, 0}, 0, true), mate(4, {0, -5}, 90.0), mate(9, {0, 5}, -90.0)};
+}
+
+TEST(SilentNewcomers, TwoNewcomersThatSeeEachOtherGoLeaveTheBallToExactlyOne) {
+  test::Env env;
+  const auto m = env.model();
+  // 4's ball is nearer 4, 9's ball nearer 9: each goes in its own view and sees the other go in
+  // its simulation of the other's view. Neither said anything yet.
+  const Vec2 b4{0, -1.5}, b9{0, 1.5};
+  int cases = 0;
+  for (Task prev9 : {Task::NoOperation, Task::Go2Ball}) {
+    auto t = silent_chasers();
+    t[2].previous = prev9;  // both memories agree on last cycle's team assignment
+    const auto d4 = silent_decide(4, t, m, b4, b9);
+    const auto d9 = silent_decide(9, t, m, b9, b4);
+    const bool h4 = is_ball_handling(d4.mine.task), h9 = is_ball_handling(d9.mine.task);
+    EXPECT_NE(h4, h9);
+    // Two newcomers: the lower number; 9 handled the ball last cycle: 9.
+    EXPECT_EQ(h9, prev9 == Task::Go2Ball);
+    EXPECT_EQ(d4.sim_yielded, !h4);
+    EXPECT_EQ(d9.sim_yielded, !h9);
+    ++cases;
+  }
+  // After silent_yield_max cycles of yielding without hearing 4's claim, 9 goes again (4 did not
+  // go after all: its claim would have been heard).
+  auto t = silent_chasers();
+  const auto late = silent_decide(9, t, m, b9, b4, CoordParams{}.silent_yield_max);
+  EXPECT_EQ(late.mine.task, Task::Go2Ball);
+  EXPECT_FALSE(late.sim_yielded);
+  std::printf("%d silent conflicts: exactly one newcomer goes in each; the yield ends after %d cycles\n", cases,
+              CoordParams{}.silent_yield_max);
+}
+
+TEST(SilentNewcomers, AClaimHeardDecidesInsteadOfTheSimulation) {
+  test::Env env;
+  const auto m = env.model();
+  // 9 said it goes: 4 yields to the claim (claim rule), and 9, hearing nothing from 4, keeps it
+  // although 4 goes in 9's simulation and comes first by number.
+  auto t = silent_chasers();
+  t[2].claim = Claim{0, true, 4.0, std::nullopt};
+  const auto d4 = silent_decide(4, t, m, {0, -1.5}, {0, 1.5});
+  const auto d9 = silent_decide(9, t, m, {0, 1.5}, {0, -1.5});
+  EXPECT_FALSE(is_ball_handling(d4.mine.task));
+  EXPECT_FALSE(d4.sim_yielded);
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+}
+
+TEST(RestartKicker, TheKickerOfOurRestartIsBarredFromTheBallUntilAnotherTouchesIt) {
+  test::Env env;
+  const auto m = env.model();
+  // 9 took the kick-off as a dribble: the ball rolls ahead of it, 9 is nearest.
+  std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(7, {-6, 6}, 0.0), mate(9, {0.5, 0}, 0.0)};
+  const Vec2 ball{2.5, 0}, vel{0.9, 0};
+  auto free_view = view(7, t, ball, vel);
+  EXPECT_EQ(test::entry(assign_team(free_view, m, test::formations(), CoordParams{}), 9).task, Task::Go2Ball);
+  t[2].restart = RestartKick::Done;
+  const auto a = assign_team(view(7, t, ball, vel), m, test::formations(), CoordParams{});
+  EXPECT_FALSE(is_ball_handling(test::entry(a, 9).task));
+  EXPECT_EQ(test::entry(a, 7).task, Task::Go2Ball);
+  // The same in the kicker's own view.
+  const auto a9 = assign_team(view(9, t, ball, vel), m, test::formations(), CoordParams{});
+  EXPECT_FALSE(is_ball_handling(test::entry(a9, 9).task));
+  EXPECT_EQ(test::entry(a9, 7).task, Task::Go2Ball);
+  // The ball still at its foot (a compound kick): it may kick it again, not run after it.
+  t[2].restart = RestartKick::Compound;
+  const auto held = assign_team(view(9, t, {1.0, 0}), m, test::formations(), CoordParams{});
+  EXPECT_TRUE(needs_ball(test::entry(held, 9).task)) << task_name(test::entry(held, 9).task);
+  const auto away = assign_team(view(9, t, ball, vel), m, test::formations(), CoordParams{});
+  EXPECT_FALSE(is_ball_handling(test::entry(away, 9).task));
+  EXPECT_EQ(test::entry(away, 7).task, Task::Go2Ball);
+  EXPECT_TRUE(our_restart(PlayMode::KickOffLeft, Side::Left));
+  EXPECT_TRUE(our_restart(PlayMode::FreeKickRight, Side::Right));
+  EXPECT_FALSE(our_restart(PlayMode::KickInRight, Side::Left));
+  EXPECT_FALSE(our_restart(PlayMode::PlayOn, Side::Left));
+  std::printf("restart kicker: barred after its kick in the others' and its own view, free to kick a held ball\n");
 }
 
 }  // namespace

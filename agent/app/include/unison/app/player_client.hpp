@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,10 @@ struct PlayerOptions {
   bool comm = true;                       ///< false: no say, heard teammate messages dropped (--comm=off)
   std::string models_dir{};               ///< Paper: folder of projector.nn / dynamics.nn
   std::string log_dir{};                  ///< decision log folder; empty = no decision log
+  /// With log_dir: also write <log_dir>/<team>-<unum>.msgs, every datagram received ("< " line)
+  /// and sent ("> " line) after a "# version V gaussian G comm C goalie K" header, so that the world
+  /// model can be replayed offline on exactly this input (unison-wmreplay).
+  bool transcript = false;
   std::string ready_file{};      ///< created once the server accepted the init (start scripts wait for it)
   int server_timeout_ms = 5000;  ///< [ms] exit when the server is silent this long
   int init_timeout_ms = 1000;    ///< [ms] wait per init attempt
@@ -91,6 +96,7 @@ class PlayerClient {
   WorldModel wm_;
   Brain brain_;
   std::optional<DecisionLog> dlog_;
+  std::ofstream transcript_;  ///< PlayerOptions::transcript (closed when off)
   RunSummary summary_{};
   bool synch_ = false;
   bool connected_ = false;

@@ -17,8 +17,18 @@
 //      TeamDecision::challenge, and goes next cycle, when both decide by the same rule) or, when both said so
 //      in the same cycle, its said cost is lower (then the lower number), which both compute from the same
 //      two messages; when nobody said it handles the ball although the own view's handler was believed to for
-//      two cycles, the next best of the own view takes it; an agent that said it handles the ball while
+//      takeover_belief cycles, the next best of the own view takes it; an agent that said it handles the ball while
 //      nobody else did keeps it (the others yield to its claim) until another says it takes it.
+//      Before anybody said a claim (two newcomers, a ball after our shot or clearance, an incumbent
+//      that had no speaking slot yet), the simulation decides: a newcomer going to the ball yields
+//      to a teammate that goes to it or holds it in its simulated view when that teammate comes
+//      first in an order both compute alike from their memories of the last team assignment:
+//      holding the ball, then having handled it last cycle, then the lower number. It does so at
+//      most silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by
+//      then and the said claims decide).
+//    * Our restart kicker (RestartKick) is barred from the ball in every view until another
+//      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
+//      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one.
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 
@@ -42,13 +52,19 @@ struct TeamDecision {
   bool yielded = false;               ///< a teammate's better claim on the ball took it from this agent
   bool took_over = false;             ///< a teammate's view gave this agent the ball nobody else handles
   bool kept = false;                  ///< it said it handles the ball, nobody else did: it keeps it
+  bool sim_yielded = false;           ///< it yielded to a teammate that goes in the simulation, before
+                                      ///  anybody said a claim (the silent-newcomer rule)
   std::optional<double> challenge{};  ///< [cycles] it is clearly faster than the claimant: say a claim
                                       ///  with this cost now (it goes next cycle, the claimant yields then)
+  std::vector<Unum> claimants{};      ///< teammates whose fresh said claim on the ball counted (claims on)
+  bool i_claimed = false;             ///< its own claim of last cycle stands
   int views_computed = 0;             ///< teammate views whose assignment had to be recomputed
 };
 
-/// The pass to the viewer has been played (the claim rule of the cycle after a pass): its own part
-/// is receive_pass from `mine.partner`, that passer's fresh said intent is a pass to the viewer and
+/// The pass to the viewer has been played (the claim rule of the cycle after a pass): the passer
+/// (`mine.partner` when its own part is receive_pass, else a teammate whose fresh said intent is a
+/// pass to the viewer: its own view, seeing the ball fly, may no longer name it the receiver) said
+/// last cycle that it passes to the viewer and
 /// the ball moves at least claim_hold_speed towards the viewer (within pass_played_cone) and leaves
 /// the passer's kickable area next step (kicked away, not held or prepared by a first kick). Then
 /// the receiver goes to the ball although its view may still show the passer at it (communication
@@ -82,6 +98,9 @@ class Coordinator {
   [[nodiscard]] const FormationSet& formations() const { return formations_; }
 
  private:
+  /// The restart kicker's bar (Mate::restart) in the own view; `began`: play-on after our set play.
+  void update_restart_kicker(const WorldModel& wm, TeamView& own, bool began);
+
   const FormationSet& formations_;
   predictor::Projector projector_;
   std::optional<predictor::Dynamics> dynamics_;
@@ -97,6 +116,7 @@ class Coordinator {
   Cycle said_time_ = -10;
   PlayMode last_mode_ = PlayMode::Null;
   Cycle mode_start_ = 0;
+  int silent_yields_ = 0;  ///< TeamView::silent_yields
 };
 
 }  // namespace unison::coordination

@@ -77,6 +77,16 @@ struct CoordParams {
                                    ///  most this much (has_ball)
   double claim_take_margin = 3.0;  ///< [cycles] a newcomer takes the ball from a teammate that said it
                                    ///  handles it only when it is faster by more than this
+  int restart_max_cycles = 100;    ///< [cycles] our restart kicker is free again after this at the latest
+  double touch_dist = 1.0;         ///< [m] a player seen this close to the ball touched it (lifts the
+                                   ///  restart kicker's bar)
+  int takeover_belief = 1;         ///< [cycles] the own view's handler that said no claim is taken over
+                                   ///  only after it was believed to handle the ball this long (2 was
+                                   ///  measured over 3 games: more than one on the ball 2.09 -> 1.69 %,
+                                   ///  none 1.12 -> 1.59 %, exactly one unchanged, fewer goals)
+  int silent_yield_max = 2;        ///< [cycles] a newcomer yields to a teammate that goes in the
+                                   ///  simulation without having said so at most this long (then
+                                   ///  that teammate's claim must have been heard if it goes)
   Method method = Method::Greedy;
 };
 
@@ -165,6 +175,9 @@ Phase classify_phase(const TeamView& v, const CostModel& m, const CoordParams& p
 /// it said last cycle that it is at the ball or passes, or within the view's ball sigma (at most
 /// holder_sigma_max) more when it handled the ball last cycle in this view and the ball is slow).
 bool has_ball(const TeamView& v, const Mate& r, const CostModel& m, const CoordParams& p = {});
+/// A set play restarted by our side (kick-off, kick-in, free kick, corner, goal kick, and the free
+/// kick after an opponent's fault): the kick that ends it binds the kicker (RestartKick).
+bool our_restart(PlayMode mode, Side us);
 /// F(r, get_unstuck): only a stuck robot; F(r, a) = false for every other a when r is stuck.
 bool feasible_get_unstuck(const Mate& r);
 /// F(r, shoot2goal): controls the ball and the opponent goal is within shoot_dist.

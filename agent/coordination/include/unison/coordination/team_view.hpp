@@ -30,6 +30,16 @@ struct Claim {
   std::optional<Unum> pass_to{};  ///< it passes to this teammate
 };
 
+/// Where a teammate stands with rcssserver's free-kick rule after it took our restart kick
+/// (FreeKickRef: once the restart kick put the ball in play, the kicker may kick it again only as
+/// part of the same compound kick, i.e. before it dashes; touching it after a dash and before any
+/// other player touched it is a free_kick_fault, the opponents' free kick).
+enum class RestartKick {
+  None,      ///< not the restart kicker (or another player touched the ball since)
+  Compound,  ///< the kicker, the ball still at its foot: it may kick it again, not go to it
+  Done,      ///< the kicker, the ball left it: no ball handling until another player touches it
+};
+
 struct Mate {
   Unum unum = 0;
   bool goalie = false;
@@ -42,6 +52,9 @@ struct Mate {
   Task previous = Task::NoOperation;  ///< the task it executed last cycle (stability bonus)
   std::optional<Unum> previous_partner{};
   std::optional<Claim> claim{};  ///< what it said it does (fresh only; the viewer: what it said itself)
+  RestartKick restart = RestartKick::None;  ///< it took our restart kick (free_kick_fault rule)
+  int handling_for = 0;  ///< [cycles] in a row up to last cycle it handled the ball in the viewer's team
+                         ///  assignments (its own part or the simulated one)
 };
 
 struct Opponent {
@@ -64,6 +77,8 @@ struct TeamView {
   bool claims_on = false;      ///< teammates' said intents are heard (communication on and
                                ///  `hearing`): the coordinator resolves ball conflicts by them
                                ///  (coordinator.hpp)
+  int silent_yields = 0;       ///< [cycles] in a row the viewer yielded the ball to a teammate that
+                               ///  goes in the simulation but has not said so (coordinator.hpp)
   bool hearing = false;        ///< communication on and a teammate was heard lately
                                ///  (ViewParams::hearing_window): what this agent says is heard
                                ///  too (a breakdown silences both ways), so a pass receiver
@@ -78,10 +93,13 @@ struct ViewMemory {
   std::array<Task, kMaxPlayers + 1> previous{};  ///< last cycle's team assignment
   std::array<std::optional<Unum>, kMaxPlayers + 1> previous_partner{};
   std::array<std::optional<Vec2>, kMaxPlayers + 1> previous_target{};  ///< [m] where each was going
+  std::array<int, kMaxPlayers + 1> handling_for{};  ///< Mate::handling_for
   std::array<bool, kMaxPlayers + 1> dead{};                            ///< left out of the assignment
   std::array<bool, kMaxPlayers + 1> stuck{};                           ///< announced (say) or own detection
   std::array<std::optional<Claim>, kMaxPlayers + 1> claim{};  ///< fresh said intents (the own: last said)
   int setplay_elapsed = 0;
+  Unum restart_kicker = 0;     ///< took our last restart kick, nobody else touched the ball since (0: none)
+  bool restart_left = false;   ///< ... and the ball has left its kickable area since (RestartKick::Done)
 };
 
 struct ViewParams {

@@ -68,6 +68,7 @@ struct Decision {
   std::optional<std::vector<TeamTask>> assignment{};  ///< paper only: the whole team assignment
   bool stuck = false;                                 ///< this player believes itself stuck (paper only)
   std::vector<Unum> dead{};                           ///< teammates treated as dead (paper only)
+  std::string rule{};  ///< paper only: which claim rule changed the own part (decision-log.md `rule`)
 };
 
 /// The paper's task name for a Default/Solo skill-level action in play mode `mode`.
@@ -150,6 +151,8 @@ class Brain {
                                              ///  (coordination::handler_slot: no other teammate spoke)
   std::optional<double> paper_cost_{};       ///< [cycles] this cycle's own cost (said with the claim)
   std::optional<double> paper_challenge_{};  ///< [cycles] this cycle's challenge on the ball (said)
+  bool paper_mate_holds_ = false;  ///< a teammate holds the ball in this cycle's team assignment (its
+                                   ///  kick may be said now: the round-robin speaker stays silent)
   PlayMode last_mode_ = PlayMode::Null;
   Cycle mode_start_ = 0;
 };

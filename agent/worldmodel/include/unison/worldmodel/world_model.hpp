@@ -44,15 +44,32 @@ struct WorldModelConfig {
   double ball_pos_sigma_growth = 0.02;  ///< [m/cycle] ball position uncertainty added per predicted step
   double kick_reach = 1.3;              ///< [m] a tracked player this close to the ball may kick it
   double kick_vel_sigma = 0.5;          ///< [m/cycle] velocity uncertainty added per step then
-  double ball_gate_chi2 = 16.0;         ///< Mahalanobis^2 beyond which a sighting means the ball was kicked
-  double kick_reset_sigma = 2.0;        ///< [m/cycle] 1-sigma of the unseen kick once a sighting shows one
-  double own_kick_sigma_rate = 0.15;    ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
-  int ball_forget_cycles = 60;          ///< [cycles] the ball estimate is dropped after this long unseen
-  int player_forget_cycles = 40;        ///< [cycles] a tracked player unseen this long is dropped
-  double player_gate = 2.5;             ///< [m] association gate (+1.1 m per cycle of age)
+  /// Mahalanobis^2 beyond which a sighting means the ball was kicked. A false alarm only widens
+  /// the covariance (the soft reset keeps what the earlier sightings say), a missed kick keeps a
+  /// wrong velocity: 8 (2 dof, ~2 % false alarms) with kick_reset_sigma 1.0 measured better than
+  /// 16 / 2.0 in replays (unison-wmreplay, 3 games: ball vel mean -0.010 m/cycle, pos -0.018 m).
+  double ball_gate_chi2 = 8.0;
+  /// [m/cycle] 1-sigma per axis of the unseen kick once a sighting shows one: the kicks of a
+  /// match change the velocity by ~1.4 m/cycle on average (|dv| over the rcg), ~1.0 per axis.
+  double kick_reset_sigma = 1.0;
+  double own_kick_sigma_rate = 0.15;  ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
+  int ball_forget_cycles = 60;        ///< [cycles] the ball estimate is dropped after this long unseen
+  int player_forget_cycles = 40;      ///< [cycles] a tracked player unseen this long is dropped
+  double player_gate = 2.5;           ///< [m] association gate (+1.1 m per cycle of age)
   double unseen_drop_dist =
       25.0;  ///< [m] a track inside the view cone closer than this but not seen is dropped
   int heard_forget_cycles = 50;  ///< [cycles] heard teammate information older than this is ignored
+  /// 1-sigma of a heard ball: base + rate * (speaker's distance to it) [m] and [m/cycle]: the
+  /// speaker's own sighting error grows with that distance (plus the say grid, 0.2 m / 0.1 m/cycle).
+  double heard_pos_sigma_base = 0.1, heard_pos_sigma_rate = 0.03;
+  double heard_vel_sigma_base = 0.06, heard_vel_sigma_rate = 0.006;
+  /// A heard ball inconsistent with our own sighting of last cycle does not replace ours when we
+  /// measured the velocity then (dist_chg) or are nearer the ball than the speaker, unless the
+  /// speaker is at the ball (its kicker). Off: the more certain position wins (the old rule).
+  bool heard_defers_to_own = true;
+  /// A sighting inconsistent with an estimate taken from a say is folded in as an unseen kick
+  /// since that say (as after our own sightings) instead of restarting with zero velocity.
+  bool soft_reset_after_heard = true;
 };
 
 /// Our own state: core/model's PlayerState (global pos/vel/body, neck relative to body, stamina).
