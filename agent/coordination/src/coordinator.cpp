@@ -110,8 +110,11 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
       }
     }
     if (d.mine.task == Task::Go2Ball && claimants.empty() && !i_claimed && own.mode == PlayMode::PlayOn &&
-        own.silent_yields < p.silent_yield_max) {
-      // Nobody said a claim yet: the simulation shows who else goes. The order (holding the ball
+        own.claims_on && own.silent_yields < p.silent_yield_max) {
+      // Nobody said a claim yet: the simulation shows who else goes. Only while teammates are
+      // heard: the yield relies on the other's claim being heard within silent_yield_max cycles;
+      // without it (--comm=off, a breakdown) two views that differ would both yield, and nobody
+      // would go (2 games --comm=off: none on the ball 21 -> 26%). The order (holding the ball
       // in its view, handled the ball last cycle, number) is computed alike by both sides from
       // their memories of last cycle's team assignment, so that of two newcomers that see each
       // other go exactly one yields.

@@ -17,15 +17,15 @@
 //      TeamDecision::challenge, and goes next cycle, when both decide by the same rule) or, when both said so
 //      in the same cycle, its said cost is lower (then the lower number), which both compute from the same
 //      two messages; when nobody said it handles the ball although the own view's handler was believed to for
-//      takeover_belief cycles, the next best of the own view takes it; an agent that said it handles the ball while
-//      nobody else did keeps it (the others yield to its claim) until another says it takes it.
-//      Before anybody said a claim (two newcomers, a ball after our shot or clearance, an incumbent
-//      that had no speaking slot yet), the simulation decides: a newcomer going to the ball yields
-//      to a teammate that goes to it or holds it in its simulated view when that teammate comes
-//      first in an order both compute alike from their memories of the last team assignment:
-//      holding the ball, then having handled it last cycle, then the lower number. It does so at
-//      most silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by
-//      then and the said claims decide).
+//      takeover_belief cycles, the next best of the own view takes it; an agent that said it handles the ball
+//      while nobody else did keeps it (the others yield to its claim) until another says it takes it. Before
+//      anybody said a claim (two newcomers, a ball after our shot or clearance, an incumbent that had no
+//      speaking slot yet) while teammates are heard (claims_on), the simulation decides: a newcomer going to
+//      the ball yields to a teammate that goes to it or holds it in its simulated view when that teammate
+//      comes first in an order both compute alike from their memories of the last team assignment: holding
+//      the ball, then having handled it last cycle, then the lower number. It does so at most
+//      silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by then and the
+//      said claims decide).
 //    * Our restart kicker (RestartKick) is barred from the ball in every view until another
 //      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
 //      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one.
