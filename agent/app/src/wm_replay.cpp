@@ -1,10 +1,10 @@
 // unison-wmreplay: re-runs the world model of a recorded player (unison-player --log-dir DIR
 // --transcript) on exactly the datagrams it received, with the commands it sent, and writes a
 // decision log with the replayed estimates (<out>/<team>-<unum>.jsonl: the world fields of
-// agent/decision-log.md; the decision fields are empty). unison-logstats GAME.rcg GAME.rcl
-// --wm-error --decisions OUT (or the rcg/rcl copied next to it) then measures the estimate of a
-// changed world model against the same ground truth and the same input: paired comparisons of
-// estimator variants without the game-to-game spread of new matches.
+// agent/decision-log.md; the decision fields are empty). With the game's rcg and rcl linked into
+// OUT, unison-logstats OUT/*.rcg OUT/*.rcl --wm-error then measures the estimate of a changed
+// world model against the same ground truth and the same input: paired comparisons of estimator
+// variants without the game-to-game spread of new matches.
 //
 //   unison-wmreplay --out DIR [--set NAME=VALUE]... FILE.msgs[.gz]...
 // --set changes a WorldModelConfig field (the ball filter's: see set_config()).
