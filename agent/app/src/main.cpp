@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr,
                "  world model: %d sees (%d localized, %d failed, %d solved again unseeded), %d sense_bodies, "
                "%d hears (%d team says)\n",
-               ws.sees, ws.localizations, ws.localization_failures, ws.relocalizations, ws.sense_bodies, ws.hears,
-               ws.heard_says);
+               ws.sees, ws.localizations, ws.localization_failures, ws.relocalizations, ws.sense_bodies,
+               ws.hears, ws.heard_says);
   return 0;
 }

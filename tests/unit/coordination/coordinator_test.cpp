@@ -222,9 +222,10 @@ TEST(Claims, IncumbentKeepsTheBallWhileNobodyElseClaims) {
 TEST(Claims, SilentHandlerIsTakenOverOnlyAfterTakeoverBeliefCycles) {
   test::Env env;
   const auto m = env.model();
-  // (takeover_belief 2; the default 1 takes over after one cycle.) 4 is the handler of 9's view and was believed to handle the ball last cycle, but said nothing.
-  // One cycle of belief may be last cycle's simulation error while 4 only now starts (it had no
-  // slot to say so yet): 9 waits. After two cycles 4's claim would have been heard: 9 takes it.
+  // (takeover_belief 2; the default 1 takes over after one cycle.) 4 is the handler of 9's view and was
+  // believed to handle the ball last cycle, but said nothing. One cycle of belief may be last cycle's
+  // simulation error while 4 only now starts (it had no slot to say so yet): 9 waits. After two cycles 4's
+  // claim would have been heard: 9 takes it.
   auto t = two_chasers();
   t[1].previous = Task::Go2Ball;
   t[1].handling_for = 1;
@@ -353,7 +354,8 @@ TEST(PassPlayed, TheSaidReceiverGoesEvenWhenItsOwnViewNoLongerHasThePass) {
   EXPECT_TRUE(d9.took_over);
   EXPECT_FALSE(is_ball_handling(decide_at(6).mine.task));
   std::printf("pass played, ball already away from the passer: said receiver -> %s (own view %s)\n",
-              std::string(task_name(d9.mine.task)).c_str(), std::string(task_name(test::entry(d9.own, 9).task)).c_str());
+              std::string(task_name(d9.mine.task)).c_str(),
+              std::string(task_name(test::entry(d9.own, 9).task)).c_str());
 }
 
 }  // namespace
@@ -415,8 +417,8 @@ TEST(SilentNewcomers, TwoNewcomersThatSeeEachOtherGoLeaveTheBallToExactlyOne) {
   const auto late = silent_decide(9, t, m, b9, b4, CoordParams{}.silent_yield_max);
   EXPECT_EQ(late.mine.task, Task::Go2Ball);
   EXPECT_FALSE(late.sim_yielded);
-  std::printf("%d silent conflicts: exactly one newcomer goes in each; the yield ends after %d cycles\n", cases,
-              CoordParams{}.silent_yield_max);
+  std::printf("%d silent conflicts: exactly one newcomer goes in each; the yield ends after %d cycles\n",
+              cases, CoordParams{}.silent_yield_max);
 }
 
 TEST(SilentNewcomers, AClaimHeardDecidesInsteadOfTheSimulation) {
@@ -460,7 +462,8 @@ TEST(RestartKicker, TheKickerOfOurRestartIsBarredFromTheBallUntilAnotherTouchesI
   EXPECT_TRUE(our_restart(PlayMode::FreeKickRight, Side::Right));
   EXPECT_FALSE(our_restart(PlayMode::KickInRight, Side::Left));
   EXPECT_FALSE(our_restart(PlayMode::PlayOn, Side::Left));
-  std::printf("restart kicker: barred after its kick in the others' and its own view, free to kick a held ball\n");
+  std::printf(
+      "restart kicker: barred after its kick in the others' and its own view, free to kick a held ball\n");
 }
 
 }  // namespace

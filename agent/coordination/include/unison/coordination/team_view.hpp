@@ -93,13 +93,13 @@ struct ViewMemory {
   std::array<Task, kMaxPlayers + 1> previous{};  ///< last cycle's team assignment
   std::array<std::optional<Unum>, kMaxPlayers + 1> previous_partner{};
   std::array<std::optional<Vec2>, kMaxPlayers + 1> previous_target{};  ///< [m] where each was going
-  std::array<int, kMaxPlayers + 1> handling_for{};  ///< Mate::handling_for
+  std::array<int, kMaxPlayers + 1> handling_for{};                     ///< Mate::handling_for
   std::array<bool, kMaxPlayers + 1> dead{};                            ///< left out of the assignment
   std::array<bool, kMaxPlayers + 1> stuck{};                           ///< announced (say) or own detection
   std::array<std::optional<Claim>, kMaxPlayers + 1> claim{};  ///< fresh said intents (the own: last said)
   int setplay_elapsed = 0;
-  Unum restart_kicker = 0;     ///< took our last restart kick, nobody else touched the ball since (0: none)
-  bool restart_left = false;   ///< ... and the ball has left its kickable area since (RestartKick::Done)
+  Unum restart_kicker = 0;    ///< took our last restart kick, nobody else touched the ball since (0: none)
+  bool restart_left = false;  ///< ... and the ball has left its kickable area since (RestartKick::Done)
 };
 
 struct ViewParams {
