@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -118,7 +119,11 @@ int main(int argc, char** argv) {
   bool right_started = false;
   bool stop_requested = false;
 
+  // The wall time from kick-off on (the 6000 cycles of play) apart from the whole run: before it,
+  // rcssserver's synch mode sleeps 50 ms per cycle (kick_off_wait 100 cycles: 5 s).
+  std::optional<std::chrono::steady_clock::time_point> kick_off;
   auto should_stop = [&] {
+    if (!kick_off && server.match().time() > 0) kick_off = std::chrono::steady_clock::now();
     sigset_t pending;
     sigpending(&pending);
     if (sigismember(&pending, SIGINT) || sigismember(&pending, SIGTERM)) stop_requested = true;
@@ -133,7 +138,9 @@ int main(int argc, char** argv) {
 
   const auto t0 = std::chrono::steady_clock::now();
   auto result = server.run(should_stop);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto end = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(end - t0).count();
+  const double play_wall = kick_off ? std::chrono::duration<double>(end - *kick_off).count() : 0.0;
   stop_team(team_l);
   stop_team(team_r);
   if (!result) {
@@ -144,11 +151,12 @@ int main(int argc, char** argv) {
   const auto& m = server.match();
   std::fprintf(
       stderr,
-      "unison-server: %s at cycle %d, %s %d - %d %s, %.1f s wall; log %s; datagrams %llu, dropped "
+      "unison-server: %s at cycle %d, %s %d - %d %s, %.1f s wall (%.1f s from kick-off); log %s; datagrams "
+      "%llu, dropped "
       "oversized %llu binary %llu, bad commands %llu, synch timeouts %llu, clients gone %llu\n",
       stop_requested ? "stopped" : "match over", m.time(), m.team(unison::Side::Left).name.c_str(),
       m.team(unison::Side::Left).score, m.team(unison::Side::Right).score,
-      m.team(unison::Side::Right).name.c_str(), wall, result->c_str(),
+      m.team(unison::Side::Right).name.c_str(), wall, play_wall, result->c_str(),
       static_cast<unsigned long long>(st.datagrams), static_cast<unsigned long long>(st.dropped_oversized),
       static_cast<unsigned long long>(st.dropped_binary), static_cast<unsigned long long>(st.bad_commands),
       static_cast<unsigned long long>(st.synch_timeouts), static_cast<unsigned long long>(st.clients_gone));

@@ -1075,14 +1075,24 @@ void Server::finish_synch_cycle() { finish_synch_cycle(clock_.now()); }
 void Server::finish_synch_cycle(Clock::TimePoint start) {
   const auto deadline = start + std::chrono::milliseconds(options_.mini.synch_timeout_ms);
   bool timed_out = false;
+  // Wait first, then read what the wait found readable: right after the sensors went out few
+  // (done)s are in, and a poll() without the wait's hint tries every socket (~27 failing reads).
+  // Nobody to wait for: one read, so that connections and commands are still taken in.
+  bool polled = false;
   for (;;) {
-    poll();
-    if (all_done()) break;
+    if (all_done()) {
+      if (polled) break;
+      poll();
+      polled = true;
+      continue;
+    }
     if (clock_.now() >= deadline) {
       timed_out = true;
       break;
     }
     wait_for_datagrams(deadline);
+    poll();
+    polled = true;
   }
   if (timed_out) ++stats_.synch_timeouts;
   for (auto& c : clients_) {

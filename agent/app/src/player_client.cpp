@@ -49,7 +49,12 @@ PlayerClient::PlayerClient(net::Transport& transport, net::Endpoint server, Play
 }
 
 void PlayerClient::send(const std::string& text) {
-  if (auto r = transport_.send(server_, text); !r) {
+  // A C string, trailing NUL included, as librcsc sends it: rcssserver (v8+) answers every
+  // datagram without one with (warning message_not_null_terminated) (Player::parseMsg), one
+  // more datagram for each player every cycle.
+  datagram_.assign(text);
+  datagram_.push_back('\0');
+  if (auto r = transport_.send(server_, datagram_); !r) {
     log_.warn("net", "send failed: {}", r.error().to_string());
     return;
   }

@@ -51,6 +51,14 @@ Reach best_reach(const WorldModel& wm, bool ours, int max_age) {
 
 double own_x(const WorldModel& wm, const Vec2& global) { return global_to_own(global, wm.side()).x; }
 
+/// Plain distance: is this player the closest to `point` of the teammates it believes in?
+bool closest_teammate_to(const WorldModel& wm, Vec2 point) {
+  const double my_d = wm.self().state.pos.dist(point);
+  for (const auto& p : wm.players())
+    if (p.side == wm.side() && p.age <= 20 && p.pos.dist(point) < my_d) return false;
+  return true;
+}
+
 }  // namespace
 
 std::string_view strategy_name(Strategy s) {
@@ -134,14 +142,16 @@ Decision Brain::decide(const WorldModel& wm) {
     paper_say(wm, d);
     return d;
   }
-  // Tell the team what we know. A listener hears one teammate a cycle (hear_max 1), so the ball
-  // is said only by those who see it well (close), and positions alone only now and then.
+  // Tell the team what we know. A listener hears one teammate a cycle (hear_max 1) and every
+  // other say only as a short "(hear T our U)" (and each say reaches the 21 others as a datagram),
+  // so the ball is said only by the player that believes it is the closest to it and sees it well,
+  // and positions alone round-robin over the uniform numbers.
   if (wm.self().localized) {
     const auto& b = wm.ball();
     const bool good_ball = b.known && b.pos_age == 0 && b.seen_dist && *b.seen_dist < params_.say_ball_dist;
-    if (good_ball) {
+    if (good_ball && closest_teammate_to(wm, b.state.pos)) {
       d.say = encode_say(TeamSay{wm.self().state.pos, b.state.pos, b.state.vel});
-    } else if ((wm.time() + wm.unum()) % params_.say_position_period == 0) {
+    } else if (wm.time() % kMaxPlayers + 1 == wm.unum()) {
       d.say = encode_say(TeamSay{wm.self().state.pos, std::nullopt, std::nullopt});
     }
   }
@@ -252,12 +262,7 @@ void Brain::play_solo(const WorldModel& wm, Decision& d) {
     }
   }
   if (sim::ball_kickable(c.self, c.ball, c.type(), c.sp())) return with_ball(wm, d, true);
-  // Plain distance: am I the closest of the teammates I believe in?
-  const double my_d = c.self.pos.dist(c.ball.pos);
-  bool closest = true;
-  for (const auto& p : wm.players())
-    if (p.side == us && p.age <= 20 && p.pos.dist(c.ball.pos) < my_d) closest = false;
-  if (closest && (!wm.goalie() || Pitch::penalty_area(us).contains(c.ball.pos))) {
+  if (closest_teammate_to(wm, c.ball.pos) && (!wm.goalie() || Pitch::penalty_area(us).contains(c.ball.pos))) {
     if (auto plan = skills::plan_intercept(c, params_.skills)) {
       d.my_reach = plan->cycles;
       d.body = plan->first;

@@ -40,7 +40,7 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   auto client_t = network.open("127.0.0.1", 0);
   ASSERT_TRUE(init_port && player_port && client_t);
 
-  int thinks = 0, answers = 0, done_last = 0, multi = 0, garbage_sent = 0;
+  int thinks = 0, answers = 0, done_last = 0, nul_terminated = 0, multi = 0, garbage_sent = 0;
   std::string first_answer;
   std::thread server([&] {
     auto hello = (*init_port)->receive(std::chrono::milliseconds(3000));
@@ -60,7 +60,12 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
         if (!reply) break;  // the client is gone: stop replaying (the assertions below report it)
         ++answers;
         if (first_answer.empty()) first_answer = reply->data;
-        const std::string& r = reply->data;
+        // A C string, as librcsc sends it (rcssserver warns about every datagram without the NUL).
+        std::string_view r = reply->data;
+        if (!r.empty() && r.back() == '\0') {
+          ++nul_terminated;
+          r.remove_suffix(1);
+        }
         if (r.size() >= 6 && r.compare(r.size() - 6, 6, "(done)") == 0) ++done_last;
         // Nothing else may come for this cycle.
         if ((*player_port)->receive(std::chrono::milliseconds(0))) ++multi;
@@ -90,6 +95,7 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   EXPECT_EQ(client.world().unum(), 11);
   EXPECT_EQ(answers, thinks);
   EXPECT_EQ(done_last, thinks);
+  EXPECT_EQ(nul_terminated, answers);
   EXPECT_EQ(multi, 0);
   EXPECT_EQ(s.garbage, garbage_sent);
   EXPECT_NE(s.exit_reason.find("went away"), std::string::npos);

@@ -91,6 +91,7 @@ class PlayerClient {
 
   net::Transport& transport_;
   net::Endpoint server_;
+  std::string datagram_;  ///< send(): the outgoing text with its NUL, reused from cycle to cycle
   PlayerOptions options_;
   Logger& log_;
   WorldModel wm_;

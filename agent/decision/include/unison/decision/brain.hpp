@@ -100,7 +100,7 @@ struct DecisionParams {
                                     ///  decides receive_pass in the kick cycle)
   double opp_control_margin = 2.0;  ///< [cycles] a side controls the ball when its reach is this much better
   double say_ball_dist = 20.0;      ///< [m] say the ball only when it was seen this cycle closer than this
-  int say_position_period = 4;      ///< [cycles] otherwise say the own position this often
+                                    ///  (and this player believes it is the closest teammate to it)
 };
 
 class Brain {
