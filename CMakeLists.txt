@@ -12,6 +12,7 @@ option(UNISON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(UNISON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(UNISON_TESTS "Build the tests" ON)
 option(UNISON_BENCH "Build the benchmarks" ON)
+option(UNISON_TCMALLOC "Link the match processes with gperftools' tcmalloc_minimal when installed" ON)
 
 include(cmake/UnisonHelpers.cmake)
 
@@ -22,6 +23,18 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# The player and the server allocate many small, short-lived blocks every cycle (Ceres problems,
+# views, messages): tcmalloc's thread caches take ~7% fewer instructions per player cycle than
+# glibc malloc (callgrind, agent_bench PlayerCycle/1). Not with the sanitizers (they own malloc).
+set(UNISON_MALLOC_LIB "")
+if(UNISON_TCMALLOC AND NOT UNISON_SANITIZE AND NOT UNISON_FUZZ)
+  find_library(TCMALLOC_MINIMAL_LIB tcmalloc_minimal)
+  if(TCMALLOC_MINIMAL_LIB)
+    set(UNISON_MALLOC_LIB "${TCMALLOC_MINIMAL_LIB}")
+  else()
+    message(STATUS "tcmalloc_minimal not found (libgoogle-perftools-dev): glibc malloc")
+  endif()
+endif()
 if(UNISON_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

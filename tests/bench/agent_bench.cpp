@@ -1,6 +1,8 @@
 // One player's full cycle on the real transcript (fixtures/transcripts/player.txt.gz): parse the
-// cycle's datagrams, update the world model, decide (default strategy) and serialize the
-// commands. Reports mean and, as counters, wall and thread-CPU p50/p99 [us] (goal p99 <= 2 ms).
+// cycle's datagrams, update the world model, decide and serialize the commands; Arg 0 the default
+// strategy, Arg 1 the paper's (learning/models: the mental simulation of the 10 teammates, the
+// team assignment; the transcript's says are helios-base's, so no teammate's claim is heard).
+// Reports mean and, as counters, wall and thread-CPU p50/p99 [us] (goal p99 <= 2 ms).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -48,7 +50,16 @@ void BM_PlayerCycle(benchmark::State& state) {
       state.PauseTiming();
       wm = std::make_unique<WorldModel>();
       wm->set_team_name("HELIOS_A");
-      brain = std::make_unique<Brain>(*formations, Strategy::Default);
+      const bool paper = state.range(0) == 1;
+      brain = std::make_unique<Brain>(*formations, paper ? Strategy::Paper : Strategy::Default);
+      if (paper) {
+        auto c = make_coordinator(*formations, std::string(UNISON_SOURCE_DIR) + "/learning/models");
+        if (!c) {
+          state.SkipWithError("learning/models missing");
+          return;
+        }
+        brain->set_coordinator(std::move(*c));
+      }
       i = 0;
       state.ResumeTiming();
     }
@@ -78,7 +89,7 @@ void BM_PlayerCycle(benchmark::State& state) {
     state.counters["cpu_p99_us"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)];
   }
 }
-BENCHMARK(BM_PlayerCycle)->Unit(benchmark::kMicrosecond)->Iterations(3000);
+BENCHMARK(BM_PlayerCycle)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Iterations(3000);
 
 }  // namespace
 
