@@ -139,11 +139,19 @@ void PlayerClient::act() {
   const auto cmds = commands_of(d, synch_);
   const std::string text = protocol::to_string(cmds);
   if (!text.empty()) send(text);
-  if (transcript_.is_open()) transcript_ << "> " << text << "\n";
+  if (transcript_.is_open()) write_transcript('>', text);
   brain_.note_sent(wm_, d.body);
   wm_.on_commands_sent(d.body, d.neck);
   ++summary_.decisions;
   if (dlog_) dlog_->write(wm_, d, text);
+}
+
+void PlayerClient::write_transcript(char direction, std::string_view text) {
+  // One line per datagram: a line break inside one (whitespace to the S-expression parser) is
+  // written as a space, so that a replay reads the same datagrams.
+  transcript_ << direction << ' ';
+  for (const char ch : text) transcript_ << (ch == '\n' || ch == '\r' ? ' ' : ch);
+  transcript_ << '\n';
 }
 
 bool PlayerClient::handle_datagram(std::string_view data) {
@@ -151,7 +159,7 @@ bool PlayerClient::handle_datagram(std::string_view data) {
   // rcssserver NUL-terminates its datagrams: read up to the first NUL.
   const auto nul = data.find('\0');
   if (nul != std::string_view::npos) data = data.substr(0, nul);
-  if (transcript_.is_open()) transcript_ << "< " << data << "\n";
+  if (transcript_.is_open()) write_transcript('<', data);
   auto msg = protocol::parse_server_message(data, options_.version);
   if (!msg) {
     ++summary_.garbage;

@@ -7,150 +7,15 @@
 // variants without the game-to-game spread of new matches.
 //
 //   unison-wmreplay --out DIR [--set NAME=VALUE]... FILE.msgs[.gz]...
-// --set changes a WorldModelConfig field (the ball filter's: see set_config()).
+// --set changes a WorldModelConfig field (the ball filter's: world_model_replay.hpp).
 // Transcript lines: "# version V gaussian G comm C goalie K", "< datagram received", "> datagram sent".
 
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <string_view>
-#include <variant>
 #include <vector>
 
-#include "unison/app/decision_log.hpp"
-#include "unison/logio/text_file.hpp"
-#include "unison/protocol/client_messages.hpp"
-#include "unison/protocol/server_messages.hpp"
-#include "unison/worldmodel/world_model.hpp"
-
-namespace unison {
-namespace {
-
-/// The body command and turn_neck of one sent datagram (what WorldModel::on_commands_sent takes).
-std::pair<std::optional<BodyCommand>, std::optional<TurnNeck>> body_and_neck(std::string_view text,
-                                                                             int version) {
-  std::pair<std::optional<BodyCommand>, std::optional<TurnNeck>> out;
-  auto cmds = protocol::parse_player_commands(text, version);
-  if (!cmds) return out;
-  for (const auto& c : *cmds)
-    std::visit(
-        [&](const auto& x) {
-          using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_constructible_v<BodyCommand, T> && !std::is_same_v<T, TurnNeck>) {
-            if (!out.first) out.first = BodyCommand{x};
-          } else if constexpr (std::is_same_v<T, TurnNeck>) {
-            if (!out.second) out.second = x;
-          }
-        },
-        c);
-  return out;
-}
-
-/// "Unison-7.msgs[.gz]" -> ("Unison", 7).
-std::optional<std::pair<std::string, Unum>> team_unum(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  const auto dot = name.find(".msgs");
-  const auto dash = name.rfind('-', dot);
-  if (dot == std::string::npos || dash == std::string::npos) return std::nullopt;
-  try {
-    return std::pair{name.substr(0, dash),
-                     static_cast<Unum>(std::stoi(name.substr(dash + 1, dot - dash - 1)))};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-/// The ball filter's WorldModelConfig fields by name (what a replay compares).
-bool set_config(WorldModelConfig& c, const std::string& name, double v) {
-  if (name == "ball_vel_sigma_growth")
-    c.ball_vel_sigma_growth = v;
-  else if (name == "ball_pos_sigma_growth")
-    c.ball_pos_sigma_growth = v;
-  else if (name == "kick_reach")
-    c.kick_reach = v;
-  else if (name == "kick_vel_sigma")
-    c.kick_vel_sigma = v;
-  else if (name == "ball_gate_chi2")
-    c.ball_gate_chi2 = v;
-  else if (name == "kick_reset_sigma")
-    c.kick_reset_sigma = v;
-  else if (name == "own_kick_sigma_rate")
-    c.own_kick_sigma_rate = v;
-  else if (name == "heard_pos_sigma_base")
-    c.heard_pos_sigma_base = v;
-  else if (name == "heard_pos_sigma_rate")
-    c.heard_pos_sigma_rate = v;
-  else if (name == "heard_vel_sigma_base")
-    c.heard_vel_sigma_base = v;
-  else if (name == "heard_vel_sigma_rate")
-    c.heard_vel_sigma_rate = v;
-  else if (name == "heard_defers_to_own")
-    c.heard_defers_to_own = v != 0.0;
-  else if (name == "soft_reset_after_heard")
-    c.soft_reset_after_heard = v != 0.0;
-  else
-    return false;
-  return true;
-}
-
-Expected<int> replay(const std::string& path, const std::string& out_dir,
-                     const std::vector<std::pair<std::string, double>>& sets) {
-  const auto who = team_unum(path);
-  if (!who) return unexpected(path + ": not named <team>-<unum>.msgs[.gz]");
-  auto reader = logio::LineReader::open(path);
-  if (!reader) return unexpected(reader.error());
-  std::optional<WorldModel> wm;
-  std::optional<DecisionLog> dlog;
-  int version = 18, records = 0, line_no = 0;
-  bool comm = true, goalie = false;
-  while (auto line = reader->next()) {
-    ++line_no;
-    const std::string_view l = *line;
-    if (l.rfind("# version ", 0) == 0) {
-      int g = 0, c = 1, k = 0;
-      if (std::sscanf(std::string(l).c_str(), "# version %d gaussian %d comm %d goalie %d", &version, &g, &c,
-                      &k) < 1)
-        return unexpected(path + ":" + std::to_string(line_no) + ": bad header");
-      comm = c != 0;
-      WorldModelConfig cfg;
-      cfg.protocol_version = version;
-      cfg.gaussian_see = g != 0;
-      for (const auto& [name, v] : sets) set_config(cfg, name, v);
-      goalie = k != 0;
-      wm.emplace(cfg);
-      wm->set_team_name(who->first);
-      wm->set_identity(Side::Left, who->second, goalie);
-      auto d = DecisionLog::open(out_dir, who->first, who->second);
-      if (!d) return unexpected(d.error());
-      dlog.emplace(std::move(*d));
-      continue;
-    }
-    if (!wm || l.size() < 2) continue;
-    const std::string_view text = l.substr(2);
-    if (l[0] == '<') {
-      auto msg = protocol::parse_server_message(text, version);
-      if (!msg || std::holds_alternative<protocol::Think>(*msg)) continue;
-      if (const auto* h = std::get_if<protocol::Hear>(&*msg);
-          !comm && h && h->from == protocol::Hear::From::Teammate)
-        continue;  // --comm=off: as the live player, never fused
-      const bool init = std::holds_alternative<protocol::InitReply>(*msg);
-      wm->update(*msg);
-      if (init) wm->set_identity(wm->side(), who->second, goalie);
-    } else if (l[0] == '>') {
-      const auto [body, neck] = body_and_neck(text, version);
-      wm->on_commands_sent(body, neck);
-      Decision d;
-      d.comm = comm;
-      dlog->write(*wm, d, text);
-      ++records;
-    }
-  }
-  if (dlog) dlog->flush();
-  return records;
-}
-
-}  // namespace
-}  // namespace unison
+#include "unison/app/world_model_replay.hpp"
 
 int main(int argc, char** argv) {
   std::string out;
@@ -170,7 +35,7 @@ int main(int argc, char** argv) {
       } catch (const std::exception&) {
         v = 0.0;
       }
-      if (eq == std::string::npos || !unison::set_config(probe, kv.substr(0, eq), v)) {
+      if (eq == std::string::npos || !unison::set_world_model_field(probe, kv.substr(0, eq), v)) {
         std::fprintf(stderr, "unison-wmreplay: --set %s: unknown field or no value\n", kv.c_str());
         return 2;
       }
@@ -189,7 +54,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out);
   int failed = 0;
   for (const auto& f : files) {
-    const auto r = unison::replay(f, out, sets);
+    const auto r = unison::replay_world_model(f, out, sets);
     if (!r) {
       std::fprintf(stderr, "unison-wmreplay: %s\n", r.error().to_string().c_str());
       ++failed;

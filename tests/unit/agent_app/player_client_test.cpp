@@ -3,12 +3,14 @@
 // checks that the client answers every (think) with exactly one datagram ending in (done).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "unison/app/player_client.hpp"
+#include "unison/app/world_model_replay.hpp"
 #include "unison/logio/text_file.hpp"
 #include "unison/net/memory_transport.hpp"
 
@@ -25,6 +27,23 @@ std::vector<std::string> server_datagrams(const std::string& path) {
     if (close != std::string_view::npos) out.emplace_back(l->substr(close + 2));
   }
   return out;
+}
+
+/// Equal JSON, numbers within the decision log's resolution (3 decimals: one unit of the last).
+bool near_equal(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number() && b.is_number()) return std::fabs(a.get<double>() - b.get<double>()) <= 0.0011;
+  if (a.type() != b.type() || a.size() != b.size()) return false;
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || !near_equal(it.value(), b[it.key()])) return false;
+    return true;
+  }
+  if (a.is_array()) {
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!near_equal(a[i], b[i])) return false;
+    return true;
+  }
+  return a == b;
 }
 
 TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
@@ -78,6 +97,7 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   PlayerOptions o;
   o.team = "HELIOS_A";
   o.log_dir = log_dir;
+  o.transcript = true;  // every datagram, for the world-model replay below
   // Long enough for a slow (sanitizer) build to never see the replaying server as silent.
   o.server_timeout_ms = 1500;
   NullLogger log;
@@ -129,6 +149,30 @@ TEST(PlayerClient, SynchModeReplayOfARealTranscriptWithGarbage) {
   std::printf("decision log: %d records, %d with a ball estimate\n", records, with_ball);
   EXPECT_EQ(records, s.decisions);
   EXPECT_GT(with_ball, records / 2);
+
+  // unison-wmreplay: the world model run again on the transcript, unchanged settings, gives the
+  // live estimates record by record (self, ball, every player), garbage datagrams included, to the
+  // log's resolution: the replay knows the commands from their sent text (a turn of 31.4157 deg,
+  // what the server executes), the live player from the unrounded decision, which rarely moves a
+  // logged figure by its last digit.
+  const auto replayed = replay_world_model(log_dir + "/HELIOS_A-11.msgs", log_dir + "/replay");
+  ASSERT_TRUE(replayed) << replayed.error().to_string();
+  EXPECT_EQ(*replayed, records);
+  std::ifstream live(log_dir + "/HELIOS_A-11.jsonl"), again(log_dir + "/replay/HELIOS_A-11.jsonl");
+  std::string a, b;
+  int compared = 0, differing = 0;
+  while (std::getline(live, a) && std::getline(again, b)) {
+    const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+    for (const char* k : {"t", "mode", "self", "ball", "players", "commands"})
+      if (!near_equal(ja[k], jb[k])) {
+        if (++differing <= 3)
+          ADD_FAILURE() << "record " << compared << " field " << k << ": " << ja[k] << " vs " << jb[k];
+      }
+    ++compared;
+  }
+  std::printf("world-model replay: %d records compared, %d fields differ\n", compared, differing);
+  EXPECT_EQ(compared, records);
+  EXPECT_EQ(differing, 0);
 }
 
 TEST(PlayerClient, InitErrorAndSilentServer) {

@@ -88,6 +88,7 @@ class PlayerClient {
 
  private:
   void send(const std::string& text);
+  void write_transcript(char direction, std::string_view text);  ///< '<' received, '>' sent
 
   net::Transport& transport_;
   net::Endpoint server_;
