@@ -9,7 +9,7 @@
 
 namespace unison {
 namespace {
-double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
+JsonLine::Milli r3(double v) { return {v}; }  // 3 decimals (JsonLine::value(Milli))
 const char* side_str(Side s) { return s == Side::Left ? "l" : s == Side::Right ? "r" : "?"; }
 }  // namespace
 

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <random>
 
 namespace unison {
 namespace {
@@ -34,6 +36,27 @@ TEST(JsonLine, NestedValuesRoundTrip) {
   EXPECT_DOUBLE_EQ(v["obj"]["inner"].get<double>(), 2.5);
   EXPECT_TRUE(v["last"].is_null());  // no JSON form for infinity
   std::printf("%s\n", out.c_str());
+}
+
+TEST(JsonLine, MilliWritesWhatTheRoundedDoubleWrites) {
+  // value(Milli{v}) is the integer-arithmetic form of value(round(v * 1000) / 1000): the same
+  // text for every v, over many magnitudes, signs, exact thousandths and halfway cases.
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  int checked = 0, differ = 0;
+  const auto check = [&](double v) {
+    std::string fast, slow;
+    JsonLine(fast).value(JsonLine::Milli{v});
+    JsonLine(slow).value(std::round(v * 1000.0) / 1000.0);
+    ++checked;
+    if (fast != slow && ++differ <= 5) ADD_FAILURE() << v << ": " << fast << " vs " << slow;
+  };
+  for (double v : {0.0, -0.0, 0.0004, -0.0004, 0.0005, -0.0005, 1.0, -1.0, 12.3, 7515.32, 0.001, 1e9, -52.5})
+    check(v);
+  for (int i = 0; i < 200000; ++i) check(mantissa(gen) * std::pow(10.0, i % 10 - 3));
+  for (int k = -100000; k <= 100000; ++k) check(k / 1000.0);
+  std::printf("%d numbers, %d written differently\n", checked, differ);
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(JsonLine, StringsAreEscaped) {

@@ -59,6 +59,30 @@ class JsonLine {
       append_formatted(v);
     return *this;
   }
+  /// A number rounded to 3 decimals (the decision log's resolution), as value(round(v * 1000) /
+  /// 1000) writes it (the shortest form of k / 1000 is k / 1000 with trailing zeros cut), in
+  /// integer arithmetic: fmt's shortest float path was most of the log's cost.
+  struct Milli {
+    double v;
+  };
+  JsonLine& value(Milli m) {
+    const double scaled = std::round(m.v * 1000.0);
+    if (!std::isfinite(scaled) || std::fabs(scaled) >= 1e15) return value(scaled / 1000.0);
+    comma();
+    auto k = static_cast<long long>(scaled);
+    if (k < 0 || (k == 0 && std::signbit(scaled))) out_ += '-';  // fmt writes -0 too
+    const unsigned long long a =
+        k < 0 ? 0ULL - static_cast<unsigned long long>(k) : static_cast<unsigned long long>(k);
+    append_formatted(a / 1000);
+    if (unsigned frac = static_cast<unsigned>(a % 1000); frac != 0) {
+      char digits[4] = {'.', static_cast<char>('0' + frac / 100), static_cast<char>('0' + frac / 10 % 10),
+                        static_cast<char>('0' + frac % 10)};
+      std::size_t n = 4;
+      while (digits[n - 1] == '0') --n;
+      out_.append(digits, n);
+    }
+    return *this;
+  }
   JsonLine& null() {
     comma();
     out_ += "null";
