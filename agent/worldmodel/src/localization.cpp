@@ -37,19 +37,40 @@ struct AngleManifoldFunctor {
   }
 };
 
-/// One flag: distance and direction residuals, normalized by their noise.
-struct FlagResidual {
-  double fx, fy, dist, dir_rad, inv_sigma_d, inv_sigma_a;
-  template <typename T>
-  bool operator()(const T* pos, const T* head, T* r) const {
-    using std::atan2, std::sqrt;
-    const T dx = T(fx) - pos[0];
-    const T dy = T(fy) - pos[1];
-    const T d = sqrt(dx * dx + dy * dy + T(1e-12));
-    r[0] = (d - T(dist)) * T(inv_sigma_d);
-    r[1] = wrap(atan2(dy, dx) - head[0] - T(dir_rad)) * T(inv_sigma_a);
+/// One flag: distance and direction residuals, normalized by their noise, with the Jacobian in
+/// closed form (most of a solve's evaluations are these; automatic differentiation of the
+/// sqrt and atan2 took ~4x the arithmetic). Parameters: pos (2), head (1).
+class FlagCost final : public ceres::SizedCostFunction<2, 2, 1> {
+ public:
+  FlagCost(double fx, double fy, double dist, double dir_rad, double inv_sigma_d, double inv_sigma_a)
+      : fx_(fx), fy_(fy), dist_(dist), dir_rad_(dir_rad), isd_(inv_sigma_d), isa_(inv_sigma_a) {}
+
+  bool Evaluate(double const* const* parameters, double* r, double** jacobians) const override {
+    const double* pos = parameters[0];
+    const double head = parameters[1][0];
+    const double dx = fx_ - pos[0], dy = fy_ - pos[1];
+    const double d2 = dx * dx + dy * dy + 1e-12;
+    const double d = std::sqrt(d2);
+    r[0] = (d - dist_) * isd_;
+    r[1] = wrap(std::atan2(dy, dx) - head - dir_rad_) * isa_;
+    if (jacobians) {
+      // d|F - p|/dp = -(F - p)/|F - p|; d atan2(dy, dx)/dp = (dy, -dx)/|F - p|^2; wrap' = 1.
+      if (double* jp = jacobians[0]) {  // row-major 2x2
+        jp[0] = -dx / d * isd_;
+        jp[1] = -dy / d * isd_;
+        jp[2] = dy / d2 * isa_;
+        jp[3] = -dx / d2 * isa_;
+      }
+      if (double* jh = jacobians[1]) {
+        jh[0] = 0.0;
+        jh[1] = -isa_;
+      }
+    }
     return true;
   }
+
+ private:
+  double fx_, fy_, dist_, dir_rad_, isd_, isa_;
 };
 
 /// A line's direction fixes the head: head = normal - sight.
@@ -281,8 +302,7 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
   std::vector<ceres::ResidualBlockId> blocks;  // the flags' first, then lines and prior
   for (const FlagObservation& f : flags) {
     const double sd = flag_dist_sigma(f.dist, focus_distance(f.pos), params);
-    auto* cost = new ceres::AutoDiffCostFunction<FlagResidual, 2, 2, 1>(
-        new FlagResidual{f.pos.x, f.pos.y, f.dist, f.dir * kDeg, 1.0 / sd, inv_sa});
+    auto* cost = new FlagCost(f.pos.x, f.pos.y, f.dist, f.dir * kDeg, 1.0 / sd, inv_sa);
     blocks.push_back(problem.AddResidualBlock(cost, loss_flag, pos, &head));
   }
   LocalizationResult res;
