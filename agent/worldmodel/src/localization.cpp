@@ -37,40 +37,89 @@ struct AngleManifoldFunctor {
   }
 };
 
-/// One flag: distance and direction residuals, normalized by their noise, with the Jacobian in
-/// closed form (most of a solve's evaluations are these; automatic differentiation of the
-/// sqrt and atan2 took ~4x the arithmetic). Parameters: pos (2), head (1).
-class FlagCost final : public ceres::SizedCostFunction<2, 2, 1> {
- public:
-  FlagCost(double fx, double fy, double dist, double dir_rad, double inv_sigma_d, double inv_sigma_a)
-      : fx_(fx), fy_(fy), dist_(dist), dir_rad_(dir_rad), isd_(inv_sigma_d), isa_(inv_sigma_a) {}
+/// One flag's observation as the fit uses it: landmark position, observed distance and direction
+/// [m, rad], the inverse noise of each.
+struct FlagTerm {
+  double fx, fy, dist, dir_rad, inv_sigma_d, inv_sigma_a;
 
-  bool Evaluate(double const* const* parameters, double* r, double** jacobians) const override {
-    const double* pos = parameters[0];
-    const double head = parameters[1][0];
-    const double dx = fx_ - pos[0], dy = fy_ - pos[1];
+  /// The normalized distance and direction residuals and, when asked, their derivatives by the
+  /// position (row-major 2x2) and the head (2x1), in closed form: d|F - p|/dp = -(F - p)/|F - p|,
+  /// d atan2(dy, dx)/dp = (dy, -dx)/|F - p|^2, wrap' = 1.
+  void evaluate(const double* pos, double head, double* r, double* jp, double* jh) const {
+    const double dx = fx - pos[0], dy = fy - pos[1];
     const double d2 = dx * dx + dy * dy + 1e-12;
     const double d = std::sqrt(d2);
-    r[0] = (d - dist_) * isd_;
-    r[1] = wrap(std::atan2(dy, dx) - head - dir_rad_) * isa_;
-    if (jacobians) {
-      // d|F - p|/dp = -(F - p)/|F - p|; d atan2(dy, dx)/dp = (dy, -dx)/|F - p|^2; wrap' = 1.
-      if (double* jp = jacobians[0]) {  // row-major 2x2
-        jp[0] = -dx / d * isd_;
-        jp[1] = -dy / d * isd_;
-        jp[2] = dy / d2 * isa_;
-        jp[3] = -dx / d2 * isa_;
+    r[0] = (d - dist) * inv_sigma_d;
+    r[1] = wrap(std::atan2(dy, dx) - head - dir_rad) * inv_sigma_a;
+    if (jp) {
+      jp[0] = -dx / d * inv_sigma_d;
+      jp[1] = -dy / d * inv_sigma_d;
+      jp[2] = dy / d2 * inv_sigma_a;
+      jp[3] = -dx / d2 * inv_sigma_a;
+    }
+    if (jh) {
+      jh[0] = 0.0;
+      jh[1] = -inv_sigma_a;
+    }
+  }
+};
+
+/// Every flag of a see in one residual block (2 residuals per flag; parameters pos (2), head
+/// (1)), each flag under its own Huber loss: Ceres' fixed cost per residual block (validity checks,
+/// the loss correction, the Jacobian writer) was most of a solve with one block per flag. The
+/// loss is folded into the residual: r' = g(s) r with g = sqrt(rho(s) / s), s = |r|^2, so that
+/// |r'|^2 = rho(s) and the objective is the one of per-flag ceres::HuberLoss blocks; the
+/// Jacobian is the exact one of r'.
+class FlagsCost final : public ceres::CostFunction {
+ public:
+  FlagsCost(std::vector<FlagTerm> terms, double robust_k) : terms_(std::move(terms)), k_(robust_k) {
+    set_num_residuals(static_cast<int>(2 * terms_.size()));
+    mutable_parameter_block_sizes()->assign({2, 1});
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double* pos = parameters[0];
+    const double head = parameters[1][0];
+    double* jpos = jacobians ? jacobians[0] : nullptr;   // row-major (2n) x 2
+    double* jhead = jacobians ? jacobians[1] : nullptr;  // (2n) x 1
+    for (std::size_t i = 0; i < terms_.size(); ++i) {
+      double r[2], jp[4], jh[2];
+      terms_[i].evaluate(pos, head, r, jp, jh);
+      const double s = r[0] * r[0] + r[1] * r[1];
+      double g = 1.0, dg = 0.0;  // g(s) and dg/ds
+      if (s > k_ * k_) {
+        const double root = std::sqrt(s);
+        const double rho = 2.0 * k_ * root - k_ * k_, rho1 = k_ / root;
+        g = std::sqrt(rho / s);
+        dg = (rho1 * s - rho) / (2.0 * g * s * s);
       }
-      if (double* jh = jacobians[1]) {
-        jh[0] = 0.0;
-        jh[1] = -isa_;
+      residuals[2 * i] = g * r[0];
+      residuals[2 * i + 1] = g * r[1];
+      if (!jacobians) continue;
+      // d(g r_a) = g dr_a + r_a g'(s) 2 (r_0 dr_0 + r_1 dr_1)
+      const auto row = [&](int a, const double* j_of_r0, const double* j_of_r1, int cols, double* out) {
+        for (int c = 0; c < cols; ++c) {
+          const double ds = 2.0 * (r[0] * j_of_r0[c] + r[1] * j_of_r1[c]);
+          out[c] = g * (a == 0 ? j_of_r0[c] : j_of_r1[c]) + r[a] * dg * ds;
+        }
+      };
+      if (jpos) {
+        row(0, jp, jp + 2, 2, jpos + 4 * i);
+        row(1, jp, jp + 2, 2, jpos + 4 * i + 2);
+      }
+      if (jhead) {
+        row(0, jh, jh + 1, 1, jhead + 2 * i);
+        row(1, jh, jh + 1, 1, jhead + 2 * i + 1);
       }
     }
     return true;
   }
 
+  [[nodiscard]] const std::vector<FlagTerm>& terms() const { return terms_; }
+
  private:
-  double fx_, fy_, dist_, dir_rad_, isd_, isa_;
+  std::vector<FlagTerm> terms_;
+  double k_;
 };
 
 /// A line's direction fixes the head: head = normal - sight.
@@ -298,12 +347,18 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     return target.dist(fp);
   };
   const double inv_sa = 1.0 / (params.dir_sigma * kDeg);
-  auto* loss_flag = new ceres::HuberLoss(params.robust_k);
-  std::vector<ceres::ResidualBlockId> blocks;  // the flags' first, then lines and prior
+  std::vector<ceres::ResidualBlockId> blocks;  // lines and prior (the flags: flags_cost)
+  std::vector<FlagTerm> terms;
+  terms.reserve(flags.size());
   for (const FlagObservation& f : flags) {
     const double sd = flag_dist_sigma(f.dist, focus_distance(f.pos), params);
-    auto* cost = new FlagCost(f.pos.x, f.pos.y, f.dist, f.dir * kDeg, 1.0 / sd, inv_sa);
-    blocks.push_back(problem.AddResidualBlock(cost, loss_flag, pos, &head));
+    terms.push_back(FlagTerm{f.pos.x, f.pos.y, f.dist, f.dir * kDeg, 1.0 / sd, inv_sa});
+  }
+  const FlagsCost* flags_cost = nullptr;
+  if (!terms.empty()) {
+    auto* c = new FlagsCost(std::move(terms), params.robust_k);
+    flags_cost = c;
+    problem.AddResidualBlock(c, nullptr, pos, &head);
   }
   LocalizationResult res;
   res.flags_used = static_cast<int>(flags.size());
@@ -354,9 +409,21 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
   res.iterations = static_cast<int>(summary.iterations.size());
 
   // Covariance ~ (J^T J)^-1 of the normalized residuals, without the robust loss; block by block
-  // (Problem::Evaluate would build a second program and evaluator for it). Outliers: flag blocks
-  // whose squared normalized residual exceeds k^2.
+  // (Problem::Evaluate would build a second program and evaluator for it); the flags from their terms
+  // directly. Outliers: flags whose squared normalized residual exceeds k^2.
   Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+  if (flags_cost) {
+    for (const FlagTerm& t : flags_cost->terms()) {
+      double r[2], jp[4], jh[2];
+      t.evaluate(pos, head, r, jp, jh);
+      res.chi2 += r[0] * r[0] + r[1] * r[1];
+      for (int row = 0; row < 2; ++row) {
+        const Eigen::Vector3d g{jp[2 * row], jp[2 * row + 1], jh[row]};
+        jtj += g * g.transpose();
+      }
+      if (r[0] * r[0] + r[1] * r[1] > params.robust_k * params.robust_k) ++res.outliers;
+    }
+  }
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const ceres::ResidualBlockId id = blocks[b];
     double r[3] = {0, 0, 0}, jp[3 * 2] = {}, jh[3] = {}, cost = 0.0;
@@ -373,7 +440,6 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
                                        : Eigen::Vector3d{0.0, 0.0, jh[row]};
       jtj += g * g.transpose();
     }
-    if (b < flags.size() && r[0] * r[0] + r[1] * r[1] > params.robust_k * params.robust_k) ++res.outliers;
   }
   const Eigen::Matrix3d cov = jtj.inverse();
   if (cov.allFinite()) {
