@@ -37,7 +37,7 @@ MotionState apply_dynamics_outputs(const MotionState& before, const DynamicsOutp
 }
 
 Dynamics::Dynamics(MlpModel m, const ServerParams& sp, const PlayerType& t)
-    : model_(std::move(m)), sp_(sp), default_type_(t), scratch_(model_.net.make_scratch()) {}
+    : model_(std::move(m)), sp_(sp), default_type_(t), fast_(model_) {}
 
 Expected<Dynamics> Dynamics::from_model(MlpModel model, const ServerParams& sp,
                                         const PlayerType& default_type) {
@@ -71,7 +71,7 @@ MotionState Dynamics::predict(const MotionState& s, double effort, const std::op
                               const PlayerType& type) const {
   const DynamicsFeatures f = dynamics_features(s, effort, cmd, type, sp_);
   DynamicsOutputs out{};
-  model_.predict(f, out, scratch_);
+  fast_.predict(f, out);
   return apply_dynamics_outputs(s, out);
 }
 

@@ -6,7 +6,7 @@
 namespace unison::predictor {
 
 Projector::Projector(MlpModel m, const ServerParams& sp, const PlayerType& t)
-    : model_(std::move(m)), sp_(sp), default_type_(t), scratch_(model_.net.make_scratch()) {}
+    : model_(std::move(m)), sp_(sp), default_type_(t), fast_(model_) {}
 
 Expected<Projector> Projector::from_model(MlpModel model, const ServerParams& sp,
                                           const PlayerType& default_type) {
@@ -41,7 +41,7 @@ double Projector::cycles_to_reach(const MotionState& start, const TargetState& t
                                   const PlayerType& type) const {
   const ProjectorFeatures f = projector_features(start, target, type, sp_);
   std::array<double, 1> out{};
-  model_.predict(f, out, scratch_);
+  fast_.predict(f, out);
   return std::max(0.0, out[0]);
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "unison/nn/float_mlp.hpp"
 #include "unison/nn/model.hpp"
 
 namespace unison {
@@ -252,6 +253,40 @@ TEST(MlpModel, CommentsAndBlankLinesAreAllowed) {
   auto r = parse_model("# trained by learning/train_projector\n\n" + to_text(m));
   ASSERT_TRUE(r.has_value()) << r.error().to_string();
   EXPECT_TRUE(*r == m);
+}
+
+}  // namespace
+}  // namespace unison
+
+namespace unison {
+namespace {
+
+TEST(FloatMlp, AgreesWithTheDoubleModel) {
+  // The single-precision inference copy gives MlpModel::predict's outputs to float precision, for
+  // every activation, with a normalisation that is not the identity.
+  SeededRng rng(11);
+  double worst = 0.0;
+  int checked = 0;
+  for (const Activation hidden : {Activation::Tanh, Activation::Logistic, Activation::Relu}) {
+    MlpModel m = MlpModel::identity("projector", "test",
+                                    make_net({11, 32, 32, 1}, {hidden, hidden, Activation::Linear}, 3));
+    m.input_mean = Eigen::VectorXd::Constant(11, 4.0);
+    m.input_scale = Eigen::VectorXd::Constant(11, 0.05);
+    m.output_scale = Eigen::VectorXd::Constant(1, 20.0);
+    m.output_offset = Eigen::VectorXd::Constant(1, 15.0);
+    const FloatMlp f(m);
+    Mlp::Scratch s = m.net.make_scratch();
+    for (int i = 0; i < 2000; ++i) {
+      const Eigen::MatrixXd x = random_matrix(11, 1, rng, -40.0, 40.0);
+      double want = 0.0, got = 0.0;
+      m.predict(std::span<const double>(x.data(), 11), std::span<double>(&want, 1), s);
+      f.predict(std::span<const double>(x.data(), 11), std::span<double>(&got, 1));
+      worst = std::max(worst, std::fabs(got - want) / std::max(1.0, std::fabs(want)));
+      ++checked;
+    }
+  }
+  std::printf("%d predictions, worst relative difference %.2e\n", checked, worst);
+  EXPECT_LT(worst, 1e-4);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "unison/base/expected.hpp"
 #include "unison/model/commands.hpp"
 #include "unison/model/params.hpp"
+#include "unison/nn/float_mlp.hpp"
 #include "unison/nn/model.hpp"
 #include "unison/predictor/features.hpp"
 
@@ -72,7 +73,7 @@ class Dynamics {
   MlpModel model_;
   ServerParams sp_;
   PlayerType default_type_;
-  mutable Mlp::Scratch scratch_;  // inference buffers: one Dynamics per thread
+  FloatMlp fast_;  // the network in float for inference (its buffers: one object per thread)
 };
 
 }  // namespace unison::predictor

@@ -4,14 +4,15 @@
 // (drive.hpp) would take them in core/sim with the server's noise. Trained by
 // `unison-train projector` (learning/), weights in learning/models/projector.nn.
 //
-// Inference is allocation-free (features on the stack, the network's scratch buffers made once
-// at construction). Because of that scratch, one Projector must not be used from two threads at
-// once; copy it per thread.
+// Inference is allocation-free (features on the stack; the network in single precision with its
+// buffers made once at construction: FloatMlp). Because of those buffers, one Projector must not
+// be used from two threads at once; copy it per thread.
 
 #include <string>
 
 #include "unison/base/expected.hpp"
 #include "unison/model/params.hpp"
+#include "unison/nn/float_mlp.hpp"
 #include "unison/nn/model.hpp"
 #include "unison/predictor/features.hpp"
 
@@ -55,7 +56,7 @@ class Projector {
   MlpModel model_;
   ServerParams sp_;
   PlayerType default_type_;
-  mutable Mlp::Scratch scratch_;  // inference buffers (see the class comment on threads)
+  FloatMlp fast_;  // the network in float for inference (its buffers: one object per thread)
 };
 
 }  // namespace unison::predictor
