@@ -159,8 +159,16 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         const Mate* j = own.mate(hs.front());
         // Two cycles of belief: one alone may be a simulation error of last cycle while j only
         // now starts to go (a newcomer that has had no speaking slot yet), and both would go.
-        if (j && is_ball_handling(j->previous) && j->handling_for >= p.takeover_belief &&
-            !(j->claim && j->claim->handling)) {
+        // j's silence is evidence only when the cycles it was believed to handle the ball include
+        // a handler slot (speaks_now), in which it would have said its claim: believed for last
+        // cycle alone, a round-robin one, j may have started then and not spoken yet (4 games:
+        // of 93 such takeovers 80 ran beside j). Any two cycles include a handler slot.
+        const bool j_had_slot = j && (j->handling_for >= 2 || handler_slot(own.time - 1));
+        // Our restart kicker with the ball still at its foot (RestartKick::Compound) said no claim
+        // in the set play, and its compound kick is legal: it plays the ball, and the ball is taken
+        // when it has left the kicker (RestartKick::Done bars the kicker in every view).
+        if (j && is_ball_handling(j->previous) && j->handling_for >= p.takeover_belief && j_had_slot &&
+            j->restart != RestartKick::Compound && !(j->claim && j->claim->handling)) {
           const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, j->unum);
           if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
             d.mine = *x;

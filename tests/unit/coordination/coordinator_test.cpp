@@ -246,6 +246,77 @@ TEST(Claims, SilentHandlerIsTakenOverOnlyAfterTakeoverBeliefCycles) {
   EXPECT_TRUE(take.took_over);
 }
 
+TEST(Claims, SilenceCountsOnlyAfterAHandlerSlot) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 is the handler of 9's view, believed to handle the ball last cycle only, and said nothing.
+  // Last cycle was a round-robin one (time - 1 divisible by 3): a ball handler does not speak
+  // then, so 4 may have started to go in it and its claim comes only now; 9 does not take over
+  // (both would go). Last cycle a handler slot: 4 would have said its claim, its silence counts
+  // and 9 takes the ball. Two cycles of belief always include a handler slot.
+  auto t = two_chasers();
+  t[1].previous = Task::Go2Ball;
+  t[1].handling_for = 1;
+  const auto decide9 = [&](Cycle time) {
+    auto own = view(9, t, {0, 0});
+    own.claims_on = true;
+    own.time = time;
+    return simulate_team(own, {}, m, test::formations(), CoordParams{});
+  };
+  int checked = 0;
+  for (Cycle time : {Cycle{100}, Cycle{103}, Cycle{160}}) {  // time - 1 round-robin
+    ASSERT_FALSE(handler_slot(time - 1));
+    const auto wait = decide9(time);
+    EXPECT_FALSE(is_ball_handling(wait.mine.task)) << time;
+    EXPECT_FALSE(wait.took_over) << time;
+    ++checked;
+  }
+  for (Cycle time : {Cycle{101}, Cycle{102}, Cycle{104}}) {  // time - 1 a handler slot
+    ASSERT_TRUE(handler_slot(time - 1));
+    const auto take = decide9(time);
+    EXPECT_EQ(take.mine.task, Task::Go2Ball) << time;
+    EXPECT_TRUE(take.took_over) << time;
+    ++checked;
+  }
+  t[1].handling_for = 2;
+  const auto take = decide9(100);
+  EXPECT_EQ(take.mine.task, Task::Go2Ball);
+  EXPECT_TRUE(take.took_over);
+  ++checked;
+  // With a claim of 4 heard nobody takes over, whatever the slot.
+  t[1].claim = claim(0, 4.0);
+  EXPECT_FALSE(decide9(101).took_over);
+  ++checked;
+  std::printf("silent-handler takeover cases checked: %d\n", checked);
+}
+
+TEST(Claims, RestartKickerWithTheBallAtItsFootIsNotTakenOver) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 took our restart kick and dribbles on (the compound kick, legal while it has not dashed):
+  // the ball is at its foot, it said no claim in the set play. 9 does not take the ball over
+  // from it (both would be on the ball); once the ball has left 4 (RestartKick::Done, barred in
+  // every view) 9's own view gives it the ball.
+  auto t = two_chasers();
+  t[1].previous = Task::Dribble;
+  t[1].handling_for = 1;
+  t[1].restart = RestartKick::Compound;
+  const auto decide9 = [&](Vec2 ball) {
+    auto own = view(9, t, ball);
+    own.claims_on = true;
+    own.time = 101;  // a handler slot: silence would count
+    return simulate_team(own, {}, m, test::formations(), CoordParams{});
+  };
+  const auto wait = decide9({0.0, -4.6});
+  EXPECT_FALSE(is_ball_handling(wait.mine.task));
+  EXPECT_FALSE(wait.took_over);
+  ASSERT_FALSE(wait.own.ball_handlers().empty());
+  EXPECT_EQ(wait.own.ball_handlers().front(), Unum{4});
+  t[1].restart = RestartKick::Done;
+  const auto go = decide9({0.0, -3.0});
+  EXPECT_EQ(go.mine.task, Task::Go2Ball);
+}
+
 TEST(Claims, SaidPassPartnerIsTheReceiverInEveryView) {
   test::Env env;
   const auto m = env.model();

@@ -17,18 +17,20 @@
 //      TeamDecision::challenge, and goes next cycle, when both decide by the same rule) or, when both said so
 //      in the same cycle, its said cost is lower (then the lower number), which both compute from the same
 //      two messages; when nobody said it handles the ball although the own view's handler was believed to for
-//      takeover_belief cycles, the next best of the own view takes it; an agent that said it handles the ball
-//      while nobody else did keeps it (the others yield to its claim) until another says it takes it. Before
-//      anybody said a claim (two newcomers, a ball after our shot or clearance, an incumbent that had no
-//      speaking slot yet) while teammates are heard (claims_on), the simulation decides: a newcomer going to
-//      the ball yields to a teammate that goes to it or holds it in its simulated view when that teammate
-//      comes first in an order both compute alike from their memories of the last team assignment: holding
-//      the ball, then having handled it last cycle, then the lower number. It does so at most
-//      silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by then and the
-//      said claims decide).
+//      takeover_belief cycles, including a handler slot (in which it would have said so: a ball handler does
+//      not speak in the round-robin cycle), the next best of the own view takes it; an agent that said it
+//      handles the ball while nobody else did keeps it (the others yield to its claim) until another says it
+//      takes it. Before anybody said a claim (two newcomers, a ball after our shot or clearance, an incumbent
+//      that had no speaking slot yet) while teammates are heard (claims_on), the simulation decides: a
+//      newcomer going to the ball yields to a teammate that goes to it or holds it in its simulated view when
+//      that teammate comes first in an order both compute alike from their memories of the last team
+//      assignment: holding the ball, then having handled it last cycle, then the lower number. It does so at
+//      most silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by then and
+//      the said claims decide).
 //    * Our restart kicker (RestartKick) is barred from the ball in every view until another
 //      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
-//      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one.
+//      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one. While
+//      the ball is still at the kicker's foot (its compound kick) nobody takes the ball over from it.
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 
