@@ -1,6 +1,7 @@
 // The world-model replay behind unison-wmreplay (world_model_replay.hpp).
 #include "unison/app/world_model_replay.hpp"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -52,34 +53,35 @@ std::optional<std::pair<std::string, Unum>> team_unum(const std::string& path) {
 }  // namespace
 
 bool set_world_model_field(WorldModelConfig& c, const std::string& name, double v) {
-  if (name == "ball_vel_sigma_growth")
-    c.ball_vel_sigma_growth = v;
-  else if (name == "ball_pos_sigma_growth")
-    c.ball_pos_sigma_growth = v;
-  else if (name == "kick_reach")
-    c.kick_reach = v;
-  else if (name == "kick_vel_sigma")
-    c.kick_vel_sigma = v;
-  else if (name == "ball_gate_chi2")
-    c.ball_gate_chi2 = v;
-  else if (name == "kick_reset_sigma")
-    c.kick_reset_sigma = v;
-  else if (name == "own_kick_sigma_rate")
-    c.own_kick_sigma_rate = v;
-  else if (name == "heard_pos_sigma_base")
-    c.heard_pos_sigma_base = v;
-  else if (name == "heard_pos_sigma_rate")
-    c.heard_pos_sigma_rate = v;
-  else if (name == "heard_vel_sigma_base")
-    c.heard_vel_sigma_base = v;
-  else if (name == "heard_vel_sigma_rate")
-    c.heard_vel_sigma_rate = v;
-  else if (name == "heard_defers_to_own")
+  struct Number {
+    std::string_view name;
+    double WorldModelConfig::*field;
+  };
+  static constexpr std::array<Number, 11> kNumbers{{
+      {"ball_vel_sigma_growth", &WorldModelConfig::ball_vel_sigma_growth},
+      {"ball_pos_sigma_growth", &WorldModelConfig::ball_pos_sigma_growth},
+      {"kick_reach", &WorldModelConfig::kick_reach},
+      {"kick_vel_sigma", &WorldModelConfig::kick_vel_sigma},
+      {"ball_gate_chi2", &WorldModelConfig::ball_gate_chi2},
+      {"kick_reset_sigma", &WorldModelConfig::kick_reset_sigma},
+      {"own_kick_sigma_rate", &WorldModelConfig::own_kick_sigma_rate},
+      {"heard_pos_sigma_base", &WorldModelConfig::heard_pos_sigma_base},
+      {"heard_pos_sigma_rate", &WorldModelConfig::heard_pos_sigma_rate},
+      {"heard_vel_sigma_base", &WorldModelConfig::heard_vel_sigma_base},
+      {"heard_vel_sigma_rate", &WorldModelConfig::heard_vel_sigma_rate},
+  }};
+  for (const auto& n : kNumbers)
+    if (n.name == name) {
+      c.*n.field = v;
+      return true;
+    }
+  if (name == "heard_defers_to_own") {
     c.heard_defers_to_own = v != 0.0;
-  else if (name == "soft_reset_after_heard")
+  } else if (name == "soft_reset_after_heard") {
     c.soft_reset_after_heard = v != 0.0;
-  else
+  } else {
     return false;
+  }
   return true;
 }
 
