@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Classify the play_on cycles in which not exactly one Unison player executes a ball-handling task.
 
-  scripts/handler_classes.py GAME_DIR... [--team Unison] [--show CLASS] [--max N]
+  scripts/handler_classes.py GAME_DIR... [--team Unison] [--show CLASS] [--max N] [--rules]
 
 GAME_DIR: a game folder of scripts/match.sh (rcg, rcl and the team's decision logs) or a run
 folder holding 001/, 002/, ... The play_on cycles are counted as unison-passstats counts them
@@ -112,6 +112,7 @@ def classify_game(folder, team):
     counts = collections.Counter()
     classes = collections.Counter()
     details = collections.defaultdict(list)
+    rules = collections.Counter()
     po = set(play_on)
     for t in play_on:
         recs = {u: l.get(t) for u, l in logs.items()}
@@ -180,6 +181,9 @@ def classify_game(folder, team):
         else:
             info.update(now={u: (recs[u]["task"], recs[u]["action"], (recs[u].get("ball") or {}).get("age"),
                                  view_handlers(recs[u])) for u in hs})
+            # Which claim rule put each handler on the ball (the decision log's `rule` without the claimants).
+            rules[" | ".join(sorted(f"{recs[u]['task']}:{(recs[u].get('rule') or '').split(' c:')[0] or '-'}"
+                                    for u in hs))] += 1
             mine = [k for k in recent if k[1] in hs]
             if mine:
                 cls = "after_kick:" + mine[0][3]
@@ -196,7 +200,7 @@ def classify_game(folder, team):
                     cls = "both_new"
         classes[(n, cls)] += 1
         details[(n, cls)].append(info)
-    return counts, classes, details
+    return counts, classes, details, rules
 
 
 def main():
@@ -205,6 +209,8 @@ def main():
     ap.add_argument("--team", default="Unison")
     ap.add_argument("--show", default=None, help="print the cycles of classes containing this text")
     ap.add_argument("--max", type=int, default=15)
+    ap.add_argument("--rules", action="store_true",
+                    help="also count, for the >1 cycles, the claim rules (decision log `rule`) of the handlers")
     a = ap.parse_args()
     folders = []
     for d in a.dirs:
@@ -212,13 +218,15 @@ def main():
         folders += subs if subs else [d]
     tc, tcl = collections.Counter(), collections.Counter()
     tdet = collections.defaultdict(list)
+    trules = collections.Counter()
     for f in folders:
         r = classify_game(f, a.team)
         if not r:
             print(f"{f}: no rcg", file=sys.stderr)
             continue
-        c, cl, det = r
+        c, cl, det, rl = r
         tc.update(c)
+        trules.update(rl)
         tcl.update(cl)
         for k, v in det.items():
             tdet[k] += [dict(x, game=os.path.basename(f)) for x in v]
@@ -232,6 +240,10 @@ def main():
         for (kk, cls), v in sorted(tcl.items(), key=lambda x: -x[1]):
             if kk == k:
                 print(f"    {cls:<40} {v:>5}  ({100 * v / n:.2f}% of play_on)")
+    if a.rules:
+        print("  >1 handlers by the handlers' claim rules (task:rule, - = the own view's part):")
+        for combo, v in trules.most_common():
+            print(f"    {v:>5}  ({100 * v / n:.2f}%)  {combo}")
     if a.show:
         for (kk, cls), v in tdet.items():
             if a.show in cls:

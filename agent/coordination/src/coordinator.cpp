@@ -172,7 +172,7 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
           const TeamAssignment a = assign_team_excluding_ball(own, m, f, p, j->unum);
           if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
             d.mine = *x;
-            d.took_over = true;
+            d.took_over = TakeOver::SilentHandler;
           }
         }
       }
@@ -185,7 +185,7 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
       const TeamAssignment a = assign_team_ball_to(own, m, f, p, me);
       if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
         d.mine = *x;
-        d.took_over = true;
+        d.took_over = TakeOver::PassPlayed;
       }
     }
   } else if (d.mine.task == Task::Go2Ball) {
@@ -212,7 +212,7 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
       for (const auto& a : sim_asg) {
         if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
           d.mine = *x;
-          d.took_over = true;
+          d.took_over = TakeOver::Unhandled;
           break;
         }
       }

@@ -55,11 +55,13 @@ void Brain::play_paper(const WorldModel& wm, Decision& d) {
   const coordination::TeamDecision td = coord_->decide(wm, comm_);
   d.stuck = coord_->stuck();
   // Why the own part is what it is (diagnosis: scripts/handler_classes.py).
-  d.rule = td.sim_yielded ? "sim_yield"
-           : td.yielded   ? "yield"
-           : td.took_over ? "take"
-           : td.kept      ? "keep"
-                          : "";
+  d.rule = td.sim_yielded                                          ? "sim_yield"
+           : td.yielded                                            ? "yield"
+           : td.took_over == coordination::TakeOver::SilentHandler ? "take:silent"
+           : td.took_over == coordination::TakeOver::PassPlayed    ? "take:pass"
+           : td.took_over == coordination::TakeOver::Unhandled     ? "take:free"
+           : td.kept                                               ? "keep"
+                                                                   : "";
   if (td.challenge) d.rule += "+challenge";
   if (td.i_claimed) d.rule += "+claimed";
   for (std::size_t i = 0; i < td.claimants.size(); ++i)

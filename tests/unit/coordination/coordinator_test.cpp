@@ -239,11 +239,11 @@ TEST(Claims, SilentHandlerIsTakenOverOnlyAfterTakeoverBeliefCycles) {
   };
   const auto wait = decide9();
   EXPECT_FALSE(is_ball_handling(wait.mine.task));
-  EXPECT_FALSE(wait.took_over);
+  EXPECT_EQ(wait.took_over, TakeOver::None);
   t[1].handling_for = 2;
   const auto take = decide9();
   EXPECT_EQ(take.mine.task, Task::Go2Ball);
-  EXPECT_TRUE(take.took_over);
+  EXPECT_EQ(take.took_over, TakeOver::SilentHandler);
 }
 
 TEST(Claims, SilenceCountsOnlyAfterAHandlerSlot) {
@@ -268,24 +268,24 @@ TEST(Claims, SilenceCountsOnlyAfterAHandlerSlot) {
     ASSERT_FALSE(handler_slot(time - 1));
     const auto wait = decide9(time);
     EXPECT_FALSE(is_ball_handling(wait.mine.task)) << time;
-    EXPECT_FALSE(wait.took_over) << time;
+    EXPECT_EQ(wait.took_over, TakeOver::None) << time;
     ++checked;
   }
   for (Cycle time : {Cycle{101}, Cycle{102}, Cycle{104}}) {  // time - 1 a handler slot
     ASSERT_TRUE(handler_slot(time - 1));
     const auto take = decide9(time);
     EXPECT_EQ(take.mine.task, Task::Go2Ball) << time;
-    EXPECT_TRUE(take.took_over) << time;
+    EXPECT_EQ(take.took_over, TakeOver::SilentHandler) << time;
     ++checked;
   }
   t[1].handling_for = 2;
   const auto take = decide9(100);
   EXPECT_EQ(take.mine.task, Task::Go2Ball);
-  EXPECT_TRUE(take.took_over);
+  EXPECT_EQ(take.took_over, TakeOver::SilentHandler);
   ++checked;
   // With a claim of 4 heard nobody takes over, whatever the slot.
   t[1].claim = claim(0, 4.0);
-  EXPECT_FALSE(decide9(101).took_over);
+  EXPECT_EQ(decide9(101).took_over, TakeOver::None);
   ++checked;
   std::printf("silent-handler takeover cases checked: %d\n", checked);
 }
@@ -309,7 +309,7 @@ TEST(Claims, RestartKickerWithTheBallAtItsFootIsNotTakenOver) {
   };
   const auto wait = decide9({0.0, -4.6});
   EXPECT_FALSE(is_ball_handling(wait.mine.task));
-  EXPECT_FALSE(wait.took_over);
+  EXPECT_EQ(wait.took_over, TakeOver::None);
   ASSERT_FALSE(wait.own.ball_handlers().empty());
   EXPECT_EQ(wait.own.ball_handlers().front(), Unum{4});
   t[1].restart = RestartKick::Done;
@@ -394,7 +394,7 @@ TEST(PassPlayed, TheReceiverGoesToTheKickedBallTheOthersLeaveIt) {
   const auto d9 = s.decide(9, kicked, m);
   EXPECT_EQ(test::entry(d9.own, 9).task, Task::ReceivePass);
   EXPECT_EQ(d9.mine.task, Task::Go2Ball);
-  EXPECT_TRUE(d9.took_over);
+  EXPECT_EQ(d9.took_over, TakeOver::PassPlayed);
   // The third player does not go (the passer's claim), so exactly one of 6 and 9 handles it.
   const auto d6 = s.decide(6, kicked, m);
   EXPECT_FALSE(is_ball_handling(d6.mine.task));
@@ -422,7 +422,7 @@ TEST(PassPlayed, TheSaidReceiverGoesEvenWhenItsOwnViewNoLongerHasThePass) {
   const auto d9 = decide_at(9);
   EXPECT_NE(test::entry(d9.own, 9).task, Task::ReceivePass);
   EXPECT_EQ(d9.mine.task, Task::Go2Ball);
-  EXPECT_TRUE(d9.took_over);
+  EXPECT_EQ(d9.took_over, TakeOver::PassPlayed);
   EXPECT_FALSE(is_ball_handling(decide_at(6).mine.task));
   std::printf("pass played, ball already away from the passer: said receiver -> %s (own view %s)\n",
               std::string(task_name(d9.mine.task)).c_str(),

@@ -46,21 +46,29 @@
 
 namespace unison::coordination {
 
+/// Why an agent took the ball over (TeamDecision::took_over; the decision log's `take:` rules).
+enum class TakeOver {
+  None,
+  SilentHandler,  ///< the own view's handler (believed so last cycle) said no claim: the next best goes
+  PassPlayed,     ///< the pass to it has been played (pass_played)
+  Unhandled,      ///< nobody handles the ball in any simulated view: its own simulated part is go2ball
+};
+
 struct TeamDecision {
   Phase phase = Phase::Offense;
-  TeamAssignment own;                 ///< the assignment of the agent's own view
-  std::vector<Entry> team;            ///< the team assignment: own part + each teammate's simulated part
-  Entry mine{};                       ///< what this agent executes
-  bool yielded = false;               ///< a teammate's better claim on the ball took it from this agent
-  bool took_over = false;             ///< a teammate's view gave this agent the ball nobody else handles
-  bool kept = false;                  ///< it said it handles the ball, nobody else did: it keeps it
-  bool sim_yielded = false;           ///< it yielded to a teammate that goes in the simulation, before
-                                      ///  anybody said a claim (the silent-newcomer rule)
-  std::optional<double> challenge{};  ///< [cycles] it is clearly faster than the claimant: say a claim
-                                      ///  with this cost now (it goes next cycle, the claimant yields then)
-  std::vector<Unum> claimants{};      ///< teammates whose fresh said claim on the ball counted (claims on)
-  bool i_claimed = false;             ///< its own claim of last cycle stands
-  int views_computed = 0;             ///< teammate views whose assignment had to be recomputed
+  TeamAssignment own;                   ///< the assignment of the agent's own view
+  std::vector<Entry> team;              ///< the team assignment: own part + each teammate's simulated part
+  Entry mine{};                         ///< what this agent executes
+  bool yielded = false;                 ///< a teammate's better claim on the ball took it from this agent
+  TakeOver took_over = TakeOver::None;  ///< it took the ball nobody else handles, and why
+  bool kept = false;                    ///< it said it handles the ball, nobody else did: it keeps it
+  bool sim_yielded = false;             ///< it yielded to a teammate that goes in the simulation, before
+                                        ///  anybody said a claim (the silent-newcomer rule)
+  std::optional<double> challenge{};    ///< [cycles] it is clearly faster than the claimant: say a claim
+                                        ///  with this cost now (it goes next cycle, the claimant yields then)
+  std::vector<Unum> claimants{};        ///< teammates whose fresh said claim on the ball counted (claims on)
+  bool i_claimed = false;               ///< its own claim of last cycle stands
+  int views_computed = 0;               ///< teammate views whose assignment had to be recomputed
 };
 
 /// The pass to the viewer has been played (the claim rule of the cycle after a pass): the passer
