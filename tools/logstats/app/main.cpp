@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "unison/cli/options.hpp"
+#include "unison/logstats/debug_client_log.hpp"
 #include "unison/logstats/decision_log.hpp"
 #include "unison/logstats/events.hpp"
 #include "unison/logstats/game.hpp"
@@ -42,13 +43,15 @@ std::string numbered(const std::string& path, std::size_t i, std::size_t n) {
   return fmt::format("{}-{}{}", path.substr(0, dot), i + 1, path.substr(dot));
 }
 
-/// The decision logs (*.jsonl, *.jsonl.gz) directly in `dir`, sorted.
+/// The decision logs directly in `dir`, sorted: ours (*.jsonl, *.jsonl.gz) and librcsc players'
+/// debug-server logs (*.dcl, *.dcl.gz, not the coach's <team>-coach.dcl).
 std::vector<std::string> decision_logs_in(const std::filesystem::path& dir) {
   std::vector<std::string> out;
   std::error_code ec;
   for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.ends_with(".jsonl") || name.ends_with(".jsonl.gz")) out.push_back(it->path().string());
+    if (name.ends_with(".jsonl") || name.ends_with(".jsonl.gz") || is_debug_client_log_name(name))
+      out.push_back(it->path().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -72,9 +75,10 @@ int main(int argc, char** argv) {
       "no-rcl", "detect kicks from the rcg state bits only, even when an rcl is given")(
       "lenient", "skip bad lines with a warning instead of failing on the first one")(
       "wm-error",
-      "world-model error of the players' decision logs (*.jsonl beside the rcg) against the rcg: "
-      "self position, body angle, ball position and velocity (ball seen in the last 3 cycles)")(
-      "decisions", po::value(&decisions_dir), "with --wm-error: read the decision logs from this folder");
+      "world-model error of the players' decision logs (*.jsonl beside the rcg, and librcsc/helios-base "
+      "debug-server logs *.dcl) against the rcg: self position, body angle, ball position and velocity "
+      "(ball seen in the last 3 cycles)")("decisions", po::value(&decisions_dir),
+                                          "with --wm-error: read the decision logs from this folder");
   po::options_description hidden;
   std::vector<std::string> files;
   hidden.add_options()("files", po::value(&files));
@@ -138,7 +142,7 @@ int main(int argc, char** argv) {
                                              : std::filesystem::path(decisions_dir);
       std::vector<DecisionLog> logs;
       for (const auto& path : decision_logs_in(dir.empty() ? std::filesystem::path(".") : dir)) {
-        auto l = read_decision_log(path);
+        auto l = read_any_decision_log(path);
         if (!l) {
           std::cerr << "unison-logstats: warning: " << l.error().to_string() << "\n";
           continue;

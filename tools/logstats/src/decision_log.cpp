@@ -78,6 +78,21 @@ const DecisionRecord* DecisionLog::at(Cycle t) const {
   return &records[static_cast<std::size_t>(index[i])];
 }
 
+void DecisionLog::build_index() {
+  index.clear();
+  first = 0;
+  if (records.empty()) return;
+  Cycle lo = records.front().t, hi = lo;
+  for (const auto& r : records) {
+    lo = std::min(lo, r.t);
+    hi = std::max(hi, r.t);
+  }
+  first = lo;
+  index.assign(static_cast<std::size_t>(hi - lo + 1), -1);
+  for (std::size_t i = 0; i < records.size(); ++i)
+    index[static_cast<std::size_t>(records[i].t - lo)] = static_cast<std::int32_t>(i);
+}
+
 Expected<DecisionRecord> parse_decision_line(std::string_view line, const DecisionReadOptions& options) {
   const bool world = options.world;
   json j;
@@ -204,15 +219,7 @@ Expected<DecisionLog> read_decision_log(const std::string& path, const DecisionR
     return unexpected(
         "no decision records" + (bad > 0 ? " (" + std::to_string(bad) + " bad line(s))" : std::string()),
         path);
-  Cycle lo = log.records.front().t, hi = lo;
-  for (const auto& r : log.records) {
-    lo = std::min(lo, r.t);
-    hi = std::max(hi, r.t);
-  }
-  log.first = lo;
-  log.index.assign(static_cast<std::size_t>(hi - lo + 1), -1);
-  for (std::size_t i = 0; i < log.records.size(); ++i)
-    log.index[static_cast<std::size_t>(log.records[i].t - lo)] = static_cast<std::int32_t>(i);
+  log.build_index();
   return log;
 }
 

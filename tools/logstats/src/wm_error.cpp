@@ -28,7 +28,7 @@ ErrorSummary summarize_errors(std::vector<double>& values) {
 
 namespace {
 struct Samples {
-  std::size_t records = 0;
+  std::size_t records = 0, no_vel = 0;
   std::vector<double> self_pos, body, ball_pos, ball_vel;
 };
 double angle_diff_deg(double a, double b) {
@@ -48,18 +48,20 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
                        (i + 1 == game.frames.size() || game.frames[i + 1].time != f.time);
     if (alone && f.mode == PlayMode::PlayOn) single.emplace(f.time, i);
   }
-  std::map<std::tuple<int, std::string>, Samples> groups;  // (0 left / 1 right, version)
+  // (0 left / 1 right, version, source)
+  std::map<std::tuple<int, std::string, DecisionSource>, Samples> groups;
   for (const DecisionLog& log : logs) {
     const int slot = slot_of(log.side, log.unum);
     for (const DecisionRecord& r : log.records) {
       if (r.mode && *r.mode != PlayMode::PlayOn) continue;
+      if (r.stopped && *r.stopped > 0) continue;  // librcsc: a stoppage (the clock stands still)
       const auto it = single.find(r.t);
       if (it == single.end()) continue;
       const Frame& f = game.frames[it->second];
       const PlayerFrame& p = f.players[static_cast<std::size_t>(slot)];
       if (p.state == 0) continue;
-      Samples& s =
-          groups[{log.side == Side::Right ? 1 : 0, r.version ? std::to_string(*r.version) : "unknown"}];
+      Samples& s = groups[{log.side == Side::Right ? 1 : 0,
+                           r.version ? std::to_string(*r.version) : "unknown", log.source}];
       ++s.records;
       if (r.self) {
         s.self_pos.push_back(std::hypot(r.self->x - p.x, r.self->y - p.y));
@@ -67,7 +69,10 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
       }
       if (r.ball && r.ball->age <= kBallSeenMaxAge) {
         s.ball_pos.push_back(std::hypot(r.ball->x - f.ball.x, r.ball->y - f.ball.y));
-        s.ball_vel.push_back(std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy));
+        if (r.ball->vel_known)
+          s.ball_vel.push_back(std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy));
+        else
+          ++s.no_vel;
       }
     }
   }
@@ -77,6 +82,8 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
     g.side = std::get<0>(key) == 0 ? Side::Left : Side::Right;
     g.team = game.team_name(g.side);
     g.version = std::get<1>(key);
+    g.source = std::get<2>(key);
+    g.ball_seen_no_vel = s.no_vel;
     g.records = s.records;
     g.self_pos = summarize_errors(s.self_pos);
     g.body = summarize_errors(s.body);
@@ -93,14 +100,17 @@ nlohmann::json to_json(const std::vector<WmErrorGroup>& groups) {
   };
   nlohmann::json out = nlohmann::json::array();
   for (const auto& g : groups)
-    out.push_back({{"team", g.team},
-                   {"side", std::string(1, side_char(g.side))},
-                   {"version", g.version},
-                   {"records", g.records},
-                   {"self_pos_m", e(g.self_pos)},
-                   {"body_deg", e(g.body)},
-                   {"ball_pos_m", e(g.ball_pos)},
-                   {"ball_vel_m_per_cycle", e(g.ball_vel)}});
+    out.push_back(
+        {{"team", g.team},
+         {"side", std::string(1, side_char(g.side))},
+         {"version", g.version},
+         {"records", g.records},
+         {"self_pos_m", e(g.self_pos)},
+         {"body_deg", e(g.body)},
+         {"ball_pos_m", e(g.ball_pos)},
+         {"ball_vel_m_per_cycle", e(g.ball_vel)},
+         {"ball_seen_no_vel", g.ball_seen_no_vel},
+         {"source", g.source == DecisionSource::LibrcscDebugLog ? "librcsc_debug_log" : "decision_log"}});
   return out;
 }
 
@@ -110,15 +120,21 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
     out << "  no decision records matched a play_on show\n";
     return;
   }
-  out << fmt::format("  {:<14} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version", "records",
+  out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version", "records",
                      "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95", "ball vel mean/p95");
   auto c = [](const ErrorSummary& s) {
     return s.n == 0 ? std::string("-") : fmt::format("{:.3f}/{:.3f}", s.mean, s.p95);
   };
-  for (const auto& g : groups)
-    out << fmt::format("  {:<14} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n",
+  for (const auto& g : groups) {
+    std::string note;
+    if (g.source == DecisionSource::LibrcscDebugLog) note = "librcsc debug log";
+    if (g.ball_seen_no_vel > 0)
+      note +=
+          (note.empty() ? "" : "; ") + fmt::format("{} ball records without velocity", g.ball_seen_no_vel);
+    out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}{}\n",
                        g.team + " (" + side_char(g.side) + ")", g.version, g.records, c(g.self_pos),
-                       c(g.body), c(g.ball_pos), c(g.ball_vel));
+                       c(g.body), c(g.ball_pos), c(g.ball_vel), note.empty() ? "" : "  (" + note + ")");
+  }
 }
 
 }  // namespace unison::logstats

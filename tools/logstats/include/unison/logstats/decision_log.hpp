@@ -65,6 +65,9 @@ struct BallEstimate {
   double x = 0, y = 0, vx = 0, vy = 0;
   int age = 0;      ///< cycles since the ball was last seen
   int vel_age = 0;  ///< cycles since its velocity was last observed
+  /// False when the log gives a position but no velocity (librcsc leaves the velocity out while it
+  /// does not trust it): vx, vy are then 0 and mean nothing.
+  bool vel_known = true;
 };
 
 struct DecisionRecord {
@@ -83,11 +86,19 @@ struct DecisionRecord {
   std::vector<int> dead;
   std::optional<SelfEstimate> self;
   std::optional<BallEstimate> ball;
+  /// librcsc's stopped-time counter of `(time T,S)` (debug-server logs only): > 0 while the clock
+  /// stands still in a stoppage, which the log gives instead of a play mode.
+  std::optional<int> stopped;
   std::size_t line = 0;
 };
 
+/// Which player wrote the log: ours (`.jsonl`, agent/decision-log.md) or a librcsc team such as
+/// helios-base (`.dcl`, its debug-server log; see debug_client_log.hpp).
+enum class DecisionSource : std::uint8_t { DecisionLog, LibrcscDebugLog };
+
 struct DecisionLog {
   std::string path;
+  DecisionSource source = DecisionSource::DecisionLog;
   std::string team;  ///< from the file name `<team>-<unum>.jsonl`; empty if it does not have that form
   Side side = Side::Neutral;  ///< of the first record
   Unum unum = 0;
@@ -100,6 +111,8 @@ struct DecisionLog {
   /// Index of cycle -> last record (built by read_decision_log).
   std::vector<std::int32_t> index;  ///< index[t - first] = record number or -1
   Cycle first = 0;
+  /// Builds `first` and `index` from `records` (the readers call it).
+  void build_index();
 };
 
 struct DecisionReadOptions {

@@ -8,7 +8,10 @@
 // shows share one time and the match would be ambiguous). Compared:
 //  - self position |est - true| [m] and body angle |est - true| [deg, wrapped to 0..180];
 //  - ball position and velocity [m], [m/cycle] when the player saw the ball in the last 3 cycles
-//    (`ball.age <= 3`; older estimates are a prediction, not perception).
+//    (`ball.age <= 3`; older estimates are a prediction, not perception). A record whose ball has
+//    no velocity (librcsc did not trust it) counts for the position only (ball_seen_no_vel).
+// librcsc debug-server logs (debug_client_log.hpp) have no play mode: their records are compared
+// when the rcg show is play_on and librcsc's stopped counter is 0; they form their own groups.
 
 #include <cstddef>
 #include <iosfwd>
@@ -33,14 +36,16 @@ ErrorSummary summarize_errors(std::vector<double>& values);
 struct WmErrorGroup {
   std::string team;
   Side side = Side::Neutral;
-  std::string version;      ///< "18", "19" or "unknown" (the decision log has no `version`)
+  std::string version;  ///< "18", "19" or "unknown" (the decision log has no `version`)
+  DecisionSource source = DecisionSource::DecisionLog;
   std::size_t records = 0;  ///< play_on records compared
   ErrorSummary self_pos, body, ball_pos, ball_vel;
+  std::size_t ball_seen_no_vel = 0;  ///< in ball_pos but not in ball_vel: no velocity in the log
 };
 
 inline constexpr int kBallSeenMaxAge = 3;  ///< [cycles]
 
-/// One group per (team side, version) that has decision logs, left team first.
+/// One group per (team side, version, source) that has decision logs, left team first.
 std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vector<DecisionLog>& logs);
 
 nlohmann::json to_json(const std::vector<WmErrorGroup>& groups);
