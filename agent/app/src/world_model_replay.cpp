@@ -57,7 +57,7 @@ bool set_world_model_field(WorldModelConfig& c, const std::string& name, double 
     std::string_view name;
     double WorldModelConfig::*field;
   };
-  static constexpr std::array<Number, 11> kNumbers{{
+  static constexpr std::array<Number, 12> kNumbers{{
       {"ball_vel_sigma_growth", &WorldModelConfig::ball_vel_sigma_growth},
       {"ball_pos_sigma_growth", &WorldModelConfig::ball_pos_sigma_growth},
       {"kick_reach", &WorldModelConfig::kick_reach},
@@ -69,6 +69,7 @@ bool set_world_model_field(WorldModelConfig& c, const std::string& name, double 
       {"heard_pos_sigma_rate", &WorldModelConfig::heard_pos_sigma_rate},
       {"heard_vel_sigma_base", &WorldModelConfig::heard_vel_sigma_base},
       {"heard_vel_sigma_rate", &WorldModelConfig::heard_vel_sigma_rate},
+      {"heard_nearer_factor", &WorldModelConfig::heard_nearer_factor},
   }};
   for (const auto& n : kNumbers)
     if (n.name == name) {
@@ -79,6 +80,8 @@ bool set_world_model_field(WorldModelConfig& c, const std::string& name, double 
     c.heard_defers_to_own = v != 0.0;
   } else if (name == "soft_reset_after_heard") {
     c.soft_reset_after_heard = v != 0.0;
+  } else if (name == "kick_noise_before_move") {
+    c.kick_noise_before_move = v != 0.0;
   } else {
     return false;
   }

@@ -290,8 +290,15 @@ void WorldModel::predict_step() {
       if (p.age <= 3 && p.pos.dist(ball_.state.pos) < config_.kick_reach) q_kick = config_.kick_vel_sigma;
     // Our own kick: kick_rand and the error of our relative ball position make its effect uncertain.
     const double own = own_kick.length() > 0.0 ? config_.own_kick_sigma_rate * own_kick.length() + 0.03 : 0.0;
-    ball_predict_cov(ball_, server_.ball_decay, rv * rv / 3.0, gp * gp,
-                     gv * gv + q_kick * q_kick + own * own);
+    // Either kick's velocity change moved the ball already in this step (rcssserver adds a kick's
+    // acceleration before the move): noise entering before the move, as ball_rand does, which
+    // correlates the position with the velocity so that the next sighting's displacement
+    // corrects the velocity.
+    const double q_kicks = q_kick * q_kick + own * own;
+    if (config_.kick_noise_before_move)
+      ball_predict_cov(ball_, server_.ball_decay, rv * rv / 3.0 + q_kicks, gp * gp, gv * gv);
+    else
+      ball_predict_cov(ball_, server_.ball_decay, rv * rv / 3.0, gp * gp, gv * gv + q_kicks);
     if (ball_.pos_age > config_.ball_forget_cycles) ball_.known = false;
   }
   const bool frozen = mode_ == PlayMode::BeforeKickOff;
@@ -719,6 +726,9 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
         // Weaker evidence than our own sighting: fused when consistent; it replaces our
         // estimate only when that is less certain (the speaker saw a kick we did not).
         bool better = !ball_.known || ball_.pos_sigma > sig;
+        // A speaker much nearer the ball than we are sees it better than our variance says (our
+        // far sightings' quantised distances are not Gaussian): its ball replaces ours then.
+        if (config_.heard_nearer_factor > 0.0 && d * config_.heard_nearer_factor < own_d) better = true;
         // Inconsistent with a sighting of ours as recent as the speaker's (both saw the ball last
         // cycle): one of us missed a kick. Ours stands when we measured the velocity ourselves
         // then (dist_chg) or are the nearer observer; the speaker's stale belief must not

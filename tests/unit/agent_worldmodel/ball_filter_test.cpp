@@ -45,6 +45,8 @@ struct Scenario {
   std::function<std::optional<BodyCommand>(int, server::Match&)> before_step{};
   /// Called after the step's sense_body, before its see: a teammate's say heard this cycle.
   std::function<std::optional<protocol::Hear>(int, const server::Match&)> hear{};
+  /// Changes the observer's world-model configuration (variants of the estimator).
+  std::function<void(WorldModelConfig&)> configure{};
 };
 
 /// Runs one scenario; errors of every cycle after `skip` (seen or predicted).
@@ -65,6 +67,7 @@ Errors run(const Scenario& sc, std::uint64_t seed, WorldModel* out = nullptr) {
   WorldModelConfig cfg;
   cfg.protocol_version = sc.version;
   cfg.gaussian_see = sc.gaussian;
+  if (sc.configure) sc.configure(cfg);
   WorldModel wm(cfg);
   wm.set_team_name("Unison");
   wm.set_identity(Side::Left, 7, false);
@@ -226,6 +229,46 @@ TEST(BallFilter, KickOfAFarBallIsFollowedFromItsDisplacement) {
               before / nb, after / na);
   EXPECT_LT(before / nb, 0.1);
   EXPECT_LT(after / na, 0.15);
+}
+
+TEST(BallFilter, KickNoiseOfAPlayerAtAFarBallEntersTheSameStepsMove) {
+  // 35 m away, an opponent stands at a still ball and passes it at cycle 15 (1.3 m/cycle, mostly
+  // across the line of sight). With a tracked player at the ball, a kick's velocity uncertainty
+  // enters the move of the same step (as rcssserver applies the kick before moving the ball):
+  // the first sighting's displacement then corrects the velocity through the position-velocity
+  // correlation, where velocity noise added after the move (the old rule) only widens the next
+  // step. Narrow view: a sighting every cycle.
+  Scenario sc;
+  sc.observer = Vec2{-30.0, 0.0};
+  sc.width = ViewWidth::Narrow;
+  sc.ball = Vec2{5.0, -6.0};
+  sc.cycles = 30;
+  sc.skip = 0;
+  sc.before_step = [](int c, server::Match& m) -> std::optional<BodyCommand> {
+    if (c == 0) m.add_player(PlayerId{Side::Right, 4}, false).pos = Vec2{5.6, -6.2};
+    if (c == 15) m.ball().vel = Vec2{-0.4, 1.25};
+    return std::nullopt;
+  };
+  const auto errors = [&](bool before_move) {
+    Scenario v = sc;
+    v.configure = [=](WorldModelConfig& c) { c.kick_noise_before_move = before_move; };
+    double after = 0, before = 0;
+    int n = 0, nb = 0;
+    for (int seed = 0; seed < 40; ++seed) {
+      const Errors e = run(v, 1300 + static_cast<std::uint64_t>(seed));
+      for (std::size_t i = 16; i < 21 && i < e.vel.size(); ++i) after += e.vel[i], ++n;
+      for (std::size_t i = 8; i < 15 && i < e.vel.size(); ++i) before += e.vel[i], ++nb;
+    }
+    return std::pair{after / std::max(n, 1), before / std::max(nb, 1)};
+  };
+  const auto [with, with_before] = errors(true);
+  const auto [without, without_before] = errors(false);
+  std::printf(
+      "[ far pass ] velocity error the 5 cycles after the kick: kick noise before the move %.3f, after it %.3f "
+      "m/cycle; still ball before the kick %.3f / %.3f (40 runs)\n",
+      with, without, with_before, without_before);
+  EXPECT_LT(with, without - 0.03);
+  EXPECT_LT(with_before, 0.02);  // the still ball stays still: no false alarm from the wider covariance
 }
 
 TEST(BallFilter, OwnKickIsPredictedWithCoreSim) {
@@ -392,6 +435,52 @@ TEST(BallFilter, HeardKickOfAFarBallIsKeptThroughOurNextSightings) {
   ASSERT_GT(n, 150);
   EXPECT_LT(with / n, 0.1);
   EXPECT_LT(with / n, 0.5 * without / n);
+}
+
+TEST(BallFilter, InconsistentHeardBallOfANearerSpeakerReplacesAConfidentEstimate) {
+  // A still ball 20 m away, seen for 40 cycles, then unseen; a teammate 2 m from it says it where
+  // it is: fused, a confident estimate (sigma ~0.1 m). The next cycle a second teammate, 7 m from
+  // the ball, says it 3 m away, rolling (it saw a kick the first say predates). Its sigma
+  // (0.1 + 0.01 * 7.2 m) is larger than ours, so the sigmas alone keep the stale ball; the speaker,
+  // ~3x nearer the ball than we are, replaces it.
+  Scenario sc;
+  sc.observer = Vec2{-15.0, -1.0};
+  sc.width = ViewWidth::Narrow;
+  sc.ball = Vec2{5.0, -1.0};
+  sc.cycles = 40;
+  const auto heard_after = [&](double factor) {
+    Scenario v = sc;
+    v.configure = [=](WorldModelConfig& c) { c.heard_nearer_factor = factor; };
+    WorldModel wm;
+    run(v, 1400, &wm);
+    protocol::SenseBody sb;
+    sb.time = wm.time() + 1;
+    wm.on_sense_body(sb);
+    TeamSay a;
+    a.sender_pos = Vec2{7.0, -1.0};  // outside kick reach: no kick noise from its track
+    a.ball = Vec2{5.0, -1.0};
+    a.ball_vel = Vec2{0.0, 0.0};
+    wm.on_hear(teammate_hear(wm.time(), 9, a));
+    sb.time = wm.time() + 1;
+    wm.on_sense_body(sb);
+    const double sigma = wm.ball().pos_sigma;
+    TeamSay b;
+    b.sender_pos = Vec2{-1.0, -8.0};
+    b.ball = Vec2{5.0, -4.0};
+    b.ball_vel = Vec2{0.0, -1.0};
+    wm.on_hear(teammate_hear(wm.time(), 10, b));
+    return std::pair{wm.ball(), sigma};
+  };
+  const auto [with, sigma] = heard_after(1.2);
+  const auto [without, sigma0] = heard_after(0.0);
+  std::printf("[ nearer speaker ] our sigma %.2f m before the second say; estimate (%.2f, %.2f) with the rule, "
+              "(%.2f, %.2f) without\n",
+              sigma, with.state.pos.x, with.state.pos.y, without.state.pos.x, without.state.pos.y);
+  ASSERT_LT(sigma, 0.1 + 0.01 * 7.2);  // the sigmas alone would keep ours
+  EXPECT_NEAR(with.state.pos.x, 5.0, 0.2);  // the second say moved one step to now
+  EXPECT_NEAR(with.state.pos.y, -5.0, 0.2);
+  EXPECT_TRUE(with.from_heard);
+  EXPECT_NEAR(without.state.pos.y, -1.0, 0.3);
 }
 
 TEST(BallFilter, GaussianSeeProtocol19) {

@@ -44,6 +44,11 @@ struct WorldModelConfig {
   double ball_pos_sigma_growth = 0.02;  ///< [m/cycle] ball position uncertainty added per predicted step
   double kick_reach = 1.3;              ///< [m] a tracked player this close to the ball may kick it
   double kick_vel_sigma = 0.5;          ///< [m/cycle] velocity uncertainty added per step then
+  /// The kick's velocity change enters the move of the same step (rcssserver applies a kick's
+  /// acceleration before moving the ball), so it is added like ball_rand, correlated with the
+  /// position; off: added to the velocity after the move (the old rule). Also for our own kick.
+  /// Replays (3 games): ball vel mean -0.001..-0.002 m/cycle, pos -0.002..-0.003 m.
+  bool kick_noise_before_move = true;
   /// Mahalanobis^2 beyond which a sighting means the ball was kicked. A false alarm only widens
   /// the covariance (the soft reset keeps what the earlier sightings say), a missed kick keeps a
   /// wrong velocity: 8 (2 dof, ~2 % false alarms) with kick_reset_sigma 1.0 measured better than
@@ -60,13 +65,21 @@ struct WorldModelConfig {
       25.0;  ///< [m] a track inside the view cone closer than this but not seen is dropped
   int heard_forget_cycles = 50;  ///< [cycles] heard teammate information older than this is ignored
   /// 1-sigma of a heard ball: base + rate * (speaker's distance to it) [m] and [m/cycle]: the
-  /// speaker's own sighting error grows with that distance (plus the say grid, 0.2 m / 0.1 m/cycle).
-  double heard_pos_sigma_base = 0.1, heard_pos_sigma_rate = 0.03;
+  /// speaker's own error grows with that distance (plus the say grid, 0.2 m / 0.1 m/cycle). The
+  /// speaker says its filtered estimate, not one raw sighting: rate 0.01 (a third of a raw
+  /// sighting's ~3 %) measured better than 0.03 in replays (unison-wmreplay, 3 games: ball pos
+  /// mean -0.017..-0.023 m, vel -0.003..-0.004 m/cycle; 0.005 and 0.015 within 0.001 of it).
+  double heard_pos_sigma_base = 0.1, heard_pos_sigma_rate = 0.01;
   double heard_vel_sigma_base = 0.06, heard_vel_sigma_rate = 0.006;
   /// A heard ball inconsistent with our own sighting of last cycle does not replace ours when we
   /// measured the velocity then (dist_chg) or are nearer the ball than the speaker, unless the
   /// speaker is at the ball (its kicker). Off: the more certain position wins (the old rule).
   bool heard_defers_to_own = true;
+  /// An inconsistent heard ball also replaces ours when the speaker was this many times nearer
+  /// the ball than we are (0: only by the position sigmas): our variance does not know of a kick
+  /// we did not see, the nearer speaker more likely saw it. 1.2 measured better than 0 in
+  /// replays (3 games: ball vel mean -0.003..-0.004 m/cycle, pos -0.009 m; 1.0 and 2.0 within 0.001).
+  double heard_nearer_factor = 1.2;
   /// A sighting inconsistent with an estimate taken from a say is folded in as an unseen kick
   /// since that say (as after our own sightings) instead of restarting with zero velocity.
   bool soft_reset_after_heard = true;
