@@ -264,7 +264,8 @@ TEST(BallFilter, KickNoiseOfAPlayerAtAFarBallEntersTheSameStepsMove) {
   const auto [with, with_before] = errors(true);
   const auto [without, without_before] = errors(false);
   std::printf(
-      "[ far pass ] velocity error the 5 cycles after the kick: kick noise before the move %.3f, after it %.3f "
+      "[ far pass ] velocity error the 5 cycles after the kick: kick noise before the move %.3f, after it "
+      "%.3f "
       "m/cycle; still ball before the kick %.3f / %.3f (40 runs)\n",
       with, without, with_before, without_before);
   EXPECT_LT(with, without - 0.03);
@@ -473,10 +474,11 @@ TEST(BallFilter, InconsistentHeardBallOfANearerSpeakerReplacesAConfidentEstimate
   };
   const auto [with, sigma] = heard_after(1.2);
   const auto [without, sigma0] = heard_after(0.0);
-  std::printf("[ nearer speaker ] our sigma %.2f m before the second say; estimate (%.2f, %.2f) with the rule, "
-              "(%.2f, %.2f) without\n",
-              sigma, with.state.pos.x, with.state.pos.y, without.state.pos.x, without.state.pos.y);
-  ASSERT_LT(sigma, 0.1 + 0.01 * 7.2);  // the sigmas alone would keep ours
+  std::printf(
+      "[ nearer speaker ] our sigma %.2f m before the second say; estimate (%.2f, %.2f) with the rule, "
+      "(%.2f, %.2f) without\n",
+      sigma, with.state.pos.x, with.state.pos.y, without.state.pos.x, without.state.pos.y);
+  ASSERT_LT(sigma, 0.1 + 0.01 * 7.2);       // the sigmas alone would keep ours
   EXPECT_NEAR(with.state.pos.x, 5.0, 0.2);  // the second say moved one step to now
   EXPECT_NEAR(with.state.pos.y, -5.0, 0.2);
   EXPECT_TRUE(with.from_heard);
