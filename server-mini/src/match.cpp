@@ -7,6 +7,7 @@
 
 #include "unison/model/pitch.hpp"
 #include "unison/server/referee.hpp"
+#include "unison/sim/physics.hpp"
 
 namespace unison::server {
 
@@ -180,6 +181,24 @@ void Match::kick_off(Side side) {
   place_players_in_own_half(side);
   last_toucher_.reset();
   change_mode(sided(PlayMode::KickOffLeft, side));
+}
+
+void Match::recover_all_players() {
+  for (auto& p : world_.players) {
+    if (!p.enabled) continue;
+    const int last = static_cast<int>(types_.size()) - 1;
+    sim::recover_all(p, types_[static_cast<std::size_t>(std::clamp<int>(p.type_id, 0, last))], sp_);
+  }
+  ++recoveries_;
+}
+
+void Match::start_half_kick_off(Side side) {
+  // Stadium::kickOff recovers the players at the start of every normal half (time 0 and
+  // half_time), not in extra time; without it a team spent by the first half (stamina capacity
+  // 0) plays the whole second half on its recovery-less stamina.
+  const int normal = sp_.half_time_cycles() * sp_.nr_normal_halfs;
+  if (sp_.nr_normal_halfs >= 0 && time() < normal) recover_all_players();
+  kick_off(side);
 }
 
 void Match::begin_next_half() {

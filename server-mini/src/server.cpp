@@ -827,7 +827,11 @@ void Server::deliver_says(Client& c, std::string& buf) {
       if (our) h.unum = s.from.unum;
       if (!partial && cap >= sp.hear_decay) {
         cap -= sp.hear_decay;
-        h.dir = hear_direction(*me, s.pos);
+        // The direction from where the speaker is now, after the step (rcssserver flushes the
+        // cached audio in the next cycle's sensors; golden/sensors: 49 of 49 hears fit the
+        // speaker's new position, 40 its position when it spoke).
+        const PlayerState* speaker = match_->player(s.from);
+        h.dir = hear_direction(*me, speaker ? speaker->pos : s.pos);
       } else {
         h.message.reset();  // short form (hear T our U) / (hear T opp)
       }
@@ -923,6 +927,11 @@ void Server::update_faults() {
 
 void Server::publish_events(bool immediate) {
   Match& m = *match_;
+  if (m.recoveries() != recoveries_seen_) {
+    // Player::recoverAll (the kick-off of a normal half) also refills the hear capacity.
+    recoveries_seen_ = m.recoveries();
+    for (auto& c : clients_) c->hear_cap_our = c->hear_cap_opp = options_.server.hear_max;
+  }
   for (RefereeEvent& e : m.take_events()) {
     // The text log has what the players hear: rcssserver writes goal_l_N, not the goal_l mode.
     if (rcl_ && e.heard) {

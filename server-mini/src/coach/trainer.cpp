@@ -151,17 +151,7 @@ void Server::trainer_command(std::string_view text) {
       const int cur = t > normal ? t - normal : t;
       const int len = t > normal ? extra : half;
       const Side side = (len <= 0 || (cur / len) % 2 == 0) ? Side::Left : Side::Right;
-      if (sp.nr_normal_halfs >= 0 && t < normal) {
-        for (PlayerState& p : m.players()) {
-          if (!p.enabled) continue;
-          p.stamina = sp.stamina_max;
-          p.recovery = 1.0;
-          p.effort = types_[static_cast<std::size_t>(
-                                std::clamp<int>(p.type_id, 0, static_cast<int>(types_.size()) - 1))]
-                         .effort_max;
-          p.capacity = sp.stamina_capacity;
-        }
-      }
+      if (sp.nr_normal_halfs >= 0 && t < normal) m.recover_all_players();  // hear capacity too
       m.place_ball(Vec2{0.0, 0.0});
       m.change_mode(side == Side::Left ? PlayMode::KickOffLeft : PlayMode::KickOffRight);
       publish_events(true);

@@ -86,7 +86,7 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
   if (text == "(dispstart)") {
     // Stadium::kickOff from the monitor's "kick off" button.
     if (m.mode() == PlayMode::BeforeKickOff) {
-      m.kick_off(m.kick_off_side());
+      m.start_half_kick_off(m.kick_off_side());
       publish_events(true);
       assign_types_at_kick_off();
     }

@@ -27,7 +27,7 @@ void AutoKickOffRule::analyse(Match& m) {
   if (*kick_off_wait_ <= 0 || *connect_wait_ <= 0) {
     kick_off_wait_.reset();
     connect_wait_.reset();
-    m.kick_off(m.kick_off_side());
+    m.start_half_kick_off(m.kick_off_side());
   }
 }
 

@@ -13,10 +13,12 @@ constexpr double kEps = 1.0e-10;  // rcssserver's EPS in the log quantization
 
 double rint_deg(double deg) { return std::rint(deg); }
 
-Angle head_dir(const PlayerState& p) { return p.body + p.neck; }
+/// rcssserver's Rad2IDeg: degrees (a * (180/pi), the same constant product) truncated toward
+/// zero, NOT rounded. The sense_body head angle and speed direction, the hear direction and the
+/// arm direction use it (bodysender.cpp, audio.cpp); the see uses Rad2IDegRound (v7+).
+double trunc_deg_of_rad(double rad) { return std::trunc(rad * (180.0 / std::numbers::pi)); }
 
-/// Relative direction [deg, rounded] of a global direction, relative to the head.
-double rel_dir(const PlayerState& p, Angle global) { return rint_deg((global - head_dir(p)).deg()); }
+Angle head_dir(const PlayerState& p) { return p.body + p.neck; }
 
 /// Focus point [global]: the v18 point the player concentrates on (at the head when dist 0).
 Vec2 focus_point(const PlayerState& p, const SensorState& s) {
@@ -123,7 +125,9 @@ int see_interval_steps(ViewWidth w) {
 }
 
 double hear_direction(const PlayerState& listener, Vec2 from_pos) {
-  return rel_dir(listener, (from_pos - listener.pos).dir());
+  // AudioSenderPlayer: Rad2IDeg(angleFromBody(speaker)): relative to the listener's BODY (the
+  // neck is not taken off) and truncated toward zero (fixtures golden/sensors: all 49 hears).
+  return trunc_deg_of_rad(((from_pos - listener.pos).dir() - listener.body).rad());
 }
 
 protocol::SenseBody make_sense_body(const Match& m, const PlayerState& p, const SensorState& s) {
@@ -135,8 +139,11 @@ protocol::SenseBody make_sense_body(const Match& m, const PlayerState& p, const 
   b.effort = p.effort;
   b.stamina_capacity = p.capacity;
   b.speed = quantize(p.vel.length(), 0.01);
-  b.speed_dir = rel_dir(p, p.vel.dir());
-  b.head_angle = rint_deg(p.neck.deg());
+  // BodySenderPlayerV5/V6: Rad2IDeg, truncated toward zero (golden/sensors: all 838 speed
+  // directions of the three runs whose truncation and rounding differ are truncated). A rounded head angle
+  // gives the player a neck up to 0.5 deg off, and so its body estimate from the see.
+  b.speed_dir = trunc_deg_of_rad((p.vel.dir() - head_dir(p)).rad());
+  b.head_angle = trunc_deg_of_rad(p.neck.rad());
   b.kick = p.counts.kick;
   b.dash = p.counts.dash;
   b.turn = p.counts.turn;
@@ -151,7 +158,8 @@ protocol::SenseBody make_sense_body(const Match& m, const PlayerState& p, const 
   if (s.point_target && s.arm_expires > 0) {
     const Vec2 rel = *s.point_target - p.pos;
     b.arm.target_dist = quantize(rel.length(), 0.1);  // rcssserver: quantized like a landmark
-    b.arm.target_dir = rint_deg((rel.dir() - p.body).deg());
+    // Arm::State: the target relative to the HEAD, rounded to 0.1 deg, then printed as (int).
+    b.arm.target_dir = std::trunc(std::rint((rel.dir() - head_dir(p)).deg() * 10.0) * 0.1);
   }
   b.arm.count = s.pointto;
   b.focus_target = s.attention;

@@ -10,3 +10,7 @@ unison_add_test(server_coach_trainer_test SOURCES coach_trainer_test.cpp DEPS un
 unison_add_test(server_golden_replay_test SOURCES golden_replay_test.cpp DEPS unison::server unison::test_support_server)
 # The sensor recordings (golden/sensors): our see/sense_body against the real ones and the ground truth.
 unison_add_test(server_sensors_golden_test SOURCES sensors_golden_test.cpp DEPS unison::server unison::test_support_server)
+# The second-half kick-off recovers the players (Stadium::kickOff), against the real full-match log.
+unison_add_test(server_half_time_recovery_test SOURCES half_time_recovery_test.cpp DEPS unison::server unison::test_support)
+# sense_body (speed dir, head_angle) and hear directions truncated as rcssserver Rad2IDeg, against golden/sensors.
+unison_add_test(server_sense_body_rounding_test SOURCES sense_body_rounding_test.cpp DEPS unison::server unison::test_support)

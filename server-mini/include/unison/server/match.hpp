@@ -129,6 +129,15 @@ class Match {
   void place_players_in_own_half(Side kicking_side);
   /// Resets the ball to the centre and the mode to kick_off_<side> (Stadium::kickOff).
   void kick_off(Side side);
+  /// The kick-off that starts a half (Stadium::kickOff from the auto mode, the monitor or the
+  /// trainer's (start)): in normal time (time < half_time * nr_normal_halfs) every enabled player
+  /// is first recovered (Player::recoverAll: stamina_max, recovery 1, the type's effort_max, full
+  /// stamina capacity), then kick_off(side). A goal's kick-off (GoalRule) does not recover.
+  void start_half_kick_off(Side side);
+  /// Player::recoverAll for every enabled player (Stadium::recoveryPlayers). Counted in
+  /// recoveries() so the server also refills the players' hear capacity.
+  void recover_all_players();
+  [[nodiscard]] int recoveries() const { return recoveries_; }
   /// Starts the next half: before_kick_off, players into their own half, kick-off side swapped;
   /// the first extra half also restores the players' stamina capacity (Stadium::callHalfTime).
   void begin_next_half();
@@ -189,6 +198,7 @@ class Match {
   sim::WorldState world_{};
   int mode_age_ = 0;
   int half_ = 1;
+  int recoveries_ = 0;  ///< recover_all_players() calls so far
   Side kick_off_side_ = Side::Left;
   std::array<TeamState, 2> teams_{};
   Vec2 prev_ball_pos_{};

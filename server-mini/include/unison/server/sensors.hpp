@@ -68,7 +68,8 @@ protocol::See make_see(const Match& m, const PlayerState& p, const SensorState& 
 protocol::Fullstate make_fullstate(const Match& m, const PlayerState& p, const SensorState& s,
                                    std::span<const PointingArm> arms = {});
 
-/// Direction [deg, int] of `from_pos` as heard by a listener at `listener` (relative to head).
+/// Direction [deg, int] of `from_pos` as heard by a listener at `listener`: relative to the
+/// listener's body, truncated toward zero (rcssserver Rad2IDeg(angleFromBody)).
 double hear_direction(const PlayerState& listener, Vec2 from_pos);
 
 }  // namespace unison::server
