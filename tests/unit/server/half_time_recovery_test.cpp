@@ -20,8 +20,8 @@
 namespace unison::server {
 namespace {
 
-const std::string kLog = std::string(UNISON_FIXTURES_DIR) +
-                         "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
+const std::string kLog =
+    std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz";
 
 struct Stam {
   int type = 0;
@@ -40,14 +40,15 @@ Shows players_at(const std::vector<std::string>& lines, Cycle t) {
     for (std::size_t at = l.find("((", 0); at != std::string::npos; at = l.find("((", at + 2)) {
       char side = 0;
       int unum = 0, type = 0;
-      if (std::sscanf(l.c_str() + at, "((%c %d) %d", &side, &unum, &type) != 3 || (side != 'l' && side != 'r'))
+      if (std::sscanf(l.c_str() + at, "((%c %d) %d", &side, &unum, &type) != 3 ||
+          (side != 'l' && side != 'r'))
         continue;
       const std::size_t s = l.find("(s ", at);
       if (s == std::string::npos) continue;
       Stam st;
       st.type = type;
-      if (std::sscanf(l.c_str() + s, "(s %lf %lf %lf %lf)", &st.stamina, &st.effort, &st.recovery, &st.capacity) !=
-          4)
+      if (std::sscanf(l.c_str() + s, "(s %lf %lf %lf %lf)", &st.stamina, &st.effort, &st.recovery,
+                      &st.capacity) != 4)
         continue;
       out[PlayerId{side == 'l' ? Side::Left : Side::Right, static_cast<Unum>(unum)}] = st;
     }
@@ -90,7 +91,8 @@ TEST(HalfTimeRecovery, SecondHalfKickOffRecoversPlayersLikeTheRealServer) {
   for (const auto& [id, st] : before) {
     if (st.capacity < 0.5 * defaults.stamina_capacity) ++drained;
     const Stam& a = after.at(id);
-    EXPECT_GE(a.capacity, defaults.stamina_capacity - types.at(a.type).second - 1.0) << side_char(id.side) << id.unum;
+    EXPECT_GE(a.capacity, defaults.stamina_capacity - types.at(a.type).second - 1.0)
+        << side_char(id.side) << id.unum;
     EXPECT_EQ(a.recovery, 1.0);
     EXPECT_NEAR(a.effort, types.at(a.type).first, 1e-6);
   }
@@ -135,7 +137,8 @@ TEST(HalfTimeRecovery, SecondHalfKickOffRecoversPlayersLikeTheRealServer) {
     // Nobody acts here, so our capacity is the full one; the golden's is at most one stamina
     // increment lower (its players dashed after the kick-off).
     EXPECT_EQ(p.capacity, sp.stamina_capacity) << side_char(p.id.side) << p.id.unum;
-    EXPECT_NEAR(p.capacity, gold.capacity, types.at(gold.type).second + 1.0) << side_char(p.id.side) << p.id.unum;
+    EXPECT_NEAR(p.capacity, gold.capacity, types.at(gold.type).second + 1.0)
+        << side_char(p.id.side) << p.id.unum;
     EXPECT_EQ(p.stamina, sp.stamina_max);
     EXPECT_EQ(p.recovery, gold.recovery);
     EXPECT_EQ(p.effort, type0.effort_max);  // our players are type 0; the golden's have their own

@@ -36,8 +36,8 @@ FullPlayers parse_fullstate(const std::string& msg) {
     char side = 0;
     int unum = 0, type = 0;
     Full f;
-    if (std::sscanf(msg.c_str() + at, "((p %c %d %d) %lf %lf %lf %lf %lf %lf", &side, &unum, &type, &f.pos.x, &f.pos.y,
-                    &f.vel.x, &f.vel.y, &f.body, &f.neck) == 9)
+    if (std::sscanf(msg.c_str() + at, "((p %c %d %d) %lf %lf %lf %lf %lf %lf", &side, &unum, &type, &f.pos.x,
+                    &f.pos.y, &f.vel.x, &f.vel.y, &f.body, &f.neck) == 9)
       out[{side, unum}] = f;
   }
   return out;
@@ -136,10 +136,11 @@ Counts run(const std::string& name) {
     ++c.hears;
     if (std::trunc(rel) != std::rint(rel) || std::fabs(s.neck) > 0.5) ++c.hear_trunc_differs;
   }
-  std::printf("%s: %d head angles, %d speed directions (%d where truncation != rounding), %d hears (%d that "
-              "rounding or head-relative would get wrong), %d within %.2f deg of an integer skipped\n",
-              name.c_str(), c.heads, c.speed_dirs, c.speed_trunc_differs, c.hears, c.hear_trunc_differs, c.skipped,
-              kMargin);
+  std::printf(
+      "%s: %d head angles, %d speed directions (%d where truncation != rounding), %d hears (%d that "
+      "rounding or head-relative would get wrong), %d within %.2f deg of an integer skipped\n",
+      name.c_str(), c.heads, c.speed_dirs, c.speed_trunc_differs, c.hears, c.hear_trunc_differs, c.skipped,
+      kMargin);
   return c;
 }
 

@@ -212,7 +212,7 @@ class Server {
   std::vector<std::string> trainer_says_;  ///< trainer (say ...) heard by players at the next sensors
   Cycle last_playon_start_ = 0;            ///< rcssserver M_last_playon_start (freeform windows)
   bool types_assigned_ = false;
-  int recoveries_seen_ = 0;  ///< Match::recoveries() whose hear-capacity refill is done
+  int recoveries_seen_ = 0;                 ///< Match::recoveries() whose hear-capacity refill is done
   std::vector<Say> says_;                   ///< says of the current cycle (heard at the next sensors)
   std::vector<Say> says_to_deliver_;        ///< says of the previous cycle, heard at this sensors
   std::vector<RefereeEvent> heard_events_;  ///< referee messages of the last step
