@@ -2,7 +2,7 @@
 # rcg/rcl logs (loganalyzer3 / rcgamestats style), with CSV, JSON and SVG output.
 unison_add_library(logstats
   SOURCES src/game.cpp src/events.cpp src/stats.cpp src/output.cpp src/svg.cpp src/decision_log.cpp
-          src/wm_error.cpp src/debug_client_log.cpp
+          src/wm_error.cpp src/debug_client_log.cpp src/record_lines.cpp
   DEPS unison::logio unison::model nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
 

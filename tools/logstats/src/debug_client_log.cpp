@@ -6,7 +6,7 @@
 #include <optional>
 #include <utility>
 
-#include "unison/logio/text_file.hpp"
+#include "record_lines.hpp"
 
 namespace unison::logstats {
 namespace {
@@ -76,14 +76,6 @@ double turn_half(double deg) {
   if (d > 180.0) d -= 360.0;
   if (d <= -180.0) d += 360.0;
   return d;
-}
-
-std::string team_from_name(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  for (const char* ext : {".gz", ".dcl"})
-    if (name.ends_with(ext)) name.resize(name.size() - std::string_view(ext).size());
-  const auto dash = name.rfind('-');
-  return dash != std::string::npos && dash > 0 ? name.substr(0, dash) : std::string();
 }
 
 }  // namespace
@@ -162,74 +154,39 @@ Expected<DecisionRecord> parse_debug_client_line(std::string_view line) {
     b.vel_known = given == 4;
     b.age = static_cast<int>(*rc);
     b.vel_age = static_cast<int>(*vc);
-    if (right) {
-      b.x = -b.x;
-      b.y = -b.y;
-      b.vx = -b.vx;
-      b.vy = -b.vy;
-    }
+    if (right) detail::mirror(b);
     r.ball = b;
   }
   return r;
 }
 
 Expected<DecisionLog> read_debug_client_log(const std::string& path) {
-  auto reader = logio::LineReader::open(path);
-  if (!reader) return unexpected(reader.error());
   DecisionLog log;
   log.path = path;
   log.source = DecisionSource::LibrcscDebugLog;
-  log.team = team_from_name(path);
-  std::size_t bad = 0;
-  bool have_side = false;
-  while (auto line = reader->next()) {
-    std::string_view text = *line;
-    if (text.ends_with('\r')) text.remove_suffix(1);
-    if (text.empty()) continue;
-    if (text.starts_with("%%") && !text.starts_with(kDebugPrefix)) continue;  // "%% step N"
-    const std::string where = path + ":" + std::to_string(reader->line_number());
-    auto r = parse_debug_client_line(text);
-    if (!r) {
-      ++bad;
-      const bool cut = !reader->last_line_terminated();
-      log.warnings.push_back(
-          {where + ": " + (cut ? "last line cut off (" + r.error().message + ")" : r.error().message)});
-      continue;
-    }
-    r->line = reader->line_number();
-    if (r->self) {
-      if (!have_side) {
-        have_side = true;
-        log.side = r->side;
-        log.unum = r->unum;
-      } else if (r->side != log.side || r->unum != log.unum) {
-        ++bad;
-        log.warnings.push_back({where + ": record of " + std::string(1, side_char(r->side)) + " " +
-                                std::to_string(r->unum) + " in the log of " +
-                                std::string(1, side_char(log.side)) + " " + std::to_string(log.unum) +
-                                ", skipped"});
-        continue;
-      }
-    }
-    log.records.push_back(std::move(*r));
-  }
-  if (reader->error()) log.warnings.push_back({reader->error()->to_string()});
-  if (log.records.empty() || !have_side)
-    return unexpected(std::string(log.records.empty() ? "no librcsc debug records"
-                                                      : "no librcsc debug record with a self block") +
-                          (bad > 0 ? " (" + std::to_string(bad) + " bad line(s))" : std::string()),
-                      path);
+  log.team = detail::team_from_log_name(path, {".gz", ".dcl"});
+  const auto lines = detail::read_record_lines(
+      path, log,
+      [](std::string_view text) -> std::optional<Expected<DecisionRecord>> {
+        if (text.ends_with('\r')) text.remove_suffix(1);
+        if (text.empty() || (text.starts_with("%%") && !text.starts_with(kDebugPrefix)))
+          return std::nullopt;  // "%% step N"
+        return parse_debug_client_line(text);
+      },
+      [](const DecisionRecord& r) { return r.self.has_value(); });
+  if (!lines) return unexpected(lines.error());
+  if (log.records.empty() || !lines->named_writer)
+    return unexpected(
+        std::string(log.records.empty() ? "no librcsc debug records"
+                                        : "no librcsc debug record with a self block") +
+            (lines->bad > 0 ? " (" + std::to_string(lines->bad) + " bad line(s))" : std::string()),
+        path);
   // Lines without a self block: the log's player, and (right side) the ball still in librcsc's frame.
   for (DecisionRecord& r : log.records) {
     if (r.self) continue;
     r.side = log.side;
     r.unum = log.unum;
-    if (r.ball && log.side == Side::Right) {
-      r.ball->x = -r.ball->x;
-      r.ball->y = -r.ball->y;
-      r.ball->vx = -r.ball->vx;
-      r.ball->vy = -r.ball->vy;
-    }
+    if (r.ball && log.side == Side::Right) detail::mirror(*r.ball);
   }
   log.build_index();
   return log;

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <filesystem>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
-#include "unison/logio/text_file.hpp"
+#include "record_lines.hpp"
 
 namespace unison::logstats {
 namespace {
@@ -176,48 +175,20 @@ Expected<DecisionRecord> parse_decision_line(std::string_view line, const Decisi
 }
 
 Expected<DecisionLog> read_decision_log(const std::string& path, const DecisionReadOptions& options) {
-  auto reader = logio::LineReader::open(path);
-  if (!reader) return unexpected(reader.error());
   DecisionLog log;
   log.path = path;
-  {
-    // <team>-<unum>.jsonl[.gz]: the team is everything before the last '-'.
-    std::string name = std::filesystem::path(path).filename().string();
-    for (const char* ext : {".gz", ".jsonl"})
-      if (name.ends_with(ext)) name.resize(name.size() - std::string_view(ext).size());
-    if (const auto dash = name.rfind('-'); dash != std::string::npos && dash > 0)
-      log.team = name.substr(0, dash);
-  }
-  std::size_t bad = 0;
-  while (auto line = reader->next()) {
-    if (line->empty()) continue;
-    const std::string where = path + ":" + std::to_string(reader->line_number());
-    auto r = parse_decision_line(*line, options);
-    if (!r) {
-      ++bad;
-      const bool cut = !reader->last_line_terminated();
-      log.warnings.push_back(
-          {where + ": " + (cut ? "last line cut off (" + r.error().message + ")" : r.error().message)});
-      continue;
-    }
-    r->line = reader->line_number();
-    if (log.records.empty()) {
-      log.side = r->side;
-      log.unum = r->unum;
-    } else if (r->side != log.side || r->unum != log.unum) {
-      ++bad;
-      log.warnings.push_back({where + ": record of " + std::string(1, side_char(r->side)) + " " +
-                              std::to_string(r->unum) + " in the log of " +
-                              std::string(1, side_char(log.side)) + " " + std::to_string(log.unum) +
-                              ", skipped"});
-      continue;
-    }
-    log.records.push_back(std::move(*r));
-  }
-  if (reader->error()) log.warnings.push_back({reader->error()->to_string()});
+  log.team = detail::team_from_log_name(path, {".gz", ".jsonl"});
+  const auto lines = detail::read_record_lines(
+      path, log,
+      [&](std::string_view line) -> std::optional<Expected<DecisionRecord>> {
+        return parse_decision_line(line, options);
+      },
+      [](const DecisionRecord&) { return true; });
+  if (!lines) return unexpected(lines.error());
   if (log.records.empty())
     return unexpected(
-        "no decision records" + (bad > 0 ? " (" + std::to_string(bad) + " bad line(s))" : std::string()),
+        "no decision records" +
+            (lines->bad > 0 ? " (" + std::to_string(lines->bad) + " bad line(s))" : std::string()),
         path);
   log.build_index();
   return log;
