@@ -38,6 +38,19 @@ bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, con
   return passer->state.pos.dist(own.ball.pos + vel) > reach;
 }
 
+std::optional<double> claim_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
+                                       const CostModel& m, const FormationSet& f, const CoordParams& p) {
+  if (own.mode != PlayMode::PlayOn) return std::nullopt;
+  TeamView v = own;
+  v.ball_known = true;
+  v.ball.pos = kicked.pos + kicked.vel;
+  v.ball.vel = kicked.vel * ball_decay;
+  const TeamAssignment a = assign_team(v, m, f, p);
+  const Entry* e = a.of(own.viewer);
+  if (!e || e->task != Task::Go2Ball) return std::nullopt;
+  return e->cost.value_or(static_cast<double>(kSayIntentMaxCost));
+}
+
 TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,
                            const FormationSet& f, const CoordParams& p, bool always_recompute) {
   TeamDecision d;
@@ -301,6 +314,7 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
   const CostModel cm(projector_, wm.sim_params());
   for (auto& v : views) v.silent_yields = silent_yields_;
   TeamDecision d = simulate_team(own, views, cm, formations_, params_);
+  last_own_ = own;
   silent_yields_ = d.sim_yielded ? silent_yields_ + 1 : 0;
   // The team assignment is next cycle's "current task" of everyone (stability bonus).
   mem_.previous.fill(Task::NoOperation);
@@ -318,6 +332,14 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
     if (e.target) mem_.previous_target[static_cast<std::size_t>(e.unum)] = e.target->pos;
   }
   return d;
+}
+
+std::optional<double> Coordinator::claim_after_kick(const WorldModel& wm, const BallState& kicked) const {
+  if (last_own_.viewer != wm.unum() || last_own_.time != wm.time() || mem_.restart_kicker == wm.unum())
+    return std::nullopt;
+  const CostModel cm(projector_, wm.sim_params());
+  return coordination::claim_after_kick(last_own_, kicked, wm.server_params().ball_decay, cm, formations_,
+                                        params_);
 }
 
 void Coordinator::update_restart_kicker(const WorldModel& wm, TeamView& own, bool began) {

@@ -331,18 +331,25 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   SayIntent in;
   // The ball leaves with a shot or a clearance (not the first kick of a two-kick plan, after which
   // the ball is still at the foot), and a tackle freezes the player: its claim ends now.
-  const bool leaves =
-      ((d.action == "shoot" || d.action == "clear") && (!kicked || kicked->leaves)) || d.action == "tackle";
+  // Unless its own view, with the ball it sent, has it chase that ball (claim_after_kick): then it
+  // says that claim.
+  const bool away = (d.action == "shoot" || d.action == "clear") && (!kicked || kicked->leaves);
+  const std::optional<double> chase = away && kicked && handles && coord_->params().claim_after_kick
+                                          ? coord_->claim_after_kick(wm, kicked->said)
+                                          : std::nullopt;
+  const bool leaves = (away && !chase) || d.action == "tackle";
   in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
   if (challenges && wm.play_mode() == PlayMode::PlayOn) {
     in.handling = true;
     in.cost = static_cast<int>(
         std::lround(std::clamp(*paper_challenge_, 0.0, static_cast<double>(kSayIntentMaxCost))));
   } else if (in.handling) {
-    const bool holding = paper_task_ != Task::Go2Ball;
-    in.cost = holding ? 0
-                      : static_cast<int>(std::lround(std::clamp(paper_cost_.value_or(kSayIntentMaxCost), 0.0,
-                                                                static_cast<double>(kSayIntentMaxCost))));
+    const bool holding = paper_task_ != Task::Go2Ball && !chase;
+    const double cost = chase.value_or(paper_cost_.value_or(kSayIntentMaxCost));
+    in.cost =
+        holding
+            ? 0
+            : static_cast<int>(std::lround(std::clamp(cost, 0.0, static_cast<double>(kSayIntentMaxCost))));
     if (passes) in.pass_to = paper_partner_;
   }
   pass_announced_.reset();

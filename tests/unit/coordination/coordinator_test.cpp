@@ -290,6 +290,33 @@ TEST(Claims, SilenceCountsOnlyAfterAHandlerSlot) {
   std::printf("silent-handler takeover cases checked: %d\n", checked);
 }
 
+TEST(Claims, AClearingKickerClaimsTheBallItSentOnlyWhenItsViewHasItChaseIt) {
+  test::Env env;
+  const auto m = env.model();
+  // 9 clears the ball from its foot; 4 is 22 m away. Sent into the space beside 9, 9's view has 9
+  // chase it: it claims it at the predicted cost. Sent towards 4, 4 goes: no claim.
+  const std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(4, {30, -10}, 180.0), mate(9, {10, 0}, 90.0)};
+  const Vec2 foot{10.5, 0.0};
+  const double decay = env.sp.ball_decay;
+  const auto claim_of = [&](Vec2 vel) {
+    return claim_after_kick(view(9, t, foot), BallState{foot, vel}, decay, m, test::formations(),
+                            CoordParams{});
+  };
+  const auto beside = claim_of({0.0, 1.6});
+  ASSERT_TRUE(beside.has_value());
+  EXPECT_GT(*beside, 3.0);
+  EXPECT_LT(*beside, 40.0);
+  const Vec2 to4 = (Vec2{30, -10} - foot).with_length(2.2);
+  EXPECT_FALSE(claim_of(to4).has_value());
+  // Not in play: no claim.
+  auto stopped = view(9, t, foot);
+  stopped.mode = PlayMode::KickInLeft;
+  EXPECT_FALSE(
+      claim_after_kick(stopped, BallState{foot, {0.0, 1.6}}, decay, m, test::formations(), CoordParams{}));
+  std::printf("clearing kicker's claim: %.2f cycles into the space beside it, none towards a teammate\n",
+              *beside);
+}
+
 TEST(Claims, RestartKickerWithTheBallAtItsFootIsNotTakenOver) {
   test::Env env;
   const auto m = env.model();

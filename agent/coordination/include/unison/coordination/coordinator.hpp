@@ -27,6 +27,8 @@
 //      assignment: holding the ball, then having handled it last cycle, then the lower number. It does so at
 //      most silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by then and
 //      the said claims decide).
+//    * A shot's or clearance's kicker says with the kick whether its view has it chase the ball it sent
+//      (claim_after_kick): a claim the others yield to next cycle, as to any other.
 //    * Our restart kicker (RestartKick) is barred from the ball in every view until another
 //      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
 //      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one. While
@@ -81,6 +83,15 @@ struct TeamDecision {
 /// on only).
 bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p);
 
+/// The kicker's claim on the ball it has just played away (a shot, a clearance): its cost [cycles]
+/// when the own view, with the ball one step on (`kicked`: position now, velocity right after the
+/// kick, KickedBall::said), assigns go2ball to the viewer; nullopt when it gives the ball to a
+/// teammate. The kicker says it with the kick, so that the teammates learn next cycle whether it
+/// chases its ball: without it they decide from their views alone, which tie for a long ball
+/// (8 games: after a clearance the kicker and one more went in 57 of 411 cases, 8 of 399 with it).
+std::optional<double> claim_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
+                                       const CostModel& m, const FormationSet& f, const CoordParams& p);
+
 /// Pure core: own view + the teammates' views (any order; a view equal to `own` except for its
 /// viewer is not recomputed unless `always_recompute`).
 TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,
@@ -94,6 +105,9 @@ class Coordinator {
 
   /// This cycle's team decision. `comm` false: heard key features are not used.
   TeamDecision decide(const WorldModel& wm, bool comm);
+  /// claim_after_kick() on this cycle's own view (after decide()); nullopt also for our restart
+  /// kicker, which may not play its ball again.
+  [[nodiscard]] std::optional<double> claim_after_kick(const WorldModel& wm, const BallState& kicked) const;
   /// After sending: the body command of this cycle (Δ's input for next cycle's stuck check).
   void note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body);
   /// What this agent said at `time` (nullopt: it said nothing then; the last said intent stands
@@ -118,6 +132,7 @@ class Coordinator {
   StuckDetector stuck_;
   DeadDetector dead_;
   ViewMemory mem_{};
+  TeamView last_own_{};  ///< this cycle's own view (claim_after_kick)
   std::optional<predictor::MotionState> sent_state_{};
   double sent_effort_ = 1.0;
   std::optional<BodyCommand> sent_body_{};

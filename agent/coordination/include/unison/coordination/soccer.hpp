@@ -87,6 +87,8 @@ struct CoordParams {
   int silent_yield_max = 2;        ///< [cycles] a newcomer yields to a teammate that goes in the
                                    ///  simulation without having said so at most this long (then
                                    ///  that teammate's claim must have been heard if it goes)
+  bool claim_after_kick = true;    ///< a shot's or clearance's kicker says whether it chases the ball
+                                   ///  it sent (claim_after_kick in coordinator.hpp)
   Method method = Method::Greedy;
 };
 
