@@ -21,6 +21,7 @@ unison_add_library(server
     src/referee/stoppage_rule.cpp
     src/referee/offside_rule.cpp
     src/referee/catch_rule.cpp
+    src/referee/foul_rule.cpp
     src/referee/penalty_rule.cpp
   DEPS unison::base unison::geom unison::model unison::sim unison::protocol unison::net unison::logio fmt::fmt)
 unison_add_executable(unison-server SOURCES app/main.cpp DEPS unison::server)

@@ -219,6 +219,11 @@ void Match::kick_taken(const PlayerState& kicker, double accel_r) {
   for (auto& r : rules_) r->kick_taken(*this, kicker, accel_r);
 }
 
+void Match::tackle_taken(const PlayerState& tackler, double accel_r, bool foul) {
+  last_toucher_ = tackler.id;
+  for (auto& r : rules_) r->tackle_taken(*this, tackler, accel_r, foul);
+}
+
 void Match::kick_failed(const PlayerState& kicker) {
   for (auto& r : rules_) r->kick_failed(*this, kicker);
 }
@@ -247,7 +252,20 @@ void Match::ball_punched(const PlayerState& goalie) {
 }
 
 void Match::player_dashed(const PlayerState& p) {
+  bool known = false;
+  for (auto& [who, phase] : last_dash_)
+    if (who == p.id) {
+      phase = steps_;
+      known = true;
+    }
+  if (!known) last_dash_.emplace_back(p.id, steps_);
   for (auto& r : rules_) r->player_dashed(*this, p);
+}
+
+bool Match::dashed(PlayerId id) const {
+  for (const auto& [who, phase] : last_dash_)
+    if (who == id) return phase >= steps_ - 1;
+  return false;
 }
 
 sim::CommandOutcome Match::apply_command(PlayerId id, const BodyCommand& cmd) {
@@ -263,7 +281,7 @@ sim::CommandOutcome Match::apply_command(PlayerId id, const BodyCommand& cmd) {
   }
   if (out.tackle) {
     if (out.tackle->ball_pushed)
-      kick_taken(p, out.tackle->accel.length());
+      tackle_taken(p, out.tackle->accel.length(), out.tackle->foul);
     else if (out.tackle->taken && !out.tackle->success)
       kick_failed(p);
   }
@@ -284,11 +302,79 @@ void Match::disable_player(PlayerId id) {
   if (PlayerState* p = player(id)) p->enabled = false;
 }
 
+Discipline Match::discipline(PlayerId id) const {
+  for (const auto& [who, d] : discipline_)
+    if (who == id) return d;
+  return {};
+}
+
+namespace {
+Discipline& record_of(std::vector<std::pair<PlayerId, Discipline>>& book, PlayerId id) {
+  for (auto& [who, d] : book)
+    if (who == id) return d;
+  book.emplace_back(id, Discipline{});
+  return book.back().second;
+}
+}  // namespace
+
+void Match::count_foul(PlayerId id) {
+  const PlayerState* p = player(id);
+  if (p && p->enabled) ++record_of(discipline_, id).fouls;
+}
+
+void Match::yellow_card(PlayerId id) {
+  const PlayerState* p = player(id);
+  if (!p || !p->enabled) return;
+  announce(fmt::format("yellow_card_{}_{}", side_char(id.side), id.unum));
+  Discipline& d = record_of(discipline_, id);
+  if (d.cards == 1) {
+    // The second yellow: both messages, then the red card's effect (Player::yellowCard).
+    announce(fmt::format("red_card_{}_{}", side_char(id.side), id.unum));
+    d.cards = 2;
+    discard_player(id);
+  } else {
+    d.cards = 1;
+  }
+}
+
+void Match::red_card(PlayerId id) {
+  const PlayerState* p = player(id);
+  if (!p || !p->enabled) return;
+  announce(fmt::format("red_card_{}_{}", side_char(id.side), id.unum));
+  record_of(discipline_, id).cards = 2;
+  discard_player(id);
+}
+
+void Match::discard_player(PlayerId id) {
+  PlayerState* p = player(id);
+  if (!p || !p->enabled) return;
+  if (ball_catcher() == id) clear_ball_catcher();
+  // Player::disable: off the field where rcssserver parks players, at rest.
+  p->enabled = false;
+  p->pos = Vec2{-3.0 * id.unum * side_sign(id.side), -Pitch::kHalfWidth - 3.0};
+  p->vel = Vec2{};
+  p->accel = Vec2{};
+  Discipline& d = record_of(discipline_, id);
+  d.discarded = !d.discarded;  // rcssserver toggles the DISCARD bit
+}
+
+bool Match::foul_charged_shown(PlayerId id) const {
+  return std::find(foul_shown_.begin(), foul_shown_.end(), id) != foul_shown_.end();
+}
+
+void Match::clear_cards(PlayerId id) {
+  for (auto& [who, d] : discipline_)
+    if (who == id) d.cards = 0;
+}
+
 void Match::step() {
   prev_ball_pos_ = world_.ball.pos;
   const PlayMode before = world_.mode;
   const bool over = before == PlayMode::TimeOver;
   const std::pair<Cycle, int> clock{world_.time, world_.stoppage_time};
+  foul_shown_.clear();
+  for (const PlayerState& p : world_.players)
+    if (p.foul_cycles > 0) foul_shown_.push_back(p.id);
   sim::advance(world_, sim_params(), rng_);
   if (!over) ++mode_age_;
   // rcssserver reports the collisions of the movement before it advances the clock.
@@ -299,6 +385,7 @@ void Match::step() {
   }
   event_clock_.reset();
   run_referees();
+  ++steps_;
   // Stadium::step: the clock stands during a stoppage and moves on in the step that ends it.
   if (is_stoppage(before) && world_.mode != before) {
     ++world_.time;
@@ -314,7 +401,8 @@ void Match::add_rule(std::unique_ptr<RefereeRule> rule) { rules_.push_back(std::
 
 void Match::add_default_rules() {
   // rcssserver registers TimeRef, BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef,
-  // KeepawayRef, PenaltyRef (the auto-mode kick-off runs right after the step there).
+  // FoulRef, (IllegalDefenseRef,) KeepawayRef, PenaltyRef (the auto-mode kick-off runs right after the step
+  // there).
   add_rule(std::make_unique<TimeRule>());
   add_rule(std::make_unique<AutoKickOffRule>());
   add_rule(std::make_unique<DropBallRule>());
@@ -324,6 +412,7 @@ void Match::add_default_rules() {
   add_rule(std::make_unique<GoalRule>());
   add_rule(std::make_unique<OutOfFieldRule>());
   add_rule(std::make_unique<CatchRule>());
+  add_rule(std::make_unique<FoulRule>());
   add_rule(std::make_unique<PenaltyRule>());
 }
 

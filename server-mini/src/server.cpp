@@ -57,10 +57,18 @@ bool split_commands(std::string_view text, std::vector<std::string_view>& groups
   return true;
 }
 
-std::uint32_t show_state(const PlayerState& p) {
+/// The rcg state bits of a player (rcssserver Player::state): a disabled player keeps only its
+/// cards and the DISCARD mark; FOUL_CHARGED while frozen by a foul (v14, Match::foul_charged_shown).
+std::uint32_t show_state(const PlayerState& p, const Discipline& d, bool foul_charged) {
   namespace ps = protocol::player_state;
-  if (!p.enabled) return 0;
-  std::uint32_t s = ps::kStand;
+  std::uint32_t cards = 0;
+  if (d.cards >= 2)
+    cards = ps::kRedCard;
+  else if (d.cards == 1)
+    cards = ps::kYellowCard;
+  if (d.discarded) cards |= ps::kDiscard;
+  if (!p.enabled) return cards;
+  std::uint32_t s = ps::kStand | cards;
   if (p.goalie) s |= ps::kGoalie;
   if (p.last.kicked) s |= ps::kKick;
   if (p.last.kick_failed) s |= ps::kKickFault;
@@ -68,6 +76,7 @@ std::uint32_t show_state(const PlayerState& p) {
   if (p.last.catch_failed) s |= ps::kCatchFault;
   if (p.last.tackled || p.tackle_cycles > 0) s |= ps::kTackle;
   if (p.last.tackle_failed) s |= ps::kTackleFault;
+  if (foul_charged) s |= ps::kFoulCharged;
   if (p.collided_ball) s |= ps::kBallCollide;
   if (p.collided_player) s |= ps::kPlayerCollide;
   if (p.collided_post) s |= ps::kPostCollide;
@@ -341,7 +350,7 @@ protocol::ShowRecord Server::build_show() const {
     protocol::ShowPlayer sp;
     sp.id = p->id;
     sp.type = p->type_id;
-    sp.state = show_state(*p);
+    sp.state = show_state(*p, m.discipline(p->id), m.foul_charged_shown(p->id));
     sp.x = p->pos.x;
     sp.y = p->pos.y;
     sp.vx = p->vel.x;
@@ -506,6 +515,10 @@ void Server::handle_init_port(const net::Datagram& d) {
       error(id.error().message);
       return;
     }
+    if (match_->has_red_card(*id)) {
+      error("red_carded_player");  // Stadium::reconnectPlayer
+      return;
+    }
     for (auto& c : clients_) {
       if (c->id != *id) continue;
       auto sock = new_socket_();
@@ -654,7 +667,7 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
   const ServerParams& sp = options_.server;
   SensorState& s = c.sensor;
   PlayerState* p = m.player(c.id);
-  if (!p) return;
+  if (!p || m.discipline(c.id).discarded) return;  // sent off: the rest of its commands is lost
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
@@ -793,6 +806,14 @@ void Server::execute(Client& c, const protocol::PlayerCommand& cmd) {
         }
       },
       cmd);
+  close_discarded_clients();
+}
+
+void Server::close_discarded_clients() {
+  // Player::discard disables the player, which closes its connection (RemoteClient::close); the
+  // slot stays taken, and a red-carded player's reconnect is refused.
+  for (auto& c : clients_)
+    if (c->connected && match_->discipline(c->id).discarded) c->connected = false;
 }
 
 // ---------------------------------------------------------------- sensors
@@ -1003,6 +1024,7 @@ void Server::substitute(PlayerId id, int type) {
   p->recovery = 1.0;
   p->effort = t.effort_max;
   p->capacity = options_.server.stamina_capacity;
+  match_->clear_cards(id);
   for (auto& c : clients_) {
     if (c->id == id) c->hear_cap_our = c->hear_cap_opp = options_.server.hear_max;
     if (!c->connected || c->sensor.version < 7) continue;

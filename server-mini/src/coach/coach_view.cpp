@@ -79,13 +79,21 @@ protocol::SeeGlobal make_see_global(const Match& m, bool look, int version,
     o.neck = int_deg(p.neck);
     const bool tackling = p.tackle_cycles > 0;
     // (look) uses the v8 serializer: pointing direction and "t" only. see_global: v8 "t",
-    // v13+ "t" else "k" (foul/card markers of v14 are not modelled: no fouls yet).
+    // v13+ "t" else "k"; v14+ (SerializerCoachStdv14) also "f" after neither (foul charged; not
+    // for a pointing player) and the card "r"/"y".
     if (version >= 8) {
       if (pointing) {
         if (auto d = pointing(p.id)) o.point_dir = *d;
       }
       o.tackle = tackling;
       if (!look && version >= 13) o.kick = !tackling && p.last.kicked;
+      if (!look && version >= 14) {
+        o.foul = !o.point_dir && !o.tackle && !o.kick && p.foul_cycles > 0;
+        const int cards = m.discipline(p.id).cards;
+        o.card = cards >= 2   ? protocol::Card::Red
+                 : cards == 1 ? protocol::Card::Yellow
+                              : protocol::Card::None;
+      }
     }
     g.objects.push_back(o);
   }

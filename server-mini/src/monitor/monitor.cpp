@@ -124,8 +124,10 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
     if (!v) return bad();
     const auto side = monitor_side((*v)[0]);
     if (!side || *side == Side::Neutral) return;
-    // Player::discard: the player leaves the field (its client stays connected).
-    m.disable_player(PlayerId{*side, static_cast<Unum>(std::clamp<long>((*v)[1], 0, 99))});
+    // Stadium::discardPlayer -> Player::discard: the player leaves the field and its client is
+    // closed.
+    m.discard_player(PlayerId{*side, static_cast<Unum>(std::clamp<long>((*v)[1], 0, 99))});
+    close_discarded_clients();
     return;
   }
   if (text.starts_with("(compression")) {
@@ -171,7 +173,17 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
       }
     }
     if (!card || (*card != "yellow" && *card != "red")) return bad();
-    // Cards are not modelled by this server (no fouls yet): accepted without effect.
+    const auto card_side = monitor_side(*side);
+    if (!card_side || *card_side == Side::Neutral) return;
+    // Stadium::yellowCard / redCard: the referee's message, and a red card (or a second yellow)
+    // sends the player off.
+    const PlayerId who{*card_side, static_cast<Unum>(std::clamp<long>(*unum, 0, 99))};
+    if (*card == "yellow")
+      m.yellow_card(who);
+    else
+      m.red_card(who);
+    close_discarded_clients();
+    publish_events(true);
     return;
   }
   if (options_.server.coach || options_.server.coach_w_referee) {

@@ -223,6 +223,18 @@ void PenaltyRule::place_players(Match& m, Side side) {
   }
 }
 
+void PenaltyRule::tackle_taken(Match& m, const PlayerState& tackler, double accel_r, bool intentional) {
+  const PlayMode pm = m.mode();
+  if (!is_penalty_mode(pm)) return;
+  const bool decided = pm == PlayMode::PenaltyMissLeft || pm == PlayMode::PenaltyMissRight ||
+                       pm == PlayMode::PenaltyScoreLeft || pm == PlayMode::PenaltyScoreRight;
+  if (decided) return;
+  if (judge_tackle_foul(m, tackler, intentional).any())
+    foul(m, tackler.id.side);
+  else
+    kick_taken(m, tackler, accel_r);
+}
+
 void PenaltyRule::kick_taken(Match& m, const PlayerState& kicker, double) {
   const PlayMode pm = m.mode();
   if (!is_penalty_mode(pm)) return;

@@ -89,7 +89,11 @@ const Vec2* point_target_of(std::span<const PointingArm> arms, PlayerId id) {
   return nullptr;
 }
 
-protocol::Card card_of(const PlayerState&) { return protocol::Card::None; }
+/// The card a player carries (rcssserver: red when the card count is 2, yellow when 1).
+protocol::Card card_of(const Match& m, PlayerId id) {
+  const int cards = m.discipline(id).cards;
+  return cards >= 2 ? protocol::Card::Red : cards == 1 ? protocol::Card::Yellow : protocol::Card::None;
+}
 
 }  // namespace
 
@@ -170,7 +174,7 @@ protocol::SenseBody make_sense_body(const Match& m, const PlayerState& p, const 
   b.collision_player = p.collided_player;
   b.collision_post = p.collided_post;
   b.foul_charged = p.foul_cycles;
-  b.card = card_of(p);
+  b.card = card_of(m, p.id);
   if (s.version >= 18) {
     b.focus_point_dist = s.focus_dist;
     b.focus_point_dir = s.focus_dir;
@@ -348,6 +352,11 @@ protocol::Fullstate make_fullstate(const Match& m, const PlayerState& p, const S
     fp.neck = q.neck.deg();
     fp.tackle = q.tackle_cycles > 0;
     fp.kick = !fp.tackle && q.last.kicked;
+    if (s.version >= 14) {
+      // SerializerPlayerStdv14::serializeFSPlayerState: t, else k, else f (foul charged); y/r.
+      fp.foul = !fp.tackle && !fp.kick && q.foul_cycles > 0;
+      fp.card = card_of(m, q.id);
+    }
     if (const Vec2* target = point_target_of(arms, q.id)) {
       // fullstatesender.cpp: the target relative to the pointer's head, unquantised, in radians.
       const Vec2 rel = *target - q.pos;

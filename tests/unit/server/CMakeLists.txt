@@ -14,3 +14,5 @@ unison_add_test(server_sensors_golden_test SOURCES sensors_golden_test.cpp DEPS 
 unison_add_test(server_half_time_recovery_test SOURCES half_time_recovery_test.cpp DEPS unison::server unison::test_support)
 # sense_body (speed dir, head_angle) and hear directions truncated as rcssserver Rad2IDeg, against golden/sensors.
 unison_add_test(server_sense_body_rounding_test SOURCES sense_body_rounding_test.cpp DEPS unison::server unison::test_support)
+# The foul referee (FoulRef: tackle fouls, cards, the red-carded player sent off), the v14 markers, and the real log's fouls.
+unison_add_test(server_foul_rule_test SOURCES foul_rule_test.cpp DEPS unison::server unison::test_support)

@@ -575,6 +575,19 @@ struct ShootOut {
     for (auto& e : f.m->take_events()) msgs.push_back(e.message);
   }
   int count(const std::string& s) const { return static_cast<int>(std::count(msgs.begin(), msgs.end(), s)); }
+  /// Plays the drawn match (idle teams, each half kicked off) until the shoot-out starts (100 steps at most).
+  void play_until_shoot_out() {
+    Match& m = *f.m;
+    m.kick_off(Side::Left);
+    m.change_mode(PlayMode::PlayOn);
+    for (int guard = 0; !is_penalty_mode(m.mode()) && guard < 100; ++guard) {
+      if (m.mode() == PlayMode::BeforeKickOff) {
+        m.kick_off(m.kick_off_side());
+        m.change_mode(PlayMode::PlayOn);
+      }
+      step();
+    }
+  }
 };
 
 ServerParams shoot_out_params() {
@@ -592,16 +605,7 @@ ServerParams shoot_out_params() {
 TEST(RefereePenalty, ShootOutStartsWhenDrawnAndEndsWithAWinner) {
   ShootOut s(shoot_out_params());
   Match& m = *s.f.m;
-  m.kick_off(Side::Left);
-  m.change_mode(PlayMode::PlayOn);
-  int guard = 0;
-  while (!is_penalty_mode(m.mode()) && guard++ < 100) {
-    if (m.mode() == PlayMode::BeforeKickOff) {
-      m.kick_off(m.kick_off_side());
-      m.change_mode(PlayMode::PlayOn);
-    }
-    s.step();
-  }
+  s.play_until_shoot_out();
   ASSERT_TRUE(is_penalty_mode(m.mode()));
   EXPECT_EQ(m.time(), 20);
   const bool onfield_l = s.count("penalty_onfield_l") == 1;
@@ -613,7 +617,7 @@ TEST(RefereePenalty, ShootOutStartsWhenDrawnAndEndsWithAWinner) {
   // ready times out without a kick -> miss; sides alternate, every kick misses -> after the
   // regular and extra kicks penalty_draw and time_over.
   int kicks_seen = 0;
-  guard = 0;
+  int guard = 0;
   PlayMode last = m.mode();
   while (!m.finished() && guard++ < 5000) {
     s.step();
@@ -636,22 +640,13 @@ TEST(RefereePenalty, KicksScoreAndDecide) {
   sp.pen_nr_kicks = 2;
   ShootOut s(sp);
   Match& m = *s.f.m;
-  m.kick_off(Side::Left);
-  m.change_mode(PlayMode::PlayOn);
-  int guard = 0;
-  while (!is_penalty_mode(m.mode()) && guard++ < 100) {
-    if (m.mode() == PlayMode::BeforeKickOff) {
-      m.kick_off(m.kick_off_side());
-      m.change_mode(PlayMode::PlayOn);
-    }
-    s.step();
-  }
+  s.play_until_shoot_out();
   ASSERT_TRUE(is_penalty_mode(m.mode()));
   const bool goal_left = s.count("penalty_onfield_l") == 1;
   const double dir = goal_left ? 180.0 : 0.0;  // towards the goal
   // The left side scores every kick, the right never kicks: left wins 2-0 after 3 kicks (the
   // right cannot catch up).
-  guard = 0;
+  int guard = 0;
   int left_kicks = 0;
   while (!m.finished() && guard++ < 3000) {
     const PlayMode pm = m.mode();
@@ -714,22 +709,38 @@ TEST(RefereePenalty, FoulsInSetupAndBySecondKick) {
   sp.pen_allow_mult_kicks = false;
   ShootOut s(sp);
   Match& m = *s.f.m;
-  m.kick_off(Side::Left);
-  m.change_mode(PlayMode::PlayOn);
-  int guard = 0;
-  while (!is_penalty_mode(m.mode()) && guard++ < 100) {
-    if (m.mode() == PlayMode::BeforeKickOff) {
-      m.kick_off(m.kick_off_side());
-      m.change_mode(PlayMode::PlayOn);
-    }
-    s.step();
-  }
+  s.play_until_shoot_out();
   ASSERT_TRUE(is_penalty_mode(m.mode()));
   const Side taker = mode_side(m.mode());
   // A kick by the taking side during the setup is its foul: a miss.
   m.kick_taken(*m.player({taker, static_cast<Unum>(taker == Side::Left ? 3 : 2)}), 1.0);
   EXPECT_EQ(m.mode(), sided(PlayMode::PenaltyMissLeft, taker));
   EXPECT_EQ(s.f.messages().front(), taker == Side::Left ? "penalty_foul_l" : "penalty_foul_r");
+}
+
+// PenaltyRef::tackleTaken: in a shoot-out a tackle judged a foul (Referee::checkFoul, here an
+// intentional one on the taker with the ball kickable, foul_detect_probability 1) is a
+// penalty_foul of the tackler's side: the defending goalie's foul scores for the taker.
+TEST(RefereePenalty, TackleFoulOnTheTakerIsAPenaltyFoul) {
+  ServerParams sp = shoot_out_params();
+  sp.foul_detect_probability = 1.0;
+  ShootOut s(sp);
+  Match& m = *s.f.m;
+  s.play_until_shoot_out();
+  ASSERT_TRUE(is_penalty_mode(m.mode()));
+  s.f.messages();
+  const Side taker = mode_side(m.mode());
+  PlayerState& kicker = *m.player({taker, static_cast<Unum>(taker == Side::Left ? 3 : 2)});
+  kicker.pos = m.ball().pos + Vec2{0.5, 0.0};
+  const PlayerState goalie = *m.player({opposite(taker), 1});
+  m.tackle_taken(goalie, 1.0, true);
+  const auto msgs = s.f.messages();
+  ASSERT_FALSE(msgs.empty());
+  EXPECT_EQ(msgs.front(), taker == Side::Left ? "penalty_foul_r" : "penalty_foul_l");
+  EXPECT_EQ(m.mode(), sided(PlayMode::PenaltyScoreLeft, taker));
+  EXPECT_EQ(m.player(kicker.id)->foul_cycles, sp.foul_cycles);  // charged all the same
+  // No foul_charge in a shoot-out (FoulRef stays out of it).
+  for (const auto& msg : msgs) EXPECT_EQ(msg.find("foul_charge"), std::string::npos);
 }
 
 }  // namespace

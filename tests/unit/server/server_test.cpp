@@ -556,6 +556,70 @@ TEST(Server, MonitorGetsParamsThenShowsLikeTheRealServer) {
   EXPECT_EQ(rig2.server->match().mode(), PlayMode::KickOffLeft);
 }
 
+// The monitor's (dispcard SIDE UNUM yellow|red) (Stadium::yellowCard / redCard): everyone hears
+// yellow_card_l_1; the second yellow adds red_card_l_1 and sends the player off (Player::discard):
+// its client is closed (no more sensors), the show marks it RED_CARD | DISCARD at (-3, -37), and
+// its reconnect is refused with rcssserver's "(error red_carded_player)".
+TEST(Server, MonitorCardsSendAPlayerOffAndRefuseItsReconnect) {
+  Rig rig(default_options());
+  const std::size_t a = rig.connect("(init A (version 18))");
+  const std::size_t b = rig.connect("(init A (version 18))");
+  const std::size_t mon = rig.connect("(dispinit version 5)");
+  const net::Endpoint mon_port = rig.drain(mon).front().from;
+  const net::Endpoint a_port = rig.drain(a).front().from;
+  rig.drain(b);
+  auto card = [&](const std::string& c) {
+    (void)rig.clients[mon]->send(mon_port, "(dispcard 1 1 " + c + ")" + std::string(1, '\0'));
+    rig.server->poll();
+  };
+  auto heard = [&](std::size_t i) {
+    std::vector<std::string> out;
+    for (const auto& d : rig.drain(i)) {
+      const std::string t(protocol::truncate_at_nul(d.data));
+      if (t.find("referee") != std::string::npos) out.push_back(t);
+    }
+    return out;
+  };
+  card("yellow");
+  EXPECT_TRUE(rig.server->match().has_yellow_card({Side::Left, 1}));
+  EXPECT_EQ(heard(a), (std::vector<std::string>{"(hear 0 referee yellow_card_l_1)"}));
+  EXPECT_EQ(heard(b), (std::vector<std::string>{"(hear 0 referee yellow_card_l_1)"}));
+  card("yellow");
+  EXPECT_EQ(heard(b),
+            (std::vector<std::string>{"(hear 0 referee yellow_card_l_1)", "(hear 0 referee red_card_l_1)"}));
+  EXPECT_TRUE(heard(a).empty());  // closed before the referee spoke
+  const PlayerState* p = rig.server->match().player({Side::Left, 1});
+  ASSERT_NE(p, nullptr);
+  EXPECT_FALSE(p->enabled);
+  EXPECT_EQ(p->pos, (Vec2{-3.0, -37.0}));
+  rig.match_play_on();
+  rig.server->step();
+  rig.server->send_sensors(true);
+  EXPECT_TRUE(rig.drain(a).empty());
+  EXPECT_FALSE(rig.drain(b).empty());
+  // A command from the sent-off client changes nothing.
+  (void)rig.clients[a]->send(a_port, std::string("(dash 100)") + '\0');
+  rig.server->poll();
+  EXPECT_EQ(rig.server->match().player({Side::Left, 1})->accel, Vec2{});
+  std::optional<protocol::ShowPlayer> l1;
+  for (const auto& d : rig.drain(mon)) {
+    auto show = protocol::parse_show(std::string(protocol::truncate_at_nul(d.data)));
+    if (!show) continue;
+    for (const auto& sp : show->players)
+      if (sp.id == PlayerId{Side::Left, 1}) l1 = sp;
+  }
+  ASSERT_TRUE(l1.has_value());
+  EXPECT_EQ(l1->state, protocol::player_state::kRedCard | protocol::player_state::kDiscard);
+  EXPECT_EQ(l1->x, -3.0);
+  EXPECT_EQ(l1->y, -37.0);
+  // Reconnecting (outside play_on) is refused.
+  rig.server->match().change_mode(PlayMode::FreeKickLeft);
+  const std::size_t again = rig.connect("(reconnect A 1)");
+  const auto reply = rig.drain(again);
+  ASSERT_EQ(reply.size(), 1u);
+  EXPECT_EQ(std::string(protocol::truncate_at_nul(reply[0].data)), "(error red_carded_player)");
+}
+
 TEST(Server, OnlineCoachInitAsTheRealServer) {
   Rig rig(default_options());
   auto coach_port = rig.net.open("127.0.0.1", 6002);

@@ -40,6 +40,14 @@ struct RefereeEvent {
   bool heard = true;  ///< false for a mode only logged (the after-goal mode: players hear goal_l_N)
 };
 
+/// A player's disciplinary record (rcssserver Player's card count, foul count and DISCARD bit).
+struct Discipline {
+  int cards = 0;           ///< 0 none, 1 yellow, 2 red (M_card_count)
+  int fouls = 0;           ///< fouls called against the player (M_foul_count)
+  bool discarded = false;  ///< taken off the field by a red card or the monitor (DISCARD)
+  friend bool operator==(const Discipline&, const Discipline&) = default;
+};
+
 class RefereeRule;
 
 class Match {
@@ -152,6 +160,30 @@ class Match {
   void resolve_collisions();
   /// Takes a player off the field (bye, or a client given up): it no longer moves nor is seen.
   void disable_player(PlayerId id);
+
+  // ---- discipline (v14 fouls and cards) ----
+  [[nodiscard]] Discipline discipline(PlayerId id) const;
+  [[nodiscard]] bool has_yellow_card(PlayerId id) const { return discipline(id).cards == 1; }
+  [[nodiscard]] bool has_red_card(PlayerId id) const { return discipline(id).cards >= 2; }
+  /// Stadium::punishFoulPlay: one more foul on an enabled player's record.
+  void count_foul(PlayerId id);
+  /// Stadium::yellowCard for an enabled player: announces yellow_card_<side>_<unum>; a second
+  /// yellow also announces red_card_<side>_<unum> and sends the player off (red_card's effect).
+  void yellow_card(PlayerId id);
+  /// Stadium::redCard for an enabled player: announces red_card_<side>_<unum>, drops a yellow and
+  /// sends the player off (discard_player).
+  void red_card(PlayerId id);
+  /// Player::discard: an enabled player is disabled (a goalie holding the ball lets it go), put
+  /// off the pitch at (-3 unum, -37) for the left side, (3 unum, -37) for the right, without
+  /// velocity, and marked discarded; the server closes its client, and a red-carded player may
+  /// not reconnect.
+  void discard_player(PlayerId id);
+  /// The FOUL_CHARGED state bit the game log shows after the last step: set while the player was
+  /// charged when the step began (rcssserver clears the bit after writing the show in which the
+  /// countdown reached 0, so a foul_cycles 5 charge is shown in 5 shows).
+  [[nodiscard]] bool foul_charged_shown(PlayerId id) const;
+  /// Player::substitute clears the cards (the DISCARD mark and the foul count stay).
+  void clear_cards(PlayerId id);
   /// One Stadium::step after the commands: core/sim's advance (movement, collisions, clock,
   /// stamina), collisions with the ball reported as touches (stamped with the clock before the
   /// step), then the referee rules. A stoppage the referee ends in this step advances the clock
@@ -163,6 +195,9 @@ class Match {
   /// A player kicked (or tackled) the ball with an acceleration of `accel_r` [m/cycle^2]:
   /// informs the rules (set play taken, free kick fault, offside, back pass).
   void kick_taken(const PlayerState& kicker, double accel_r = 0.0);
+  /// A tackle moved the ball with an acceleration of `accel_r` (Stadium::tackleTaken): the
+  /// rules take it as a kick, the foul (and shoot-out) referee judges it.
+  void tackle_taken(const PlayerState& tackler, double accel_r, bool foul);
   /// A kick (or tackle) that did not reach the ball (offside: an intentional action near it).
   void kick_failed(const PlayerState& kicker);
   /// A player touched the ball without kicking (collision).
@@ -173,8 +208,11 @@ class Match {
   void ball_caught(const PlayerState& goalie);
   /// The catch failed and the ball bounced off the goalie (Stadium::ballPunched).
   void ball_punched(const PlayerState& goalie);
-  /// A player dashed (free kick fault detection needs it).
+  /// A player dashed (free kick fault detection needs it; so does dashed()).
   void player_dashed(const PlayerState& p);
+  /// rcssserver Player::dashed(): the player dashed in this command phase or the previous one
+  /// (its dash counter is set to 1 and counted down at every step). The foul judgement uses it.
+  [[nodiscard]] bool dashed(PlayerId id) const;
 
   /// Runs every referee rule once (after the physics of the step), in rcssserver's order.
   void run_referees();
@@ -206,6 +244,10 @@ class Match {
   std::vector<std::unique_ptr<RefereeRule>> rules_;
   std::vector<RefereeEvent> events_;
   std::optional<std::pair<Cycle, int>> event_clock_{};
+  std::vector<std::pair<PlayerId, Discipline>> discipline_;  ///< only players with a record
+  std::vector<PlayerId> foul_shown_;                         ///< charged at the start of the last step
+  long steps_ = 0;  ///< step() calls so far: the command phase a dash belongs to
+  std::vector<std::pair<PlayerId, long>> last_dash_;  ///< the phase of each player's last dash
 };
 
 /// The side a sided play mode favours (kick_in_l -> Left); Neutral for play_on etc.

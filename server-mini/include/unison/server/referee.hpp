@@ -1,7 +1,7 @@
 #pragma once
 // The referee, one rule per class (rcssserver's Referee subclasses, registered in its order:
 // time, kick-off, ball stuck/drop ball, offside, stoppages, free kick, touch (goal + out of
-// field), catch, penalty shoot-out). A rule sees the Match after the step's physics and the
+// field), catch, foul, penalty shoot-out). A rule sees the Match after the step's physics and the
 // events the step reported, and acts through Match's actions (change_mode, place_ball, ...).
 //
 // Frame: rcssserver's global frame (x to the right goal, y down), metres; side_sign(Left) = +1
@@ -36,6 +36,12 @@ class RefereeRule {
   virtual void kick_taken(Match&, const PlayerState&, double /*accel_r*/) {}
   /// A kick/tackle in a mode that allows kicks did not reach the ball.
   virtual void kick_failed(Match&, const PlayerState&) {}
+  /// A tackle moved the ball with |accel| = accel_r (rcssserver Referee::tackleTaken: every
+  /// referee but the foul and penalty ones takes it as a kick). `foul`: the (tackle A true) flag
+  /// was given while an opponent had the ball kickable.
+  virtual void tackle_taken(Match& m, const PlayerState& tackler, double accel_r, bool /*foul*/) {
+    kick_taken(m, tackler, accel_r);
+  }
   /// Touched without a kick (collision; also called first for a catch and a punch).
   virtual void ball_touched(Match&, const PlayerState&) {}
   virtual void ball_caught(Match&, const PlayerState&) {}
@@ -228,6 +234,49 @@ class CatchRule final : public RefereeRule {
   Cycle last_passer_time_ = -1;
 };
 
+/// FoulRef (v14 fouls). At every tackle that moves the ball, outside a penalty shoot-out, each
+/// enabled opponent of the tackler with the ball in its kickable area is judged
+/// (Referee::checkFoul), drawing from the match Rng:
+/// * an intentional foul (the tackle's foul flag): the opponent is charged (frozen foul_cycles,
+///   "(foul (charged N))") and the foul is seen with the tackler type's foul_detect_probability;
+/// * "from behind": the opponent dashed this or the previous cycle, stands between the tackler
+///   and the ball (no farther than the ball, in front along the tackler-ball line, within the
+///   two player sizes of it) and faces away (body within 90 deg of the tackler-ball direction).
+///   Then a seen intentional foul is a yellow card (red with red_card_probability), and an
+///   unintentional tackle is a foul with foul_detect_probability (and a yellow card with
+///   red_card_probability, as rcssserver draws it).
+/// A foul (callFoul): the ball at the tackler's position (on the pitch, out of both goal areas and
+/// out of the fouled side's penalty area), foul_charge_<tackler side>, the tackler's foul count,
+/// then the card (yellow_card_l_6, a second yellow adds red_card_l_6; the red-carded player is
+/// discarded: Match::red_card). 30 stoppage cycles follow (the fouling side kept 9.15 m, 5.5 m in
+/// its penalty area, from the ball in the last 5), then free_kick for the other side, or
+/// indirect_free_kick when the ball lies in the fouling side's penalty area. foul_push_<side>
+/// (only set by a trainer) runs the same stoppage.
+class FoulRule final : public RefereeRule {
+ public:
+  static constexpr int kAfterFoulWait = 30;  ///< [cycles] rcssserver AFTER_FOUL_WAIT
+  [[nodiscard]] std::string_view name() const override { return "foul"; }
+  void analyse(Match& m) override;
+  void tackle_taken(Match& m, const PlayerState& tackler, double accel_r, bool foul) override;
+  void mode_changed(Match&, PlayMode pm) override;
+
+ private:
+  void call_foul(Match& m, const PlayerState& tackler);
+  int after_foul_ = 0;  ///< stoppage cycles since the call
+};
+
+/// What the referee saw in one tackle (Referee::checkFoul's three flags).
+struct TackleFoul {
+  bool charge = false;
+  bool yellow = false;
+  bool red = false;
+  [[nodiscard]] bool any() const { return charge || yellow || red; }
+};
+/// Referee::checkFoul, used by FoulRule and, in a shoot-out, PenaltyRule (see FoulRule): judges
+/// a ball-moving tackle by `tackler`, drawing from the match Rng, and charges (freezes) the
+/// opponents an intentional foul hits.
+TackleFoul judge_tackle_foul(Match& m, const PlayerState& tackler, bool foul);
+
 /// PenaltyRef (penalty_shoot_outs): when normal and extra time end drawn, a coin toss (match Rng)
 /// picks the goal ("penalty_onfield_l/r") and the side that starts; each kick runs
 /// penalty_setup (pen_setup_wait: the taker within 2 m of the ball on the spot pen_dist_x from the
@@ -246,6 +295,9 @@ class PenaltyRule final : public RefereeRule {
   [[nodiscard]] std::string_view name() const override { return "penalty"; }
   void analyse(Match& m) override;
   void kick_taken(Match& m, const PlayerState& kicker, double accel_r) override;
+  /// PenaltyRef::tackleTaken: in the setup, ready and taken phases a tackle judged a foul
+  /// (judge_tackle_foul) is a penalty_foul of the tackler's side; otherwise it is a kick.
+  void tackle_taken(Match& m, const PlayerState& tackler, double accel_r, bool intentional) override;
   void ball_caught(Match& m, const PlayerState& goalie) override;
   void ball_punched(Match& m, const PlayerState& goalie) override { ball_caught(m, goalie); }
   void mode_changed(Match& m, PlayMode pm) override;

@@ -169,6 +169,8 @@ class Server {
   void assign_types_at_kick_off();
   [[nodiscard]] std::optional<double> pointing_dir(PlayerId id) const;
   void execute(Client& c, const protocol::PlayerCommand& cmd);
+  /// Closes the clients of players sent off (red card, monitor discard).
+  void close_discarded_clients();
   void dispatch(Client& c, const protocol::PlayerCommand& cmd);
   void execute_queued();
   void send(net::Transport& t, const net::Endpoint& to, std::string_view text);
