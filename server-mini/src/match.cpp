@@ -251,21 +251,28 @@ void Match::ball_punched(const PlayerState& goalie) {
   for (auto& r : rules_) r->ball_punched(*this, g);
 }
 
+namespace {
+bool names_a_slot(PlayerId id) { return id.side != Side::Neutral && id.unum >= 1 && id.unum <= kMaxPlayers; }
+}  // namespace
+
+Match::PlayerRecord* Match::record(PlayerId id) {
+  return names_a_slot(id) ? &records_[id.side == Side::Left ? 0 : 1][static_cast<std::size_t>(id.unum)]
+                          : nullptr;
+}
+
+const Match::PlayerRecord* Match::record(PlayerId id) const {
+  return names_a_slot(id) ? &records_[id.side == Side::Left ? 0 : 1][static_cast<std::size_t>(id.unum)]
+                          : nullptr;
+}
+
 void Match::player_dashed(const PlayerState& p) {
-  bool known = false;
-  for (auto& [who, phase] : last_dash_)
-    if (who == p.id) {
-      phase = steps_;
-      known = true;
-    }
-  if (!known) last_dash_.emplace_back(p.id, steps_);
+  if (PlayerRecord* r = record(p.id)) r->last_dash = steps_;
   for (auto& r : rules_) r->player_dashed(*this, p);
 }
 
 bool Match::dashed(PlayerId id) const {
-  for (const auto& [who, phase] : last_dash_)
-    if (who == id) return phase >= steps_ - 1;
-  return false;
+  const PlayerRecord* r = record(id);
+  return r && r->last_dash && *r->last_dash >= steps_ - 1;
 }
 
 sim::CommandOutcome Match::apply_command(PlayerId id, const BodyCommand& cmd) {
@@ -303,30 +310,20 @@ void Match::disable_player(PlayerId id) {
 }
 
 Discipline Match::discipline(PlayerId id) const {
-  for (const auto& [who, d] : discipline_)
-    if (who == id) return d;
-  return {};
+  const PlayerRecord* r = record(id);
+  return r ? r->discipline : Discipline{};
 }
-
-namespace {
-Discipline& record_of(std::vector<std::pair<PlayerId, Discipline>>& book, PlayerId id) {
-  for (auto& [who, d] : book)
-    if (who == id) return d;
-  book.emplace_back(id, Discipline{});
-  return book.back().second;
-}
-}  // namespace
 
 void Match::count_foul(PlayerId id) {
   const PlayerState* p = player(id);
-  if (p && p->enabled) ++record_of(discipline_, id).fouls;
+  if (p && p->enabled) ++record(id)->discipline.fouls;
 }
 
 void Match::yellow_card(PlayerId id) {
   const PlayerState* p = player(id);
   if (!p || !p->enabled) return;
   announce(fmt::format("yellow_card_{}_{}", side_char(id.side), id.unum));
-  Discipline& d = record_of(discipline_, id);
+  Discipline& d = record(id)->discipline;
   if (d.cards == 1) {
     // The second yellow: both messages, then the red card's effect (Player::yellowCard).
     announce(fmt::format("red_card_{}_{}", side_char(id.side), id.unum));
@@ -341,7 +338,7 @@ void Match::red_card(PlayerId id) {
   const PlayerState* p = player(id);
   if (!p || !p->enabled) return;
   announce(fmt::format("red_card_{}_{}", side_char(id.side), id.unum));
-  record_of(discipline_, id).cards = 2;
+  record(id)->discipline.cards = 2;
   discard_player(id);
 }
 
@@ -354,7 +351,7 @@ void Match::discard_player(PlayerId id) {
   p->pos = Vec2{-3.0 * id.unum * side_sign(id.side), -Pitch::kHalfWidth - 3.0};
   p->vel = Vec2{};
   p->accel = Vec2{};
-  Discipline& d = record_of(discipline_, id);
+  Discipline& d = record(id)->discipline;
   d.discarded = !d.discarded;  // rcssserver toggles the DISCARD bit
 }
 
@@ -363,8 +360,7 @@ bool Match::foul_charged_shown(PlayerId id) const {
 }
 
 void Match::clear_cards(PlayerId id) {
-  for (auto& [who, d] : discipline_)
-    if (who == id) d.cards = 0;
+  if (PlayerRecord* r = record(id)) r->discipline.cards = 0;
 }
 
 void Match::step() {

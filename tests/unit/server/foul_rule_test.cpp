@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "match_fixture.hpp"
 #include "unison/model/pitch.hpp"
 #include "unison/server/coach_view.hpp"
 #include "unison/server/match.hpp"
@@ -28,24 +29,17 @@ using Msgs = std::vector<std::string>;
 // A dribbler r2 at (0.65, 0) with the ball at (1.25, 0) in its kickable area, facing +x (away
 // from the tackler); the tackler l2 at (0, 0) facing the ball: tackled from behind. The ball is
 // 1.25 m ahead, so even the foul exponent's failure probability is (1.25/2)^10 < 1 %.
-struct Fixture {
-  ServerParams sp;
-  SeededRng rng{7};
-  std::unique_ptr<Match> m;
-  explicit Fixture(double detect = 1.0, Vec2 at = {0.0, 0.0}) {
-    sp.ball_rand = sp.player_rand = sp.kick_rand = 0.0;
-    sp.foul_detect_probability = detect;  // the default type's foul_detect_probability
-    m = std::make_unique<Match>(sp, rng);
-    m->add_default_rules();
-    m->team(Side::Left).name = "FoulL";
-    m->team(Side::Right).name = "FoulR";
-    m->add_player({Side::Left, 1}, true);
-    m->add_player({Side::Left, 2}, false);
-    m->add_player({Side::Right, 1}, true);
-    m->add_player({Side::Right, 2}, false);
+struct Fixture : testing::MatchFixture {
+  explicit Fixture(double detect = 1.0, Vec2 at = {0.0, 0.0})
+      : MatchFixture(foul_params(detect), 7, "FoulL", "FoulR") {
     place(Side::Left, 1, {-50, 0});
     place(Side::Right, 1, {50, 0}, 180);
     set_up(at);
+  }
+  static ServerParams foul_params(double detect) {
+    ServerParams p = noiseless({});
+    p.foul_detect_probability = detect;  // the default type's foul_detect_probability
+    return p;
   }
   void set_up(Vec2 at, double victim_body = 0.0) {
     place(Side::Left, 2, at);
@@ -53,18 +47,6 @@ struct Fixture {
     m->place_ball(at + Vec2{1.25, 0.0});
     m->change_mode(PlayMode::PlayOn);
     m->take_events();
-  }
-  PlayerState& p(Side s, Unum u) { return *m->player({s, u}); }
-  void place(Side s, Unum u, Vec2 pos, double body = 0.0) {
-    p(s, u).pos = pos;
-    p(s, u).body = Angle::deg(body);
-    p(s, u).vel = Vec2{};
-  }
-  Msgs messages() {
-    Msgs out;
-    for (auto& e : m->take_events())
-      if (e.heard) out.push_back(e.message);
-    return out;
   }
   /// The dribbler dashes, then l2 tackles towards +x (with or without the foul flag).
   sim::CommandOutcome dribble_and_tackle(bool foul, bool dash = true) {

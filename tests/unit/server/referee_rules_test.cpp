@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "match_fixture.hpp"
 #include "unison/server/match.hpp"
 #include "unison/server/referee.hpp"
 
@@ -18,35 +19,9 @@ namespace {
 
 using Msgs = std::vector<std::string>;
 
-struct Fixture {
-  ServerParams sp;
-  SeededRng rng{1};
-  std::unique_ptr<Match> m;
-  explicit Fixture(ServerParams p = {}, bool three = false) : sp(p) {
-    sp.ball_rand = sp.player_rand = sp.kick_rand = 0.0;
-    m = std::make_unique<Match>(sp, rng);
-    m->add_default_rules();
-    m->team(Side::Left).name = "GoldL";
-    m->team(Side::Right).name = "GoldR";
-    m->add_player({Side::Left, 1}, true);
-    m->add_player({Side::Left, 2}, false);
-    if (three) m->add_player({Side::Left, 3}, false);
-    m->add_player({Side::Right, 1}, true);
-    m->add_player({Side::Right, 2}, false);
-  }
-  PlayerState& p(Side s, Unum u) { return *m->player({s, u}); }
-  void place(Side s, Unum u, Vec2 pos, double body = 0.0) {
-    p(s, u).pos = pos;
-    p(s, u).body = Angle::deg(body);
-    p(s, u).vel = Vec2{};
-  }
-  Msgs messages() {
-    Msgs out;
-    for (auto& e : m->take_events())
-      if (e.heard) out.push_back(e.message);
-    return out;
-  }
-  std::vector<RefereeEvent> events() { return m->take_events(); }
+struct Fixture : testing::MatchFixture {
+  explicit Fixture(ServerParams p = {}, bool three = false)
+      : MatchFixture(noiseless(p), 1, "GoldL", "GoldR", three ? 2 : 1) {}
 };
 
 // ---------------------------------------------------------------- offside

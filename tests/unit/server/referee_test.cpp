@@ -5,27 +5,15 @@
 #include <cstdio>
 #include <memory>
 
+#include "match_fixture.hpp"
 #include "unison/server/match.hpp"
 #include "unison/server/referee.hpp"
 
 namespace unison::server {
 namespace {
 
-struct Fixture {
-  ServerParams sp;
-  SeededRng rng{1};
-  std::unique_ptr<Match> m;
-  explicit Fixture(ServerParams p = {}) : sp(p) {
-    m = std::make_unique<Match>(sp, rng);
-    m->add_default_rules();
-    m->team(Side::Left).name = "GoldL";
-    m->team(Side::Right).name = "GoldR";
-    m->add_player({Side::Left, 1}, true);
-    m->add_player({Side::Left, 2}, false);
-    m->add_player({Side::Right, 1}, true);
-    m->add_player({Side::Right, 2}, false);
-  }
-  PlayerState& p(Side s, Unum u) { return *m->player({s, u}); }
+struct Fixture : testing::MatchFixture {
+  explicit Fixture(ServerParams p = {}) : MatchFixture(p, 1, "GoldL", "GoldR") {}
   /// One server step (core/sim advance + referees); nothing moves unless placed.
   void step() { m->step(); }
   /// Teleports the ball from where it is to pos within one step (the referee sees the crossing).
@@ -35,12 +23,6 @@ struct Fixture {
     m->set_prev_ball_pos(from);
     m->ball().pos = pos;
     m->run_referees();
-  }
-  std::vector<std::string> messages() {
-    std::vector<std::string> out;
-    for (auto& e : m->take_events())
-      if (e.heard) out.push_back(e.message);
-    return out;
   }
 };
 

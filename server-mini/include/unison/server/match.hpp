@@ -244,10 +244,17 @@ class Match {
   std::vector<std::unique_ptr<RefereeRule>> rules_;
   std::vector<RefereeEvent> events_;
   std::optional<std::pair<Cycle, int>> event_clock_{};
-  std::vector<std::pair<PlayerId, Discipline>> discipline_;  ///< only players with a record
-  std::vector<PlayerId> foul_shown_;                         ///< charged at the start of the last step
-  long steps_ = 0;  ///< step() calls so far: the command phase a dash belongs to
-  std::vector<std::pair<PlayerId, long>> last_dash_;  ///< the phase of each player's last dash
+  std::vector<PlayerId> foul_shown_;  ///< charged at the start of the last step
+  long steps_ = 0;                    ///< step() calls so far: the command phase a dash belongs to
+  /// What the match remembers of each player beyond its PlayerState.
+  struct PlayerRecord {
+    Discipline discipline{};
+    std::optional<long> last_dash{};  ///< the command phase (steps_) of its last dash
+  };
+  std::array<std::array<PlayerRecord, kMaxPlayers + 1>, 2> records_{};  ///< [left/right][unum]
+  /// nullptr for an id that names no player slot (a neutral side, a unum outside 1..11).
+  PlayerRecord* record(PlayerId id);
+  [[nodiscard]] const PlayerRecord* record(PlayerId id) const;
 };
 
 /// The side a sided play mode favours (kick_in_l -> Left); Neutral for play_on etc.
