@@ -29,27 +29,51 @@ bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, con
   const Mate* self = own.mate(own.viewer);
   if (!passer || !self || !passer->claim || passer->claim->pass_to != own.viewer) return false;
   const Vec2 vel = own.ball.vel;
-  if (vel.length() < p.claim_hold_speed) return false;
   // The pass itself, not the first kick of a multi-kick pass (which keeps the ball at the passer
   // and leaves the receiver's receive_pass valid): the ball heads for this agent and leaves the
-  // passer's reach next step.
-  const Vec2 to_me = self->state.pos - own.ball.pos;
-  if (std::fabs((to_me.dir() - vel.dir()).deg()) > p.pass_played_cone) return false;
+  // passer's reach next step. Our restart kicker's handoff (handoff_after_kick) is a dribble,
+  // slower and sent where the play goes, not to the receiver: only its reach counts.
+  if (passer->restart == RestartKick::None) {
+    if (vel.length() < p.claim_hold_speed) return false;
+    const Vec2 to_me = self->state.pos - own.ball.pos;
+    if (std::fabs((to_me.dir() - vel.dir()).deg()) > p.pass_played_cone) return false;
+  }
   const double reach = m.type_of(*passer).kickable_area(m.prm().server.ball_size);
   return passer->state.pos.dist(own.ball.pos + vel) > reach;
 }
 
-std::optional<double> claim_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
-                                       const CostModel& m, const FormationSet& f, const CoordParams& p) {
-  if (own.mode != PlayMode::PlayOn) return std::nullopt;
+namespace {
+/// The own view with the ball one step on after the viewer's kick.
+TeamView view_after_kick(const TeamView& own, const BallState& kicked, double ball_decay) {
   TeamView v = own;
   v.ball_known = true;
   v.ball.pos = kicked.pos + kicked.vel;
   v.ball.vel = kicked.vel * ball_decay;
-  const TeamAssignment a = assign_team(v, m, f, p);
+  return v;
+}
+}  // namespace
+
+std::optional<double> claim_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
+                                       const CostModel& m, const FormationSet& f, const CoordParams& p) {
+  if (own.mode != PlayMode::PlayOn) return std::nullopt;
+  const TeamAssignment a = assign_team(view_after_kick(own, kicked, ball_decay), m, f, p);
   const Entry* e = a.of(own.viewer);
   if (!e || e->task != Task::Go2Ball) return std::nullopt;
   return e->cost.value_or(static_cast<double>(kSayIntentMaxCost));
+}
+
+std::optional<Unum> handoff_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
+                                       const CostModel& m, const FormationSet& f, const CoordParams& p) {
+  if (own.mode != PlayMode::PlayOn) return std::nullopt;
+  TeamView v = view_after_kick(own, kicked, ball_decay);
+  for (auto& x : v.mates)
+    if (x.unum == own.viewer) x.restart = RestartKick::Done;  // barred from the ball it sent
+  const TeamAssignment a = assign_team(v, m, f, p);
+  const auto hs = a.ball_handlers();
+  if (hs.size() != 1 || hs.front() == own.viewer) return std::nullopt;
+  const Entry* e = a.of(hs.front());
+  if (!e || e->task != Task::Go2Ball) return std::nullopt;
+  return hs.front();
 }
 
 TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,
@@ -84,9 +108,10 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     // Communication on: the said intents decide ball conflicts (every claimant compares the same
     // said numbers), the simulation only shows who would go.
     std::vector<const Mate*> claimants;
+    // (Our restart kicker may not play the ball; its handoff, a pass claim, stands for its receiver.)
     for (const auto& m8 : own.mates)
       if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me && !m8.frozen &&
-          !m8.stuck && m8.restart != RestartKick::Done)  // (our restart kicker may not play the ball)
+          !m8.stuck && (m8.restart != RestartKick::Done || m8.claim->pass_to))
         claimants.push_back(&m8);
     // (A pass claim is no claim on the ball once the pass is played: the receiver goes.)
     const bool i_claimed = self && self->claim && self->claim->handling && !self->claim->pass_to;
@@ -341,6 +366,15 @@ std::optional<double> Coordinator::claim_after_kick(const WorldModel& wm, const 
   const CostModel cm(projector_, wm.sim_params());
   return coordination::claim_after_kick(last_own_, kicked, wm.server_params().ball_decay, cm, formations_,
                                         params_);
+}
+
+std::optional<Unum> Coordinator::handoff_after_kick(const WorldModel& wm, const BallState& kicked) const {
+  if (!params_.restart_handoff || last_own_.viewer != wm.unum() || last_own_.time != wm.time() ||
+      mem_.restart_kicker != wm.unum())
+    return std::nullopt;
+  const CostModel cm(projector_, wm.sim_params());
+  return coordination::handoff_after_kick(last_own_, kicked, wm.server_params().ball_decay, cm, formations_,
+                                          params_);
 }
 
 void Coordinator::update_restart_kicker(const WorldModel& wm, TeamView& own, bool began) {

@@ -337,6 +337,11 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   const std::optional<double> chase = away && kicked && handles && coord_->params().claim_after_kick
                                           ? coord_->claim_after_kick(wm, kicked->said)
                                           : std::nullopt;
+  // Our restart kicker's kick that leaves it: said as a pass to the teammate its view sends to the
+  // ball (it may not touch the ball again before another player did).
+  const std::optional<Unum> handoff = kicks_away && handles && wm.play_mode() == PlayMode::PlayOn
+                                          ? coord_->handoff_after_kick(wm, kicked->said)
+                                          : std::nullopt;
   const bool leaves = (away && !chase) || d.action == "tackle";
   in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
   if (challenges && wm.play_mode() == PlayMode::PlayOn) {
@@ -352,8 +357,9 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
             : static_cast<int>(std::lround(std::clamp(cost, 0.0, static_cast<double>(kSayIntentMaxCost))));
     if (passes) in.pass_to = paper_partner_;
   }
+  if (handoff) in = SayIntent{true, 0, handoff};
   pass_announced_.reset();
-  if (in.pass_to && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
+  if (in.pass_to && !handoff && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
   s.intent = in;
   coord_->note_said(in, wm.time());
   d.say = encode_say(s);

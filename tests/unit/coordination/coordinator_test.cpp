@@ -456,6 +456,45 @@ TEST(PassPlayed, TheSaidReceiverGoesEvenWhenItsOwnViewNoLongerHasThePass) {
               std::string(task_name(test::entry(d9.own, 9).task)).c_str());
 }
 
+TEST(PassPlayed, OurRestartKickerHandsTheBallItDribbledToTheTeammateItsViewSendsToIt) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 took our kick-in and dribbles the ball ahead (+y), away from 9 and 6: the kick leaves it, and
+  // then it may not touch the ball before another player. Its own view, with the ball one step on
+  // and itself barred, sends 9 (nearer than 6): it says the kick as a pass to 9.
+  std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(4, {0, 0}, 90.0), mate(6, {-6, 12}, -90.0),
+                      mate(9, {5, 9}, -90.0)};
+  t[1].previous = Task::Dribble;
+  t[1].restart = RestartKick::Compound;
+  const Vec2 foot{0.0, 0.6};
+  const BallState kicked{foot, {0.0, 0.75}};  // a dribble: slower than claim_hold_speed next step
+  const double decay = env.sp.ball_decay;
+  const auto to = handoff_after_kick(view(4, t, foot), kicked, decay, m, test::formations(), CoordParams{});
+  ASSERT_TRUE(to.has_value());
+  EXPECT_EQ(*to, Unum{9});
+  auto stopped = view(4, t, foot);
+  stopped.mode = PlayMode::KickInLeft;
+  EXPECT_FALSE(handoff_after_kick(stopped, kicked, decay, m, test::formations(), CoordParams{}));
+  // Next cycle, having heard the pass claim: 9 goes to the ball although it is slow and does not
+  // head for it, 6 yields to the claim although the kicker is barred from the ball.
+  t[1].restart = RestartKick::Done;
+  t[1].claim = Claim{0, true, 0.0, Unum{9}};
+  const auto decide = [&](Unum me) {
+    auto own = view(me, t, kicked.pos + kicked.vel, kicked.vel * decay);
+    own.claims_on = true;
+    own.time = 101;
+    return simulate_team(own, {}, m, test::formations(), CoordParams{});
+  };
+  const auto d9 = decide(9);
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+  EXPECT_EQ(d9.took_over, TakeOver::PassPlayed);
+  const auto d6 = decide(6);
+  EXPECT_FALSE(is_ball_handling(d6.mine.task));
+  EXPECT_FALSE(is_ball_handling(decide(4).mine.task));
+  std::printf("restart handoff: to %d; receiver -> %s, third -> %s\n", *to,
+              std::string(task_name(d9.mine.task)).c_str(), std::string(task_name(d6.mine.task)).c_str());
+}
+
 }  // namespace
 }  // namespace unison::coordination
 

@@ -33,6 +33,8 @@
 //      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
 //      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one. While
 //      the ball is still at the kicker's foot (its compound kick) nobody takes the ball over from it.
+//      The kick that leaves it is said as a pass to the teammate its own view sends to the ball
+//      (handoff_after_kick).
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 
@@ -92,6 +94,15 @@ bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, con
 std::optional<double> claim_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
                                        const CostModel& m, const FormationSet& f, const CoordParams& p);
 
+/// Our restart kicker's handoff: the kick that ends its legal touches (rcssserver's free_kick_fault
+/// bars it until another player touched the ball) gives the ball to the teammate that the own view,
+/// with the ball one step on and the kicker barred, sends to it (nullopt: nobody, or more than one).
+/// The kicker says it as a pass to that teammate, which then goes to the ball (pass_played) while
+/// the others yield to the pass claim: without it they decide from views that have not all seen
+/// the kick, and nobody went for the first cycles (8 games: 76 such cycles).
+std::optional<Unum> handoff_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
+                                       const CostModel& m, const FormationSet& f, const CoordParams& p);
+
 /// Pure core: own view + the teammates' views (any order; a view equal to `own` except for its
 /// viewer is not recomputed unless `always_recompute`).
 TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_views, const CostModel& m,
@@ -108,6 +119,8 @@ class Coordinator {
   /// claim_after_kick() on this cycle's own view (after decide()); nullopt also for our restart
   /// kicker, which may not play its ball again.
   [[nodiscard]] std::optional<double> claim_after_kick(const WorldModel& wm, const BallState& kicked) const;
+  /// handoff_after_kick() on this cycle's own view when this agent is our restart kicker (else nullopt).
+  [[nodiscard]] std::optional<Unum> handoff_after_kick(const WorldModel& wm, const BallState& kicked) const;
   /// After sending: the body command of this cycle (Δ's input for next cycle's stuck check).
   void note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body);
   /// What this agent said at `time` (nullopt: it said nothing then; the last said intent stands
