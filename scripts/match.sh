@@ -11,7 +11,8 @@
 #  --left/--right a team start command called rcssserver-style as `CMD -h HOST -p PORT -t TEAM`
 #                 (default scripts/start-team.sh; Unison's players then also get --log-dir GAME_DIR
 #                 and write their decision logs there). Team names: --left-name (Unison), --right-name (Solo)
-#  --left-opts / --right-opts  appended to that side's command (right default: --strategy solo)
+#  --left-opts / --right-opts  appended to that side's command (our own right team also gets
+#                 --strategy solo, unless --right-opts-raw; a --right CMD team gets only what is given)
 #  --server PATH  a real rcssserver instead of build/bin/unison-server (mini:: options are refused).
 #                 rcssserver binds every interface, so it runs in its own network namespace
 #                 (unshare --net --map-root-user) unless --no-isolate; --isolate does it for ours too
@@ -40,7 +41,8 @@ right_cmd=""
 left_name=Unison
 right_name=Solo
 left_opts=""
-right_opts="--strategy solo"
+right_opts=""
+right_raw=""
 server=""
 isolate=auto
 bin=""
@@ -66,8 +68,8 @@ while [ $# -gt 0 ]; do
     --left-name) left_name=$2; shift 2 ;;
     --right-name) right_name=$2; shift 2 ;;
     --left-opts) left_opts=$2; shift 2 ;;
-    --right-opts) right_opts="--strategy solo $2"; shift 2 ;;
-    --right-opts-raw) right_opts=$2; shift 2 ;;
+    --right-opts) right_opts=$2; shift 2 ;;
+    --right-opts-raw) right_opts=$2; right_raw=yes; shift 2 ;;
     --server) server=$2; shift 2 ;;
     --isolate) isolate=yes; shift ;;
     --no-isolate) isolate=no; shift ;;
@@ -86,6 +88,8 @@ for v in games jobs seed port; do
   case "${!v}" in ''|*[!0-9-]*) echo "match.sh: --$v needs an integer, got '${!v}'" >&2; exit 2 ;; esac
 done
 [ "$games" -ge 1 ] && [ "$jobs" -ge 1 ] || { echo "match.sh: --games and -j must be >= 1" >&2; exit 2; }
+# Our own right team is Solo (the uncoordinated strategy); another team's command gets only its options.
+if [ -z "$right_cmd" ] && [ -z "$right_raw" ]; then right_opts="--strategy solo${right_opts:+ $right_opts}"; fi
 if [ -n "$server" ]; then
   for o in "${server_opts[@]+"${server_opts[@]}"}"; do
     case "$o" in mini::*) echo "match.sh: $o is an option of unison-server only, not of $server" >&2; exit 2 ;; esac
