@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "unison/model/pitch.hpp"
 #include "unison/server/referee.hpp"
@@ -256,8 +257,7 @@ bool names_a_slot(PlayerId id) { return id.side != Side::Neutral && id.unum >= 1
 }  // namespace
 
 Match::PlayerRecord* Match::record(PlayerId id) {
-  return names_a_slot(id) ? &records_[id.side == Side::Left ? 0 : 1][static_cast<std::size_t>(id.unum)]
-                          : nullptr;
+  return const_cast<PlayerRecord*>(std::as_const(*this).record(id));
 }
 
 const Match::PlayerRecord* Match::record(PlayerId id) const {

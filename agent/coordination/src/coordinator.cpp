@@ -340,7 +340,7 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
   const CostModel cm(projector_, wm.sim_params());
   for (auto& v : views) v.silent_yields = silent_yields_;
   TeamDecision d = simulate_team(own, views, cm, formations_, params_);
-  last_own_ = std::move(own);  // not used below: kept for claim_after_kick
+  last_own_ = std::move(own);  // not used below: kept for claim_after_kick, handoff_after_kick
   silent_yields_ = d.sim_yielded ? silent_yields_ + 1 : 0;
   // The team assignment is next cycle's "current task" of everyone (stability bonus).
   mem_.previous.fill(Task::NoOperation);

@@ -339,9 +339,8 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
                                           : std::nullopt;
   // Our restart kicker's kick that leaves it: said as a pass to the teammate its view sends to the
   // ball (it may not touch the ball again before another player did).
-  const std::optional<Unum> handoff = kicks_away && handles && wm.play_mode() == PlayMode::PlayOn
-                                          ? coord_->handoff_after_kick(wm, kicked->said)
-                                          : std::nullopt;
+  const std::optional<Unum> handoff =
+      kicks_away && handles ? coord_->handoff_after_kick(wm, kicked->said) : std::nullopt;
   const bool leaves = (away && !chase) || d.action == "tackle";
   in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
   if (challenges && wm.play_mode() == PlayMode::PlayOn) {

@@ -145,7 +145,7 @@ class Coordinator {
   StuckDetector stuck_;
   DeadDetector dead_;
   ViewMemory mem_{};
-  TeamView last_own_{};  ///< this cycle's own view (claim_after_kick)
+  TeamView last_own_{};  ///< this cycle's own view (claim_after_kick, handoff_after_kick)
   std::optional<predictor::MotionState> sent_state_{};
   double sent_effort_ = 1.0;
   std::optional<BodyCommand> sent_body_{};
