@@ -330,6 +330,11 @@ TEST(Go2BallHand, SharesRunsAndStuckKnownByConstruction) {
   const auto j = to_json(teams[0]);
   EXPECT_NEAR(j["go2ball"]["mean_run_s"].get<double>(), 8.8 / 7, 1e-9);
   EXPECT_NEAR(j["go2ball"]["stuck_chosen_share"].get<double>(), 5.0 / 90, 1e-12);
+  // Exactly one on the ball per game (its mean and interval over games): 72 of 90 in both.
+  const auto two = aggregate({g, g});
+  EXPECT_EQ(two[0].one_handler_ci.n, 2u);
+  EXPECT_NEAR(two[0].one_handler_ci.mean, 72.0 / 90, 1e-12);
+  EXPECT_NEAR(to_json(two[0])["go2ball"]["one_handler_per_game"]["mean"].get<double>(), 72.0 / 90, 1e-12);
   std::printf(
       "[go2ball] 90 play_on cycles: handling 0/1/>1 = %ld/%ld/%ld, %ld runs mean %.3f s, stuck chosen %ld\n",
       s.handling[0], s.handling[1], s.handling[2], s.runs, 0.1 * s.run_cycles / s.runs, s.stuck_chosen);

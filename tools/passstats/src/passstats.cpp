@@ -444,12 +444,15 @@ std::vector<TeamAggregate> aggregate(const std::vector<GameResult>& games) {
       a.pass += t.pass;
       a.go += t.go;
       if (t.pass.planned > 0) a.quotients.push_back(t.pass.quotient());
+      if (t.go.cycles > 0)
+        a.one_handler.push_back(static_cast<double>(t.go.handling[1]) / static_cast<double>(t.go.cycles));
     }
   }
   for (auto& a : out) {
     a.goals_ci = mean_ci(a.goals);
     a.conceded_ci = mean_ci(a.conceded);
     a.quotient_ci = mean_ci(a.quotients);
+    a.one_handler_ci = mean_ci(a.one_handler);
     a.quotient_pooled = wilson(a.pass.matched, a.pass.planned);
   }
   return out;
@@ -557,6 +560,7 @@ nlohmann::json to_json(const TeamAggregate& a, double cycle_seconds) {
                                     {"ci95", {a.quotient_pooled.lo, a.quotient_pooled.hi}}};
     j["pass"]["quotient_per_game"] = ci_json(a.quotient_ci);
     j["go2ball"] = go_json(a.go, cycle_seconds);
+    j["go2ball"]["one_handler_per_game"] = ci_json(a.one_handler_ci);
   }
   return j;
 }
@@ -620,6 +624,11 @@ void write_report(std::ostream& out, const std::vector<GameResult>& games,
         "  play_on cycles {}; players with a ball-handling task 0/1/>1: {:.2f}% / {:.2f}% / {:.2f}%\n",
         g.cycles, 100 * share(g.handling[0], g.cycles), 100 * share(g.handling[1], g.cycles),
         100 * share(g.handling[2], g.cycles));
+    // Games differ by more than their cycles suggest (0.55 points SD per game over 40 games of the
+    // same binaries): the per-game mean and its interval say what a difference between runs means.
+    if (a.one_handler_ci.n > 1)
+      out << fmt::format("    exactly one per game {:.2f}% +- {:.2f} (95% CI, {} games)\n",
+                         100 * a.one_handler_ci.mean, 100 * a.one_handler_ci.half, a.one_handler_ci.n);
     out << fmt::format("    go2ball only 0/1/>1: {:.2f}% / {:.2f}% / {:.2f}%\n",
                        100 * share(g.go2ball[0], g.cycles), 100 * share(g.go2ball[1], g.cycles),
                        100 * share(g.go2ball[2], g.cycles));

@@ -145,7 +145,8 @@ struct TeamAggregate {
   Go2BallStats go;
   std::vector<double> goals, conceded;  ///< per game
   std::vector<double> quotients;        ///< per game with planned passes
-  MeanCI goals_ci, conceded_ci, quotient_ci;
+  std::vector<double> one_handler;      ///< per game with play_on cycles: share with exactly one on the ball
+  MeanCI goals_ci, conceded_ci, quotient_ci, one_handler_ci;
   Share quotient_pooled;  ///< matched / planned over all games, Wilson interval
 };
 
