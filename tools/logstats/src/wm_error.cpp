@@ -29,7 +29,7 @@ ErrorSummary summarize_errors(std::vector<double>& values) {
 namespace {
 struct Samples {
   std::size_t records = 0, no_vel = 0;
-  std::vector<double> self_pos, body, ball_pos, ball_vel;
+  std::vector<double> self_pos, body, ball_pos, ball_vel, ball_vel_near;
 };
 double angle_diff_deg(double a, double b) {
   double d = std::fmod(a - b, 360.0);
@@ -69,10 +69,13 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
       }
       if (r.ball && r.ball->age <= kBallSeenMaxAge) {
         s.ball_pos.push_back(std::hypot(r.ball->x - f.ball.x, r.ball->y - f.ball.y));
-        if (r.ball->vel_known)
-          s.ball_vel.push_back(std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy));
-        else
+        if (r.ball->vel_known) {
+          const double e = std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy);
+          s.ball_vel.push_back(e);
+          if (std::hypot(p.x - f.ball.x, p.y - f.ball.y) <= kBallVelNearDist) s.ball_vel_near.push_back(e);
+        } else {
           ++s.no_vel;
+        }
       }
     }
   }
@@ -89,6 +92,7 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
     g.body = summarize_errors(s.body);
     g.ball_pos = summarize_errors(s.ball_pos);
     g.ball_vel = summarize_errors(s.ball_vel);
+    g.ball_vel_near = summarize_errors(s.ball_vel_near);
     out.push_back(std::move(g));
   }
   return out;
@@ -109,6 +113,8 @@ nlohmann::json to_json(const std::vector<WmErrorGroup>& groups) {
          {"body_deg", e(g.body)},
          {"ball_pos_m", e(g.ball_pos)},
          {"ball_vel_m_per_cycle", e(g.ball_vel)},
+         {"ball_vel_near_m_per_cycle", e(g.ball_vel_near)},
+         {"ball_vel_near_dist_m", kBallVelNearDist},
          {"ball_seen_no_vel", g.ball_seen_no_vel},
          {"source", g.source == DecisionSource::LibrcscDebugLog ? "librcsc_debug_log" : "decision_log"}});
   return out;
@@ -120,8 +126,9 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
     out << "  no decision records matched a play_on show\n";
     return;
   }
-  out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version", "records",
-                     "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95", "ball vel mean/p95");
+  out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version",
+                     "records", "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95",
+                     "ball vel mean/p95", fmt::format("<={:.0f} m mean/p95", kBallVelNearDist));
   auto c = [](const ErrorSummary& s) {
     return s.n == 0 ? std::string("-") : fmt::format("{:.3f}/{:.3f}", s.mean, s.p95);
   };
@@ -131,9 +138,10 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
     if (g.ball_seen_no_vel > 0)
       note +=
           (note.empty() ? "" : "; ") + fmt::format("{} ball records without velocity", g.ball_seen_no_vel);
-    out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}{}\n",
+    out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}{}\n",
                        g.team + " (" + side_char(g.side) + ")", g.version, g.records, c(g.self_pos),
-                       c(g.body), c(g.ball_pos), c(g.ball_vel), note.empty() ? "" : "  (" + note + ")");
+                       c(g.body), c(g.ball_pos), c(g.ball_vel), c(g.ball_vel_near),
+                       note.empty() ? "" : "  (" + note + ")");
   }
 }
 
