@@ -17,7 +17,6 @@
 
 #include "unison/logio/text_file.hpp"
 #include "unison/logstats/game.hpp"
-#include "unison/logstats/wm_error.hpp"
 
 using namespace unison;
 using namespace unison::logstats;
@@ -58,6 +57,12 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
     for (const auto& p : f.players) bodies += p.state != 0 && p.body != 0.0F;
   EXPECT_GT(bodies, 100000u);  // body angles are read (22 players x ~6000 shows, few exactly 0)
 
+  // The velocity within the player type's ball_vel_far_length: the rcg's player_type records say it.
+  ASSERT_EQ(game->player_types.size(), 18u);
+  const auto far_length = [&](const PlayerFrame& p) {
+    return game->player_types.at(p.type).ball_vel_far_length;
+  };
+  EXPECT_DOUBLE_EQ(game->player_types[0].ball_vel_far_length, 20.0);
   std::size_t seen = 0, written = 0, near = 0;
   {
     std::ofstream f(dir / "HELIOS_A-7.jsonl");
@@ -67,7 +72,7 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
       const auto& p = fr.players[static_cast<std::size_t>(slot_of(Side::Left, 7))];
       const bool sees = fr.time % 4 != 0;
       seen += sees;
-      near += sees && std::hypot(p.x - fr.ball.x, p.y - fr.ball.y) <= kBallVelNearDist;
+      near += sees && std::hypot(p.x - fr.ball.x, p.y - fr.ball.y) <= far_length(p);
       ++written;
       double body = p.body - 3.0;
       if (body < -180) body += 360;
@@ -92,7 +97,7 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
   EXPECT_NEAR(w["body_deg"]["p95"].get<double>(), 3.0, 1e-3);
   EXPECT_NEAR(w["ball_pos_m"]["max"].get<double>(), 0.2, 1e-6);
   EXPECT_NEAR(w["ball_vel_m_per_cycle"]["mean"].get<double>(), 0.1, 1e-6);
-  // The velocity error again for the records within ball_vel_far_length (20 m) of the ball.
+  // The velocity error again for the records within ball_vel_far_length of the ball.
   EXPECT_NEAR(w["ball_vel_near_m_per_cycle"]["mean"].get<double>(), 0.1, 1e-6);
   ASSERT_GT(near, 100u);
   EXPECT_NEAR(w["ball_vel_near_m_per_cycle"]["n"].get<double>() / static_cast<double>(near), 1.0, 0.05);

@@ -25,6 +25,13 @@ class FrameCollector : public logio::RcgVisitor {
   explicit FrameCollector(GameLog& game, bool lenient) : game_(game), lenient_(lenient) {}
 
   void on_header(int version) override { game_.version = version; }
+  void on_player_type(std::string_view, const Expected<protocol::PlayerTypeMsg>& parsed,
+                      std::size_t) override {
+    if (!parsed || parsed->type.id < 0 || parsed->type.id > 255) return;
+    const auto id = static_cast<std::size_t>(parsed->type.id);
+    if (game_.player_types.size() <= id) game_.player_types.resize(id + 1);
+    game_.player_types[id] = parsed->type;
+  }
   void on_playmode(const protocol::PlaymodeRecord& r, std::size_t) override { mode_ = r.mode; }
   void on_team(const protocol::TeamRecord& r, std::size_t) override {
     game_.left_name = r.teams.left;
@@ -61,6 +68,7 @@ class FrameCollector : public logio::RcgVisitor {
       slot.vx = static_cast<float>(p.vx);
       slot.vy = static_cast<float>(p.vy);
       slot.body = static_cast<float>(p.body);
+      slot.type = static_cast<std::uint8_t>(std::clamp(p.type, 0, 255));
     }
     // A show older than the last one (a damaged log) would break the clock's order: skip it.
     if (!game_.frames.empty() && f.time < game_.frames.back().time) {

@@ -48,6 +48,11 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
                        (i + 1 == game.frames.size() || game.frames[i + 1].time != f.time);
     if (alone && f.mode == PlayMode::PlayOn) single.emplace(f.time, i);
   }
+  // The see reports the ball's velocity within the player type's ball_vel_far_length.
+  const auto far_length = [&](const PlayerFrame& p) {
+    return p.type < game.player_types.size() ? game.player_types[p.type].ball_vel_far_length
+                                             : PlayerType{}.ball_vel_far_length;
+  };
   // (0 left / 1 right, version, source)
   std::map<std::tuple<int, std::string, DecisionSource>, Samples> groups;
   for (const DecisionLog& log : logs) {
@@ -72,7 +77,7 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
         if (r.ball->vel_known) {
           const double e = std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy);
           s.ball_vel.push_back(e);
-          if (std::hypot(p.x - f.ball.x, p.y - f.ball.y) <= kBallVelNearDist) s.ball_vel_near.push_back(e);
+          if (std::hypot(p.x - f.ball.x, p.y - f.ball.y) <= far_length(p)) s.ball_vel_near.push_back(e);
         } else {
           ++s.no_vel;
         }
@@ -114,7 +119,6 @@ nlohmann::json to_json(const std::vector<WmErrorGroup>& groups) {
          {"ball_pos_m", e(g.ball_pos)},
          {"ball_vel_m_per_cycle", e(g.ball_vel)},
          {"ball_vel_near_m_per_cycle", e(g.ball_vel_near)},
-         {"ball_vel_near_dist_m", kBallVelNearDist},
          {"ball_seen_no_vel", g.ball_seen_no_vel},
          {"source", g.source == DecisionSource::LibrcscDebugLog ? "librcsc_debug_log" : "decision_log"}});
   return out;
@@ -128,7 +132,7 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
   }
   out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version",
                      "records", "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95",
-                     "ball vel mean/p95", fmt::format("<={:.0f} m mean/p95", kBallVelNearDist));
+                     "ball vel mean/p95", "vel near mean/p95");
   auto c = [](const ErrorSummary& s) {
     return s.n == 0 ? std::string("-") : fmt::format("{:.3f}/{:.3f}", s.mean, s.p95);
   };

@@ -22,6 +22,7 @@
 
 #include "unison/base/expected.hpp"
 #include "unison/base/ids.hpp"
+#include "unison/model/params.hpp"
 #include "unison/model/play_mode.hpp"
 
 namespace unison::logstats {
@@ -38,8 +39,9 @@ constexpr PlayerId player_of_slot(int slot) {
 struct PlayerFrame {
   std::uint32_t state = 0;
   float x = 0, y = 0;
-  float vx = 0, vy = 0;  ///< [m/cycle]
-  float body = 0;        ///< [deg] global body direction
+  float vx = 0, vy = 0;   ///< [m/cycle]
+  float body = 0;         ///< [deg] global body direction
+  std::uint8_t type = 0;  ///< heterogeneous player type id
 };
 
 struct BallFrame {
@@ -98,6 +100,7 @@ struct GameLog {
   std::vector<PlayerCommand> commands;    ///< rcl only, in file order
   std::vector<RefereeCall> referee;       ///< rcl only
   std::vector<CommBreakdown> breakdowns;  ///< unison-server's comm breakdown windows, in order
+  std::vector<PlayerType> player_types;   ///< the rcg's (player_type ...) records (v5+), by id
   std::vector<Warning> warnings;
   [[nodiscard]] bool has_rcl() const { return !rcl_path.empty(); }
   [[nodiscard]] const std::string& team_name(Side s) const {

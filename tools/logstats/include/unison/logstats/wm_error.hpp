@@ -10,9 +10,10 @@
 //  - ball position and velocity [m], [m/cycle] when the player saw the ball in the last 3 cycles
 //    (`ball.age <= 3`; older estimates are a prediction, not perception). A record whose ball has
 //    no velocity (librcsc did not trust it) counts for the position only (ball_seen_no_vel).
-//    The velocity also for the records whose player was within kBallVelNearDist of the ball
-//    (ball_vel_near): rcssserver's see reports the ball's dist_chg / dir_chg only that close
-//    (ball_vel_far_length); beyond it a velocity is inferred from positions and teammates' says.
+//    The velocity also for the records whose player was within its type's ball_vel_far_length of
+//    the ball (ball_vel_near; the rcg's player_type, else rcssserver's default 20 m): the see
+//    reports the ball's dist_chg / dir_chg only that close; beyond it a velocity is inferred from
+//    positions and teammates' says.
 // librcsc debug-server logs (debug_client_log.hpp) have no play mode: their records are compared
 // when the rcg show is play_on and librcsc's stopped counter is 0; they form their own groups.
 
@@ -43,12 +44,11 @@ struct WmErrorGroup {
   DecisionSource source = DecisionSource::DecisionLog;
   std::size_t records = 0;  ///< play_on records compared
   ErrorSummary self_pos, body, ball_pos, ball_vel;
-  ErrorSummary ball_vel_near;        ///< ball_vel of the records whose player was within kBallVelNearDist
+  ErrorSummary ball_vel_near;        ///< ball_vel of the records whose player was within ball_vel_far_length
   std::size_t ball_seen_no_vel = 0;  ///< in ball_pos but not in ball_vel: no velocity in the log
 };
 
-inline constexpr int kBallSeenMaxAge = 3;         ///< [cycles]
-inline constexpr double kBallVelNearDist = 20.0;  ///< [m] rcssserver's ball_vel_far_length (default)
+inline constexpr int kBallSeenMaxAge = 3;  ///< [cycles]
 
 /// One group per (team side, version, source) that has decision logs, left team first.
 std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vector<DecisionLog>& logs);
