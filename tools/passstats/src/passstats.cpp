@@ -42,6 +42,7 @@ std::string stem_of_log(const fs::path& p) {
   return name;
 }
 
+double share(long k, long n) { return n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0; }
 }  // namespace
 
 std::vector<GameFiles> find_games(const std::vector<std::string>& roots, std::vector<std::string>& notes) {
@@ -444,8 +445,7 @@ std::vector<TeamAggregate> aggregate(const std::vector<GameResult>& games) {
       a.pass += t.pass;
       a.go += t.go;
       if (t.pass.planned > 0) a.quotients.push_back(t.pass.quotient());
-      if (t.go.cycles > 0)
-        a.one_handler.push_back(static_cast<double>(t.go.handling[1]) / static_cast<double>(t.go.cycles));
+      if (t.go.cycles > 0) a.one_handler.push_back(share(t.go.handling[1], t.go.cycles));
     }
   }
   for (auto& a : out) {
@@ -459,8 +459,6 @@ std::vector<TeamAggregate> aggregate(const std::vector<GameResult>& games) {
 }
 
 namespace {
-
-double share(long k, long n) { return n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0; }
 
 nlohmann::json pass_json(const PassMatchStats& p) {
   nlohmann::json j{{"passes", p.passes},
