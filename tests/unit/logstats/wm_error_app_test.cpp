@@ -1,6 +1,7 @@
 // unison-logstats --wm-error on the real HELIOS match with a decision log written here: player l7
 // believes itself 0.5 m above its true position, its body 3 deg off, and the ball 0.2 m off in x
-// when it saw it (age 1) and 9 m off when it did not (age 8: not counted). Also the rcg's body
+// when it saw it (age 1) and 9 m off when it did not (age 8: not counted); the floor of its
+// velocity error from HELIOS_B's touches while it was far from the ball. Also the rcg's body
 // angles and the comm_breakdown messages that GameLog now reads.
 
 #include <gtest/gtest.h>
@@ -63,16 +64,40 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
     return game->player_types.at(p.type).ball_vel_far_length;
   };
   EXPECT_DOUBLE_EQ(game->player_types[0].ball_vel_far_length, 20.0);
-  std::size_t seen = 0, written = 0, near = 0;
+  std::size_t seen = 0, written = 0, near = 0, floor_records = 0;
+  double floor_sum = 0;
+  // rcssserver's state bits of a touch: KICK, TACKLE, CATCH, each without its FAULT bit (the
+  // tackle and catch bits stay set for several steps: only a new one counts).
+  const auto touches = [&](std::size_t i, Side side) {
+    for (int u = 1; u <= kMaxPlayers; ++u) {
+      const auto slot = static_cast<std::size_t>(slot_of(side, u));
+      const std::uint32_t st = game->frames[i].players[slot].state,
+                          was = game->frames[i - 1].players[slot].state;
+      if ((st & 0x2 && !(st & 0x4)) || (st & 0x1000 && !(st & 0x2000) && !(was & 0x1000)) ||
+          (st & 0x10 && !(st & 0x20) && !(was & 0x10)))
+        return true;
+    }
+    return false;
+  };
   {
     std::ofstream f(dir / "HELIOS_A-7.jsonl");
     f << std::setprecision(10);
-    for (const auto& fr : game->frames) {
+    for (std::size_t i = 0; i < game->frames.size(); ++i) {
+      const Frame& fr = game->frames[i];
       if (fr.mode != PlayMode::PlayOn) continue;
       const auto& p = fr.players[static_cast<std::size_t>(slot_of(Side::Left, 7))];
       const bool sees = fr.time % 4 != 0;
       seen += sees;
-      near += sees && std::hypot(p.x - fr.ball.x, p.y - fr.ball.y) <= far_length(p);
+      const double dist = std::hypot(p.x - fr.ball.x, p.y - fr.ball.y);
+      near += sees && dist <= far_length(p);
+      // The floor: beyond 20 m, an opponent's touch in the step to this show and none of ours.
+      if (sees && dist > far_length(p) && i > 0 && game->frames[i - 1].time == fr.time - 1 &&
+          touches(i, Side::Right) && !touches(i, Side::Left)) {
+        const BallFrame& prev = game->frames[i - 1].ball;
+        floor_sum += std::min(std::hypot(fr.ball.vx - 0.94 * prev.vx, fr.ball.vy - 0.94 * prev.vy),
+                              0.94 * 0.025 * dist);
+        ++floor_records;
+      }
       ++written;
       double body = p.body - 3.0;
       if (body < -180) body += 360;
@@ -102,6 +127,13 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
   ASSERT_GT(near, 100u);
   EXPECT_NEAR(w["ball_vel_near_m_per_cycle"]["n"].get<double>() / static_cast<double>(near), 1.0, 0.05);
   EXPECT_LT(w["ball_vel_near_m_per_cycle"]["n"].get<double>(), w["ball_vel_m_per_cycle"]["n"].get<double>());
+  // The floor of the velocity error: HELIOS_B's touches while l7 was far from the ball.
+  ASSERT_GT(floor_records, 10u);
+  EXPECT_NEAR(w["ball_vel_floor_m_per_cycle"]["records"].get<double>(), static_cast<double>(floor_records),
+              0.05 * static_cast<double>(floor_records));
+  EXPECT_NEAR(
+      w["ball_vel_floor_m_per_cycle"]["mean"].get<double>() * w["ball_vel_m_per_cycle"]["n"].get<double>(),
+      floor_sum, 0.05 * floor_sum);
   // Records compared = play_on records on a time with one show; of those 3/4 saw the ball.
   const auto records = w["records"].get<double>();
   EXPECT_GT(records, 0.95 * static_cast<double>(written));

@@ -1,6 +1,7 @@
 #include "unison/logstats/wm_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -8,6 +9,8 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "unison/logstats/events.hpp"
 
 namespace unison::logstats {
 
@@ -28,7 +31,8 @@ ErrorSummary summarize_errors(std::vector<double>& values) {
 
 namespace {
 struct Samples {
-  std::size_t records = 0, no_vel = 0;
+  std::size_t records = 0, no_vel = 0, floor_records = 0;
+  double floor_sum = 0;
   std::vector<double> self_pos, body, ball_pos, ball_vel, ball_vel_near;
 };
 double angle_diff_deg(double a, double b) {
@@ -52,6 +56,21 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
   const auto far_length = [&](const PlayerFrame& p) {
     return p.type < game.player_types.size() ? game.player_types[p.type].ball_vel_far_length
                                              : PlayerType{}.ball_vel_far_length;
+  };
+  // The shows whose step ended with a touch of the ball, by the touching side.
+  std::vector<std::array<bool, 2>> touched(game.frames.size(), {false, false});
+  for (const Touch& t : detect_touches(game))
+    if (t.success && t.frame < touched.size()) touched[t.frame][t.player.side == Side::Right ? 1 : 0] = true;
+  // The floor of one record's ball-velocity error (wm_error.hpp): the opponent's touch in the step
+  // to frame i, unknown to every say heard now and seen by this far player only as a position.
+  const auto vel_floor = [&](std::size_t i, Side side, double dist) {
+    const std::size_t us = side == Side::Right ? 1 : 0;
+    if (i == 0 || !touched[i][1 - us] || touched[i][us] || game.frames[i - 1].time != game.frames[i].time - 1)
+      return 0.0;
+    const BallFrame &b = game.frames[i].ball, &prev = game.frames[i - 1].ball;
+    const double missed = std::hypot(b.vx - kBallDecay * prev.vx, b.vy - kBallDecay * prev.vy);
+    constexpr double kMeanDistQuantError = 0.025;  // mean |U(-5%, +5%)| of the distance
+    return std::min(missed, kBallDecay * kMeanDistQuantError * dist);
   };
   // (0 left / 1 right, version, source)
   std::map<std::tuple<int, std::string, DecisionSource>, Samples> groups;
@@ -77,7 +96,13 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
         if (r.ball->vel_known) {
           const double e = std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy);
           s.ball_vel.push_back(e);
-          if (std::hypot(p.x - f.ball.x, p.y - f.ball.y) <= far_length(p)) s.ball_vel_near.push_back(e);
+          const double dist = std::hypot(p.x - f.ball.x, p.y - f.ball.y);
+          if (dist <= far_length(p)) {
+            s.ball_vel_near.push_back(e);
+          } else if (const double fl = vel_floor(it->second, log.side, dist); fl > 0.0) {
+            s.floor_sum += fl;
+            ++s.floor_records;
+          }
         } else {
           ++s.no_vel;
         }
@@ -98,6 +123,8 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
     g.ball_pos = summarize_errors(s.ball_pos);
     g.ball_vel = summarize_errors(s.ball_vel);
     g.ball_vel_near = summarize_errors(s.ball_vel_near);
+    g.ball_vel_floor = s.ball_vel.empty() ? 0.0 : s.floor_sum / static_cast<double>(s.ball_vel.size());
+    g.ball_vel_floor_records = s.floor_records;
     out.push_back(std::move(g));
   }
   return out;
@@ -119,6 +146,7 @@ nlohmann::json to_json(const std::vector<WmErrorGroup>& groups) {
          {"ball_pos_m", e(g.ball_pos)},
          {"ball_vel_m_per_cycle", e(g.ball_vel)},
          {"ball_vel_near_m_per_cycle", e(g.ball_vel_near)},
+         {"ball_vel_floor_m_per_cycle", {{"mean", g.ball_vel_floor}, {"records", g.ball_vel_floor_records}}},
          {"ball_seen_no_vel", g.ball_seen_no_vel},
          {"source", g.source == DecisionSource::LibrcscDebugLog ? "librcsc_debug_log" : "decision_log"}});
   return out;
@@ -130,9 +158,9 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
     out << "  no decision records matched a play_on show\n";
     return;
   }
-  out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}\n", "team", "version",
-                     "records", "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95",
-                     "ball vel mean/p95", "vel near mean/p95");
+  out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}  {:>9}\n", "team",
+                     "version", "records", "self pos m mean/p95", "body deg mean/p95", "ball pos m mean/p95",
+                     "ball vel mean/p95", "vel near mean/p95", "vel floor");
   auto c = [](const ErrorSummary& s) {
     return s.n == 0 ? std::string("-") : fmt::format("{:.3f}/{:.3f}", s.mean, s.p95);
   };
@@ -142,9 +170,10 @@ void write_wm_report(std::ostream& out, const std::vector<WmErrorGroup>& groups)
     if (g.ball_seen_no_vel > 0)
       note +=
           (note.empty() ? "" : "; ") + fmt::format("{} ball records without velocity", g.ball_seen_no_vel);
-    out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}{}\n",
+    out << fmt::format("  {:<16} {:>7} {:>8}  {:>19}  {:>19}  {:>19}  {:>19}  {:>19}  {:>9}{}\n",
                        g.team + " (" + side_char(g.side) + ")", g.version, g.records, c(g.self_pos),
                        c(g.body), c(g.ball_pos), c(g.ball_vel), c(g.ball_vel_near),
+                       g.ball_vel.n == 0 ? std::string("-") : fmt::format("{:.3f}", g.ball_vel_floor),
                        note.empty() ? "" : "  (" + note + ")");
   }
 }

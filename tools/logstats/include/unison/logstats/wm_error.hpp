@@ -14,6 +14,15 @@
 //    the ball (ball_vel_near; the rcg's player_type, else rcssserver's default 20 m): the see
 //    reports the ball's dist_chg / dir_chg only that close; beyond it a velocity is inferred from
 //    positions and teammates' says.
+//  - the floor of the ball-velocity error (ball_vel_floor): the part of it that no estimator of
+//    rcssserver's information could avoid. A record whose player was beyond ball_vel_far_length at
+//    a time whose step ended with an opponent's touch of the ball (kick, tackle, catch) and none
+//    of its team: a teammate's say heard at t was said at t-1, before that touch, so the team's
+//    best belief is decay * v(t-1); the player's own see of t gives only the ball's position, its
+//    distance log-quantised (quantize_step 0.1: +-5%), so the new velocity from it, even with the
+//    ball's earlier position exact, is off by decay * 2.5% of the distance on average. The floor
+//    of the record is the smaller of the two (chosen knowing the truth: a lower bound), 0 for every
+//    other record; its mean is over the ball_vel records.
 // librcsc debug-server logs (debug_client_log.hpp) have no play mode: their records are compared
 // when the rcg show is play_on and librcsc's stopped counter is 0; they form their own groups.
 
@@ -46,6 +55,8 @@ struct WmErrorGroup {
   ErrorSummary self_pos, body, ball_pos, ball_vel;
   ErrorSummary ball_vel_near;        ///< ball_vel of the records whose player was within ball_vel_far_length
   std::size_t ball_seen_no_vel = 0;  ///< in ball_pos but not in ball_vel: no velocity in the log
+  double ball_vel_floor = 0;         ///< mean over the ball_vel records of each one's floor [m/cycle]
+  std::size_t ball_vel_floor_records = 0;  ///< ball_vel records with a non-zero floor
 };
 
 inline constexpr int kBallSeenMaxAge = 3;  ///< [cycles]
