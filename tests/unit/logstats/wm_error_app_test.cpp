@@ -1,7 +1,7 @@
 // unison-logstats --wm-error on the real HELIOS match with a decision log written here: player l7
 // believes itself 0.5 m above its true position, its body 3 deg off, and the ball 0.2 m off in x
 // when it saw it (age 1) and 9 m off when it did not (age 8: not counted); the floor of its
-// velocity error from HELIOS_B's touches while it was far from the ball. Also the rcg's body
+// velocity error from the touches it could not hear of while it was far from the ball. Also the rcg's body
 // angles and the comm_breakdown messages that GameLog now reads.
 
 #include <gtest/gtest.h>
@@ -67,15 +67,16 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
   std::size_t seen = 0, written = 0, near = 0, floor_records = 0;
   double floor_sum = 0;
   // rcssserver's state bits of a touch: KICK, TACKLE, CATCH, each without its FAULT bit (the
-  // tackle and catch bits stay set for several steps: only a new one counts).
-  const auto touches = [&](std::size_t i, Side side) {
-    for (int u = 1; u <= kMaxPlayers; ++u) {
-      const auto slot = static_cast<std::size_t>(slot_of(side, u));
-      const std::uint32_t st = game->frames[i].players[slot].state,
-                          was = game->frames[i - 1].players[slot].state;
-      if ((st & 0x2 && !(st & 0x4)) || (st & 0x1000 && !(st & 0x2000) && !(was & 0x1000)) ||
-          (st & 0x10 && !(st & 0x20) && !(was & 0x10)))
-        return true;
+  // tackle and catch bits stay set for several steps: only a new one counts). A touch l7 cannot
+  // hear of: HELIOS_B's, or its own team's beyond audio_cut_dist (50 m) of it.
+  const auto unknowable_touch = [&](std::size_t i, const PlayerFrame& me) {
+    for (int slot = 0; slot < kSlots; ++slot) {
+      const auto s = static_cast<std::size_t>(slot);
+      const PlayerFrame& q = game->frames[i].players[s];
+      const std::uint32_t st = q.state, was = game->frames[i - 1].players[s].state;
+      const bool touch = (st & 0x2 && !(st & 0x4)) || (st & 0x1000 && !(st & 0x2000) && !(was & 0x1000)) ||
+                         (st & 0x10 && !(st & 0x20) && !(was & 0x10));
+      if (touch && (slot >= kMaxPlayers || std::hypot(q.x - me.x, q.y - me.y) > 50.0)) return true;
     }
     return false;
   };
@@ -90,9 +91,9 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
       seen += sees;
       const double dist = std::hypot(p.x - fr.ball.x, p.y - fr.ball.y);
       near += sees && dist <= far_length(p);
-      // The floor: beyond 20 m, an opponent's touch in the step to this show and none of ours.
+      // The floor: beyond 20 m, a touch in the step to this show that no say could carry to l7.
       if (sees && dist > far_length(p) && i > 0 && game->frames[i - 1].time == fr.time - 1 &&
-          touches(i, Side::Right) && !touches(i, Side::Left)) {
+          unknowable_touch(i, p)) {
         const BallFrame& prev = game->frames[i - 1].ball;
         floor_sum += std::min(std::hypot(fr.ball.vx - 0.94 * prev.vx, fr.ball.vy - 0.94 * prev.vy),
                               0.94 * 0.025 * dist);
@@ -127,7 +128,7 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
   ASSERT_GT(near, 100u);
   EXPECT_NEAR(w["ball_vel_near_m_per_cycle"]["n"].get<double>() / static_cast<double>(near), 1.0, 0.05);
   EXPECT_LT(w["ball_vel_near_m_per_cycle"]["n"].get<double>(), w["ball_vel_m_per_cycle"]["n"].get<double>());
-  // The floor of the velocity error: HELIOS_B's touches while l7 was far from the ball.
+  // The floor of the velocity error: the touches l7 could not hear of while far from the ball.
   ASSERT_GT(floor_records, 10u);
   EXPECT_NEAR(w["ball_vel_floor_m_per_cycle"]["records"].get<double>(), static_cast<double>(floor_records),
               0.05 * static_cast<double>(floor_records));

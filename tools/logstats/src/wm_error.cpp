@@ -57,16 +57,20 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
     return p.type < game.player_types.size() ? game.player_types[p.type].ball_vel_far_length
                                              : PlayerType{}.ball_vel_far_length;
   };
-  // The shows whose step ended with a touch of the ball, by the touching side.
-  std::vector<std::array<bool, 2>> touched(game.frames.size(), {false, false});
+  // The players whose touch of the ball ended the step to each show.
+  std::vector<std::vector<int>> touchers(game.frames.size());
   for (const Touch& t : detect_touches(game))
-    if (t.success && t.frame < touched.size()) touched[t.frame][t.player.side == Side::Right ? 1 : 0] = true;
-  // The floor of one record's ball-velocity error (wm_error.hpp): the opponent's touch in the step
-  // to frame i, unknown to every say heard now and seen by this far player only as a position.
-  const auto vel_floor = [&](std::size_t i, Side side, double dist) {
-    const std::size_t us = side == Side::Right ? 1 : 0;
-    if (i == 0 || !touched[i][1 - us] || touched[i][us] || game.frames[i - 1].time != game.frames[i].time - 1)
-      return 0.0;
+    if (t.success && t.frame < touchers.size())
+      touchers[t.frame].push_back(slot_of(t.player.side, t.player.unum));
+  // The floor of one record's ball-velocity error (wm_error.hpp): a touch in the step to frame i
+  // that no say heard now can carry, seen by this far player only as a position.
+  const auto vel_floor = [&](std::size_t i, Side side, const PlayerFrame& p, double dist) {
+    if (i == 0 || game.frames[i - 1].time != game.frames[i].time - 1) return 0.0;
+    const bool unknowable = std::any_of(touchers[i].begin(), touchers[i].end(), [&](int slot) {
+      const PlayerFrame& q = game.frames[i].players[static_cast<std::size_t>(slot)];
+      return player_of_slot(slot).side != side || std::hypot(q.x - p.x, q.y - p.y) > kAudioCutDist;
+    });
+    if (!unknowable) return 0.0;
     const BallFrame &b = game.frames[i].ball, &prev = game.frames[i - 1].ball;
     const double missed = std::hypot(b.vx - kBallDecay * prev.vx, b.vy - kBallDecay * prev.vy);
     constexpr double kMeanDistQuantError = 0.025;  // mean |U(-5%, +5%)| of the distance
@@ -99,7 +103,7 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
           const double dist = std::hypot(p.x - f.ball.x, p.y - f.ball.y);
           if (dist <= far_length(p)) {
             s.ball_vel_near.push_back(e);
-          } else if (const double fl = vel_floor(it->second, log.side, dist); fl > 0.0) {
+          } else if (const double fl = vel_floor(it->second, log.side, p, dist); fl > 0.0) {
             s.floor_sum += fl;
             ++s.floor_records;
           }
