@@ -14,8 +14,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <thread>
@@ -42,19 +44,32 @@ pid_t start_team(const std::string& command, const sigset_t& unblock) {
   return pid;
 }
 
-/// rcssserver's killTeams sends SIGINT; we wait up to 2 s, then SIGKILL what is left.
-void stop_team(pid_t pgid) {
-  if (pgid <= 0) return;
-  kill(-pgid, SIGINT);
-  for (int i = 0; i < 200; ++i) {
-    int status = 0;
-    const pid_t r = waitpid(pgid, &status, WNOHANG);
-    if (r == pgid || r < 0) break;
+/// rcssserver's killTeams sends SIGINT. We then wait up to 5 s for every process of the teams'
+/// groups, not only for their leaders: a start script may end at once (helios-base's start.sh) or
+/// before its players, which still flush and close their logs; then SIGKILL what is left.
+void stop_teams(std::initializer_list<pid_t> pgids) {
+  for (const pid_t g : pgids)
+    if (g > 0) kill(-g, SIGINT);
+  // Reaps our children in the groups: the leaders, and the players too when this server is the
+  // init of a pid namespace (orphans are reparented to it).
+  const auto reap = [&] {
+    for (const pid_t g : pgids) {
+      int status = 0;
+      while (g > 0 && waitpid(-g, &status, WNOHANG) > 0) {
+      }
+    }
+  };
+  const auto alive = [&] {
+    return std::any_of(pgids.begin(), pgids.end(), [](pid_t g) { return g > 0 && kill(-g, 0) == 0; });
+  };
+  for (int i = 0; i < 500; ++i) {
+    reap();
+    if (!alive()) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  kill(-pgid, SIGKILL);
-  int status = 0;
-  waitpid(pgid, &status, WNOHANG);
+  for (const pid_t g : pgids)
+    if (g > 0) kill(-g, SIGKILL);
+  reap();
 }
 
 unison::Expected<std::unique_ptr<unison::net::Transport>> open_udp(const Options& o, int port) {
@@ -141,8 +156,7 @@ int main(int argc, char** argv) {
   const auto end = std::chrono::steady_clock::now();
   const double wall = std::chrono::duration<double>(end - t0).count();
   const double play_wall = kick_off ? std::chrono::duration<double>(end - *kick_off).count() : 0.0;
-  stop_team(team_l);
-  stop_team(team_r);
+  stop_teams({team_l, team_r});
   if (!result) {
     std::fprintf(stderr, "unison-server: %s\n", result.error().message.c_str());
     return 1;

@@ -124,4 +124,35 @@ TEST(ServerApp, SigintEndsWithCompleteRenamedLogsAndStopsTheTeams) {
   fs::remove_all(dir);
 }
 
+TEST(ServerApp, WaitsForEveryProcessOfATeamNotOnlyItsStartScript) {
+  // helios-base's start.sh ends at once and leaves its players running; a player closes its logs
+  // on SIGINT, which takes a moment. The server must wait for them (not SIGKILL the group as soon
+  // as the start script is gone): the "player" here needs 0.3 s after SIGINT to write `closed`.
+  const fs::path dir = fs::temp_directory_path() / fmt::format("unison_app_wait_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string player = fmt::format(
+      "trap \"sleep 0.3; echo closed > {0}/closed; exit 0\" INT; echo $$ > {0}/player.pid; "
+      "while :; do sleep 0.05; done",
+      dir.string());
+  // (A background job of a script starts with SIGINT ignored: the player resets it, as ours do.)
+  const std::string team_l = "env --default-signal=INT sh -c '" + player + "' & exit 0";
+  const int port = 19000 + ::getpid() % 2000;
+  const pid_t pid =
+      spawn({UNISON_SERVER_BIN, fmt::format("server::port={}", port),
+             fmt::format("server::coach_port={}", port + 1), fmt::format("server::olcoach_port={}", port + 2),
+             "server::auto_mode=true", "server::team_l_start=" + team_l,
+             "server::game_log_dir=" + dir.string(), "server::text_log_dir=" + dir.string()},
+            dir / "stderr.txt");
+  for (int i = 0; i < 200 && !fs::exists(dir / "player.pid"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(dir / "player.pid")) << slurp(dir / "stderr.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // its start script has ended by now
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid, 10), 0) << slurp(dir / "stderr.txt");
+  EXPECT_TRUE(fs::exists(dir / "closed")) << "the player was killed before it had closed its logs";
+  std::printf("[ app ] the server waited for the player its ended start script left\n");
+  fs::remove_all(dir);
+}
+
 }  // namespace
