@@ -66,6 +66,7 @@ piddir=${UNISON_PID_DIR:-$here/logs/pids}
 mkdir -p "$piddir"
 pidfile=$piddir/$team.pids
 : > "$pidfile"
+pids=
 i=1
 while [ "$i" -le "$n" ]; do
   if [ "$i" -eq 1 ]; then
@@ -76,6 +77,7 @@ while [ "$i" -le "$n" ]; do
     "$player" -h "$host" -p "$port" -t "$team" -g --formations "$here/formations" --ready-file "$ready" "$@" &
     goalie=$!
     echo $goalie >> "$pidfile"
+    pids=$goalie
     for _ in $(seq 200); do
       [ -e "$ready" ] && break
       kill -0 "$goalie" 2>/dev/null || break
@@ -85,6 +87,7 @@ while [ "$i" -le "$n" ]; do
   else
     "$player" -h "$host" -p "$port" -t "$team" --formations "$here/formations" "$@" &
     echo $! >> "$pidfile"
+    pids="$pids $!"
     # Uniform numbers follow the order of the inits: give each a moment to be answered.
     sleep 0.05
   fi
@@ -102,10 +105,15 @@ if [ "$with_coach" -eq 1 ]; then
       exec "$coach" -h "$host" -p "$coach_port" -t "$team" --formations "$here/formations" "$@"
     ) &
     echo $! >> "$pidfile"
+    pids="$pids $!"
     started="$started and the coach"
   else
     echo "start-team.sh: no coach binary at $coach (build it, or set UNISON_COACH): $team plays without a coach" >&2
   fi
 fi
 echo "start-team.sh: started $started of $team (pids in $pidfile)" >&2
+# SIGINT/SIGTERM (a server's end signals the team's process group, kill-team.sh these PIDs): pass
+# it on and wait for the players and the coach to close their logs, so that this script ends
+# after them (a server that waits for it knows the team is done) and reaps them.
+trap 'trap - INT TERM; kill -TERM $pids 2>/dev/null || true; wait; exit 0' INT TERM
 wait
