@@ -42,6 +42,15 @@ bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, con
   return passer->state.pos.dist(own.ball.pos + vel) > reach;
 }
 
+bool yields_to_standing_claim(const TeamView& own, Unum u) {
+  if (!own.claims_on) return false;
+  const Mate* x = own.mate(u);
+  if (x && x->claim && x->claim->handling) return false;
+  return std::any_of(own.mates.begin(), own.mates.end(), [&](const Mate& c) {
+    return c.unum != u && c.claim && c.claim->handling && !c.claim->pass_to;
+  });
+}
+
 namespace {
 /// The own view with the ball one step on after the viewer's kick.
 TeamView view_after_kick(const TeamView& own, const BallState& kicked, double ball_decay) {
@@ -348,9 +357,11 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
   mem_.previous_target.fill(std::nullopt);
   std::array<int, kMaxPlayers + 1> handling_for{};
   for (const auto& e : d.team)
-    if (is_ball_handling(e.task))
-      handling_for[static_cast<std::size_t>(e.unum)] =
-          mem_.handling_for[static_cast<std::size_t>(e.unum)] + 1;
+    if (is_ball_handling(e.task)) {
+      const auto i = static_cast<std::size_t>(e.unum);
+      const bool skip = params_.takeover_skips_yields && yields_to_standing_claim(last_own_, e.unum);
+      handling_for[i] = mem_.handling_for[i] + (skip ? 0 : 1);
+    }
   mem_.handling_for = handling_for;
   for (const auto& e : d.team) {
     mem_.previous[static_cast<std::size_t>(e.unum)] = e.task;

@@ -690,7 +690,17 @@ TeamAssignment run(const TeamView& v_in, const CostModel& m, const FormationSet&
       last_slot = a;
       return ev.cost(r, a, ros);
     };
-    res = greedy_assign_bounded(nr, ns, cost_fn, [&](int r, int a) { return ev.lower_bound(r, a); });
+    // Near ties on go2ball: last cycle's ball handler, then the lower number (assignment.hpp).
+    const auto window = [&](int a, double least) {
+      return ev.slots[static_cast<std::size_t>(a)].task == Task::Go2Ball
+                 ? p.go2ball_tie_cycles + p.go2ball_tie_share * std::max(least, 0.0)
+                 : 0.0;
+    };
+    const auto preference = [&](int r, int /*a*/) {
+      return is_ball_handling(v.mates[static_cast<std::size_t>(r)].previous) ? 0 : 1;
+    };
+    res = greedy_assign_bounded(
+        nr, ns, cost_fn, [&](int r, int a) { return ev.lower_bound(r, a); }, window, preference);
     // The last evaluated slot's winner.
     if (last_slot >= 0 && res.robot_of_slot[static_cast<std::size_t>(last_slot)] >= 0) {
       std::vector<int> ros = res.robot_of_slot;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -133,6 +134,45 @@ TEST(GreedyVsOptimal, AgreeWhenEveryActionHasItsOwnCheapestRobot) {
   }
   std::printf("greedy == optimal on %d/%d structured cases; on random ones they differ in %d/%d\n", agreed,
               trials, differ_random, trials);
+}
+
+TEST(GreedyAssignBounded, EqualsThePlainGreedyWithoutAWindow) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 6), m = 1 + static_cast<int>(rng() % 6);
+    Matrix c(n, std::vector<double>(m));
+    for (auto& row : c)
+      for (auto& x : row) x = rng() % 7 == 0 ? kInf : std::round(u(rng));  // rounded: many exact ties
+    Matrix lb = c;
+    for (auto& row : lb)
+      for (auto& x : row) x = x == kInf ? 5.0 : x - u(rng) * 0.3;  // bounds <= costs
+    const auto b = greedy_assign_bounded(
+        n, m, [&](int r, int a, const std::vector<int>&) { return c[r][a]; },
+        [&](int r, int a) { return lb[r][a]; });
+    ASSERT_EQ(b.slot_of_robot, greedy(c).slot_of_robot) << "trial " << trial;
+  }
+}
+
+TEST(GreedyAssignBounded, NearTiesGoToThePreferredRobotThenTheLowerIndex) {
+  // Action 0 has a window of 0.5 + 10% of the least cost: 5.0 -> within 6.0.
+  const Matrix c{{5.8, 1.0}, {5.0, 1.0}, {6.5, 1.0}, {5.9, 1.0}};
+  const auto cost = [&](int r, int a, const std::vector<int>&) { return c[r][a]; };
+  const auto bound = [&](int r, int a) { return c[r][a]; };  // tight: the window must widen the search
+  const auto window = [](int a, double least) { return a == 0 ? 0.5 + 0.1 * least : 0.0; };
+  auto run = [&](std::vector<int> rank) {
+    return greedy_assign_bounded(4, 2, cost, bound, window,
+                                 [rank](int r, int) { return rank[static_cast<std::size_t>(r)]; });
+  };
+  // No preference: the lowest index within the window (0 at 5.8), not the cheapest (1 at 5.0).
+  auto g = run({1, 1, 1, 1});
+  EXPECT_EQ(g.robot_of_slot[0], 0);
+  EXPECT_DOUBLE_EQ(g.cost_of_robot[0], 5.8);
+  EXPECT_EQ(g.robot_of_slot[1], 1);  // no window on action 1: plain argmin, tie to the lower index
+  // The preferred robot within the window, even at a higher index and cost.
+  EXPECT_EQ(run({1, 1, 1, 0}).robot_of_slot[0], 3);
+  // Beyond the window the preference does not count.
+  EXPECT_EQ(run({1, 1, 0, 1}).robot_of_slot[0], 0);
 }
 
 }  // namespace

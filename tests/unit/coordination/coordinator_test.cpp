@@ -246,6 +246,28 @@ TEST(Claims, SilentHandlerIsTakenOverOnlyAfterTakeoverBeliefCycles) {
   EXPECT_EQ(take.took_over, TakeOver::SilentHandler);
 }
 
+TEST(Claims, AYieldToAStandingClaimIsNoEvidenceOfASilentHandler) {
+  // 4 said nothing while 9's claim stood: 4 yields to it whatever its view says, so the cycle does
+  // not count towards 4's silent handling. 9, the claimant, and any teammate when nobody claims
+  // (or only a pass is said, or the claims are off) count as before.
+  auto t = two_chasers();
+  t[2].claim = claim(0, 6.0);
+  auto own = view(1, t, {0, 0});
+  own.claims_on = true;
+  EXPECT_TRUE(yields_to_standing_claim(own, 4));
+  EXPECT_FALSE(yields_to_standing_claim(own, 9));
+  own.claims_on = false;
+  EXPECT_FALSE(yields_to_standing_claim(own, 4));
+  t[2].claim = claim(0, 6.0, 4);
+  own = view(1, t, {0, 0});
+  own.claims_on = true;
+  EXPECT_FALSE(yields_to_standing_claim(own, 4));
+  t[2].claim.reset();
+  own = view(1, t, {0, 0});
+  own.claims_on = true;
+  EXPECT_FALSE(yields_to_standing_claim(own, 4));
+}
+
 TEST(Claims, SilenceCountsOnlyAfterAHandlerSlot) {
   test::Env env;
   const auto m = env.model();
@@ -461,8 +483,8 @@ TEST(PassPlayed, OurRestartKickerHandsTheBallItDribbledToTheTeammateItsViewSends
   const auto m = env.model();
   // 4 took our kick-in and dribbles the ball ahead (+y), away from 9 and 6: the kick leaves it, and
   // then it may not touch the ball before another player. Its own view, with the ball one step on
-  // and itself barred, sends 9 (nearer than 6): it says the kick as a pass to 9.
-  std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(4, {0, 0}, 90.0), mate(6, {-6, 12}, -90.0),
+  // and itself barred, sends 9 (clearly nearer than 6): it says the kick as a pass to 9.
+  std::vector<Mate> t{mate(1, {-49, 0}, 0, true), mate(4, {0, 0}, 90.0), mate(6, {-8, 13}, -90.0),
                       mate(9, {5, 9}, -90.0)};
   t[1].previous = Task::Dribble;
   t[1].restart = RestartKick::Compound;

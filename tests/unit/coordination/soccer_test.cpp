@@ -101,6 +101,24 @@ TEST_F(Soccer, ExactTieGoesToTheLowerNumber) {
   EXPECT_NE(entry(a, 9).task, Task::Go2Ball);
 }
 
+TEST_F(Soccer, NearTieOnGo2BallGoesToLastHandlerThenTheLowerNumber) {
+  // 9 is a little nearer the ball than 4: within the near-tie window of go2ball.
+  std::vector<Mate> t{mate(1, {-50, 0}, 0, true), mate(4, {0, -5.3}, 90.0), mate(9, {0, 5.0}, -90.0)};
+  const auto m = env.model();
+  CoordParams plain = p;
+  plain.go2ball_tie_cycles = plain.go2ball_tie_share = 0.0;
+  EXPECT_EQ(entry(assign_team(view(9, t, {0.0, 0.0}), m, test::formations(), plain), 9).task, Task::Go2Ball);
+  // Near tie, nobody handled the ball last cycle: the lower number.
+  auto a = assign_team(view(9, t, {0.0, 0.0}), m, test::formations(), p);
+  EXPECT_EQ(entry(a, 4).task, Task::Go2Ball);
+  EXPECT_NE(entry(a, 9).task, Task::Go2Ball);
+  // 9 handled it last cycle: 9 keeps it.
+  t[2].previous = Task::Go2Ball;
+  a = assign_team(view(4, t, {0.0, 0.0}), m, test::formations(), p);
+  EXPECT_EQ(entry(a, 9).task, Task::Go2Ball);
+  EXPECT_NE(entry(a, 4).task, Task::Go2Ball);
+}
+
 TEST_F(Soccer, StuckRobotOnlyGetsUnstuckAndTheNextGoesToTheBall) {
   auto t = team();
   t[10].state.pos = {-2.0, 0.0};  // 11 is nearest to the ball ...
@@ -143,7 +161,8 @@ TEST_F(Soccer, StabilityBonusKeepsTheCurrentTask) {
   t[2].previous = Task::Go2Ball;               // but 9 was going for it
   a = assign_team(view(4, t, {0.0, 0.0}), m, test::formations(), p);
   EXPECT_EQ(entry(a, 9).task, Task::Go2Ball);
-  p.stability_bonus = 0.0;
+  p.stability_bonus = 0.0;  // (and no near-tie window, which prefers last cycle's handler too)
+  p.go2ball_tie_cycles = p.go2ball_tie_share = 0.0;
   a = assign_team(view(4, t, {0.0, 0.0}), m, test::formations(), p);
   EXPECT_EQ(entry(a, 4).task, Task::Go2Ball);
 }

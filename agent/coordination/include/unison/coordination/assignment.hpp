@@ -58,33 +58,52 @@ AssignResult greedy_assign(int n_robots, int n_slots, CostFn&& cost) {
 
 /// Eq. 3 with branch and bound: `lower_bound(r, a)` <= cost(r, a) for every r, a (may be
 /// -infinity). The idle robots are tried in increasing bound order and a robot whose bound exceeds
-/// the best cost found is not evaluated; the result is identical to greedy_assign (same argmin,
-/// same tie-breaking by index) whenever the bounds hold.
-template <class CostFn, class BoundFn>
-AssignResult greedy_assign_bounded(int n_robots, int n_slots, CostFn&& cost, BoundFn&& lower_bound) {
+/// the best cost found is not evaluated; with `window` 0 the result is identical to greedy_assign
+/// (same argmin, same tie-breaking by index) whenever the bounds hold.
+/// Near ties: an action a with window(a, c_min) > 0 goes, among the idle robots whose cost is
+/// within that window of the least cost c_min, to the one of least preference(r, a), then the
+/// lower index. Costs that close differ between the agents' views by less than their errors; a
+/// rule on what every agent knows alike decides them.
+template <class CostFn, class BoundFn, class WindowFn, class PreferFn>
+AssignResult greedy_assign_bounded(int n_robots, int n_slots, CostFn&& cost, BoundFn&& lower_bound,
+                                   WindowFn&& window, PreferFn&& preference) {
   AssignResult res;
   res.slot_of_robot.assign(static_cast<std::size_t>(n_robots), -1);
   res.robot_of_slot.assign(static_cast<std::size_t>(n_slots), -1);
   res.cost_of_robot.assign(static_cast<std::size_t>(n_robots), kInfeasible);
-  std::vector<std::pair<double, int>> order;
+  std::vector<std::pair<double, int>> order, evaluated;
   order.reserve(static_cast<std::size_t>(n_robots));
+  evaluated.reserve(static_cast<std::size_t>(n_robots));
   int idle = n_robots;
   for (int a = 0; a < n_slots && idle > 0; ++a) {
     order.clear();
+    evaluated.clear();
     for (int r = 0; r < n_robots; ++r)
       if (res.slot_of_robot[static_cast<std::size_t>(r)] < 0) order.emplace_back(lower_bound(r, a), r);
     std::sort(order.begin(), order.end());
     int best = -1;
     double best_cost = kInfeasible;
     for (const auto& [lb, r] : order) {
-      if (lb > best_cost) break;
+      // (The window grows with the least cost: a bound beyond the current one's stays beyond.)
+      if (lb > best_cost + (best >= 0 ? window(a, best_cost) : 0.0)) break;
       const double c = cost(r, a, static_cast<const std::vector<int>&>(res.robot_of_slot));
+      evaluated.emplace_back(c, r);
       if (c < best_cost || (c == best_cost && best >= 0 && r < best && c < kInfeasible)) {
         best_cost = c;
         best = r;
       }
     }
     if (best < 0) continue;
+    if (const double w = window(a, best_cost); w > 0.0) {
+      const double limit = best_cost + w;
+      const auto key = [&](int r) { return std::pair{preference(r, a), r}; };
+      const int least = best;
+      for (const auto& [c, r] : evaluated)
+        if (c <= limit && key(r) < key(best)) best = r;
+      if (best != least)
+        for (const auto& [c, r] : evaluated)
+          if (r == best) best_cost = c;
+    }
     res.slot_of_robot[static_cast<std::size_t>(best)] = a;
     res.robot_of_slot[static_cast<std::size_t>(a)] = best;
     res.cost_of_robot[static_cast<std::size_t>(best)] = best_cost;
@@ -92,6 +111,12 @@ AssignResult greedy_assign_bounded(int n_robots, int n_slots, CostFn&& cost, Bou
     --idle;
   }
   return res;
+}
+
+template <class CostFn, class BoundFn>
+AssignResult greedy_assign_bounded(int n_robots, int n_slots, CostFn&& cost, BoundFn&& lower_bound) {
+  return greedy_assign_bounded(
+      n_robots, n_slots, cost, lower_bound, [](int, double) { return 0.0; }, [](int, int) { return 0; });
 }
 
 /// Eq. 1 on a full matrix cost[r][a] (robots x actions; kInfeasible allowed). Among the

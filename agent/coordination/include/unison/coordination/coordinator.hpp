@@ -18,7 +18,8 @@
 //      in the same cycle, its said cost is lower (then the lower number), which both compute from the same
 //      two messages; when nobody said it handles the ball although the own view's handler was believed to for
 //      takeover_belief cycles, including a handler slot (in which it would have said so: a ball handler does
-//      not speak in the round-robin cycle), the next best of the own view takes it; an agent that said it
+//      not speak in the round-robin cycle; a cycle in which another's claim stood does not count, as the
+//      handler yielded to it then), the next best of the own view takes it; an agent that said it
 //      handles the ball while nobody else did keeps it (the others yield to its claim) until another says it
 //      takes it. Before anybody said a claim (two newcomers, a ball after our shot or clearance, an incumbent
 //      that had no speaking slot yet) while teammates are heard (claims_on), the simulation decides: a
@@ -27,6 +28,8 @@
 //      assignment: holding the ball, then having handled it last cycle, then the lower number. It does so at
 //      most silent_yield_max cycles in a row (if that teammate really goes, its claim is heard by then and
 //      the said claims decide).
+//    * Near ties on go2ball (costs within go2ball_tie_cycles + go2ball_tie_share of the least) go to last
+//      cycle's ball handler, then to the lower number, in every view alike (greedy_assign_bounded).
 //    * A shot's or clearance's kicker says with the kick whether its view has it chase the ball it sent
 //      (claim_after_kick): a claim the others yield to next cycle, as to any other.
 //    * Our restart kicker (RestartKick) is barred from the ball in every view until another
@@ -84,6 +87,12 @@ struct TeamDecision {
 /// the receiver goes to the ball although its view may still show the passer at it (communication
 /// on only).
 bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p);
+
+/// Whether teammate u, in the view `own` with the said claims on, said no claim on the ball while
+/// another teammate's stood (a pass claim is none): u yields to that claim whatever its own view
+/// says, so such a cycle is no evidence that u handles the ball unheard; it does not count towards
+/// the silent takeover's belief (CoordParams::takeover_skips_yields).
+bool yields_to_standing_claim(const TeamView& own, Unum u);
 
 /// The kicker's claim on the ball it has just played away (a shot, a clearance): its cost [cycles]
 /// when the own view, with the ball one step on (`kicked`: position now, velocity right after the

@@ -65,6 +65,10 @@ struct CoordParams {
   double detour_radius = 2.0;         ///< [m] eq. 8: paths keep this far from assigned targets
   double stability_bonus = 2.0;       ///< [cycles] subtracted from c(r, a) when r keeps its task a
   double home_stability_bonus = 0.5;  ///< [cycles] the same for offer/mark/block/gohome
+  double go2ball_tie_cycles = 0.5;    ///< [cycles] go2ball costs within this + go2ball_tie_share x the
+                                      ///  least are near ties: last cycle's handler goes, else the
+                                      ///  lower number (greedy only; both 0: the plain argmin)
+  double go2ball_tie_share = 0.1;     ///< see go2ball_tie_cycles
   int control_margin = 1;             ///< [cycles] we control the ball when our reach <= theirs + this
   int setplay_wait = 15;              ///< [cycles] our set-play kicker waits this long before kicking
   double claim_hold_margin = 1.0;     ///< [m] a teammate that said it is at the ball / passes holds it
@@ -72,25 +76,27 @@ struct CoordParams {
   double claim_hold_speed = 0.8;      ///< [m/cycle] ... and slower than this (a held ball, not a kicked one)
   double pass_played_cone =
       25.0;  ///< [deg] a pass played to the viewer heads for it within this (pass_played)
-  double holder_sigma_max = 1.0;   ///< [m] a teammate that handled the ball last cycle holds a slow
-                                   ///  ball within its kickable area + the view's ball sigma, at
-                                   ///  most this much (has_ball)
-  double claim_take_margin = 3.0;  ///< [cycles] a newcomer takes the ball from a teammate that said it
-                                   ///  handles it only when it is faster by more than this
-  int restart_max_cycles = 100;    ///< [cycles] our restart kicker is free again after this at the latest
-  double touch_dist = 1.0;         ///< [m] a player seen this close to the ball touched it (lifts the
-                                   ///  restart kicker's bar)
-  int takeover_belief = 1;         ///< [cycles] the own view's handler that said no claim is taken over
-                                   ///  only after it was believed to handle the ball this long (2 was
-                                   ///  measured over 3 games: more than one on the ball 2.09 -> 1.69 %,
-                                   ///  none 1.12 -> 1.59 %, exactly one unchanged, fewer goals)
-  int silent_yield_max = 2;        ///< [cycles] a newcomer yields to a teammate that goes in the
-                                   ///  simulation without having said so at most this long (then
-                                   ///  that teammate's claim must have been heard if it goes)
-  bool claim_after_kick = true;    ///< a shot's or clearance's kicker says whether it chases the ball
-                                   ///  it sent (claim_after_kick in coordinator.hpp)
-  bool restart_handoff = true;     ///< our restart kicker says the kick that leaves it as a pass to the
-                                   ///  teammate its view sends to the ball (handoff_after_kick)
+  double holder_sigma_max = 1.0;      ///< [m] a teammate that handled the ball last cycle holds a slow
+                                      ///  ball within its kickable area + the view's ball sigma, at
+                                      ///  most this much (has_ball)
+  double claim_take_margin = 3.0;     ///< [cycles] a newcomer takes the ball from a teammate that said it
+                                      ///  handles it only when it is faster by more than this
+  int restart_max_cycles = 100;       ///< [cycles] our restart kicker is free again after this at the latest
+  double touch_dist = 1.0;            ///< [m] a player seen this close to the ball touched it (lifts the
+                                      ///  restart kicker's bar)
+  int takeover_belief = 1;            ///< [cycles] the own view's handler that said no claim is taken over
+                                      ///  only after it was believed to handle the ball this long (2 was
+                                      ///  measured over 3 games: more than one on the ball 2.09 -> 1.69 %,
+                                      ///  none 1.12 -> 1.59 %, exactly one unchanged, fewer goals)
+  bool takeover_skips_yields = true;  ///< a cycle in which the own view's handler said no claim while
+                                      ///  another's stood does not count towards takeover_belief
+  int silent_yield_max = 2;           ///< [cycles] a newcomer yields to a teammate that goes in the
+                                      ///  simulation without having said so at most this long (then
+                                      ///  that teammate's claim must have been heard if it goes)
+  bool claim_after_kick = true;       ///< a shot's or clearance's kicker says whether it chases the ball
+                                      ///  it sent (claim_after_kick in coordinator.hpp)
+  bool restart_handoff = true;        ///< our restart kicker says the kick that leaves it as a pass to the
+                                      ///  teammate its view sends to the ball (handoff_after_kick)
   Method method = Method::Greedy;
 };
 
