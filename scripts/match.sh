@@ -198,23 +198,14 @@ play_one() {
   end=$(now)
   # Whatever is left of the teams (all of them after rcssserver, which signals them but does not
   # wait; a player that ignored the server's end) gets SIGTERM and up to 5 s to close its logs
-  # before they are compressed, then SIGKILL: by PID (the pid folder) and the server's group.
-  local team_pids=() p f left
-  for f in "$dir"/pids/*.pids; do
-    [ -f "$f" ] || continue
-    while read -r p; do [ -n "$p" ] && team_pids+=("$p"); done < "$f"
-  done
+  # before they are compressed, then SIGKILL: by PID (kill-team.sh) and the server's group.
   kill -TERM -- "-$spid" 2>/dev/null || true
   UNISON_PID_DIR="$dir/pids" "$root/scripts/kill-team.sh" >/dev/null 2>&1 || true
   for _ in $(seq 50); do
-    left=0
-    for p in "${team_pids[@]+"${team_pids[@]}"}"; do kill -0 "$p" 2>/dev/null && left=1; done
-    kill -0 -- "-$spid" 2>/dev/null && left=1
-    [ "$left" = 0 ] && break
+    kill -0 -- "-$spid" 2>/dev/null || break
     sleep 0.1
   done
   kill -KILL -- "-$spid" 2>/dev/null || true
-  for p in "${team_pids[@]+"${team_pids[@]}"}"; do kill -KILL "$p" 2>/dev/null || true; done
   local rcg rcl ok=true err="" teams="" score_l=0 score_r=0 cycles=0 left="" right=""
   rcg=$(ls -t "$dir"/*.rcg "$dir"/*.rcg.gz 2>/dev/null | grep -v '/incomplete\.' | head -n 1 || true)
   rcl=$(ls -t "$dir"/*.rcl "$dir"/*.rcl.gz 2>/dev/null | grep -v '/incomplete\.' | head -n 1 || true)

@@ -64,6 +64,10 @@ TEST(LogstatsWmError, ProgramAgainstConstructedDecisionLog) {
     return game->player_types.at(p.type).ball_vel_far_length;
   };
   EXPECT_DOUBLE_EQ(game->player_types[0].ball_vel_far_length, 20.0);
+  // The floor's server parameters come from the rcg's server_param record.
+  EXPECT_DOUBLE_EQ(game->server.audio_cut_dist, 50.0);
+  EXPECT_DOUBLE_EQ(game->server.quantize_step, 0.1);
+  EXPECT_DOUBLE_EQ(game->server.ball_decay, 0.94);
   std::size_t seen = 0, written = 0, near = 0, floor_records = 0;
   double floor_sum = 0;
   // rcssserver's state bits of a touch: KICK, TACKLE, CATCH, each without its FAULT bit (the

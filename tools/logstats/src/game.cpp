@@ -25,6 +25,10 @@ class FrameCollector : public logio::RcgVisitor {
   explicit FrameCollector(GameLog& game, bool lenient) : game_(game), lenient_(lenient) {}
 
   void on_header(int version) override { game_.version = version; }
+  void on_server_param(std::string_view, const Expected<protocol::ServerParamMsg>& parsed,
+                       std::size_t) override {
+    if (parsed) game_.server = parsed->params;
+  }
   void on_player_type(std::string_view, const Expected<protocol::PlayerTypeMsg>& parsed,
                       std::size_t) override {
     if (!parsed || parsed->type.id < 0 || parsed->type.id > 255) return;

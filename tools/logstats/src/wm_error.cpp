@@ -68,13 +68,15 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
     if (i == 0 || game.frames[i - 1].time != game.frames[i].time - 1) return 0.0;
     const bool unknowable = std::any_of(touchers[i].begin(), touchers[i].end(), [&](int slot) {
       const PlayerFrame& q = game.frames[i].players[static_cast<std::size_t>(slot)];
-      return player_of_slot(slot).side != side || std::hypot(q.x - p.x, q.y - p.y) > kAudioCutDist;
+      return player_of_slot(slot).side != side ||
+             std::hypot(q.x - p.x, q.y - p.y) > game.server.audio_cut_dist;
     });
     if (!unknowable) return 0.0;
     const BallFrame &b = game.frames[i].ball, &prev = game.frames[i - 1].ball;
-    const double missed = std::hypot(b.vx - kBallDecay * prev.vx, b.vy - kBallDecay * prev.vy);
-    constexpr double kMeanDistQuantError = 0.025;  // mean |U(-5%, +5%)| of the distance
-    return std::min(missed, kBallDecay * kMeanDistQuantError * dist);
+    const double decay = game.server.ball_decay;
+    const double missed = std::hypot(b.vx - decay * prev.vx, b.vy - decay * prev.vy);
+    // The distance is log-quantised with quantize_step q: off by U(-q/2, q/2) of it, q/4 on average.
+    return std::min(missed, decay * game.server.quantize_step / 4.0 * dist);
   };
   // (0 left / 1 right, version, source)
   std::map<std::tuple<int, std::string, DecisionSource>, Samples> groups;

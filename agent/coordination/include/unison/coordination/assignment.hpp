@@ -97,12 +97,11 @@ AssignResult greedy_assign_bounded(int n_robots, int n_slots, CostFn&& cost, Bou
     if (const double w = window(a, best_cost); w > 0.0) {
       const double limit = best_cost + w;
       const auto key = [&](int r) { return std::pair{preference(r, a), r}; };
-      const int least = best;
       for (const auto& [c, r] : evaluated)
-        if (c <= limit && key(r) < key(best)) best = r;
-      if (best != least)
-        for (const auto& [c, r] : evaluated)
-          if (r == best) best_cost = c;
+        if (c <= limit && key(r) < key(best)) {
+          best = r;
+          best_cost = c;
+        }
     }
     res.slot_of_robot[static_cast<std::size_t>(best)] = a;
     res.robot_of_slot[static_cast<std::size_t>(a)] = best;

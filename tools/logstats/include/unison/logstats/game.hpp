@@ -101,6 +101,7 @@ struct GameLog {
   std::vector<RefereeCall> referee;       ///< rcl only
   std::vector<CommBreakdown> breakdowns;  ///< unison-server's comm breakdown windows, in order
   std::vector<PlayerType> player_types;   ///< the rcg's (player_type ...) records (v5+), by id
+  ServerParams server;                    ///< the rcg's (server_param ...) record (v5+), else the defaults
   std::vector<Warning> warnings;
   [[nodiscard]] bool has_rcl() const { return !rcl_path.empty(); }
   [[nodiscard]] const std::string& team_name(Side s) const {

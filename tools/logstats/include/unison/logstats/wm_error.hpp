@@ -20,10 +20,11 @@
 //    teammate beyond audio_cut_dist of it: a say heard at t was said at t-1, before that touch,
 //    and only the toucher itself could have said the touch (and not an opponent's), so the best
 //    belief a say can give is decay * v(t-1); the player's own see of t gives only the ball's
-//    position, its distance log-quantised (quantize_step 0.1: +-5%), so the new velocity from it,
-//    even with the ball's earlier position exact, is off by decay * 2.5% of the distance on
-//    average. The floor of the record is the smaller of the two (chosen knowing the truth: a lower
-//    bound), 0 for every other record; its mean is over the ball_vel records.
+//    position, its distance log-quantised (quantize_step q = 0.1: +-q/2 = +-5%), so the new
+//    velocity from it, even with the ball's earlier position exact, is off by decay * q/4 (2.5%)
+//    of the distance on average. decay, q and audio_cut_dist are the rcg's server_param. The floor of the
+//    record is the smaller of the two (chosen knowing the truth: a lower bound), 0 for every other record;
+//    its mean is over the ball_vel records.
 // librcsc debug-server logs (debug_client_log.hpp) have no play mode: their records are compared
 // when the rcg show is play_on and librcsc's stopped counter is 0; they form their own groups.
 
@@ -60,8 +61,7 @@ struct WmErrorGroup {
   std::size_t ball_vel_floor_records = 0;  ///< ball_vel records with a non-zero floor
 };
 
-inline constexpr int kBallSeenMaxAge = 3;      ///< [cycles]
-inline constexpr double kAudioCutDist = 50.0;  ///< [m] rcssserver's audio_cut_dist default
+inline constexpr int kBallSeenMaxAge = 3;  ///< [cycles]
 
 /// One group per (team side, version, source) that has decision logs, left team first.
 std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vector<DecisionLog>& logs);
