@@ -73,8 +73,13 @@ std::optional<double> claim_after_kick(const TeamView& own, const BallState& kic
 
 std::optional<Unum> handoff_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
                                        const CostModel& m, const FormationSet& f, const CoordParams& p) {
-  if (own.mode != PlayMode::PlayOn) return std::nullopt;
+  // The kick of our set play itself puts the ball in play (play_on next cycle) and binds the kicker
+  // at once; a goal kick's ball is in play only once it has left the penalty area.
+  const bool setplay_kick =
+      our_restart(own.mode, own.side) && own.mode != sided(PlayMode::GoalKickLeft, own.side);
+  if (own.mode != PlayMode::PlayOn && !setplay_kick) return std::nullopt;
   TeamView v = view_after_kick(own, kicked, ball_decay);
+  v.mode = PlayMode::PlayOn;
   for (auto& x : v.mates)
     if (x.unum == own.viewer) x.restart = RestartKick::Done;  // barred from the ball it sent
   const TeamAssignment a = assign_team(v, m, f, p);
@@ -380,8 +385,9 @@ std::optional<double> Coordinator::claim_after_kick(const WorldModel& wm, const 
 }
 
 std::optional<Unum> Coordinator::handoff_after_kick(const WorldModel& wm, const BallState& kicked) const {
+  // Our restart kicker: bound by the free-kick rule since its kick, or kicking in our set play now.
   if (!params_.restart_handoff || last_own_.viewer != wm.unum() || last_own_.time != wm.time() ||
-      mem_.restart_kicker != wm.unum())
+      (mem_.restart_kicker != wm.unum() && !our_restart(wm.play_mode(), wm.side())))
     return std::nullopt;
   const CostModel cm(projector_, wm.sim_params());
   return coordination::handoff_after_kick(last_own_, kicked, wm.server_params().ball_decay, cm, formations_,

@@ -304,7 +304,8 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // cycle later instead of when they next see the ball (the receiver of a pass goes to it, the
   // others stop believing the kicker holds it).
   std::optional<coordination::KickedBall> kicked;
-  if (d.body && b.known && wm.play_mode() == PlayMode::PlayOn)
+  if (d.body && b.known &&
+      (wm.play_mode() == PlayMode::PlayOn || coordination::our_restart(wm.play_mode(), wm.side())))
     if (const auto* k = std::get_if<Kick>(&*d.body))
       kicked =
           coordination::ball_after_own_kick(wm.self().state, b.state, *k, wm.my_type(), wm.server_params());

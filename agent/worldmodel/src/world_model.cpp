@@ -677,20 +677,47 @@ void WorldModel::drop_unseen_in_view(const std::vector<bool>& matched) {
 
 // --------------------------------------------------------------------------------------------- hear
 
+void WorldModel::set_play_mode(PlayMode m) {
+  const PlayMode before = mode_;
+  mode_ = m;
+  if (!config_.ball_stops_with_play || m == before || m == PlayMode::PlayOn) return;
+  // rcssserver's referee places the ball at rest for every stoppage (at the kick-off spot, the
+  // corner or goal-kick spot, on the touch line where it went out; elsewhere where it is).
+  const bool kick_off = m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight;
+  if (!ball_.known && !kick_off) return;
+  Vec2 pos = ball_.state.pos;
+  double sigma = ball_.pos_sigma;
+  if (kick_off) {
+    pos = {0.0, 0.0};
+    sigma = 0.1;
+  } else if (m == PlayMode::CornerKickLeft || m == PlayMode::CornerKickRight) {
+    pos = Pitch::corner_kick_spot(pos, server_.ckick_margin);
+  } else if (m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight) {
+    pos = Pitch::goal_kick_spot(pos);
+  } else if (m == PlayMode::KickInLeft || m == PlayMode::KickInRight) {
+    pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength), (pos.y < 0 ? -1.0 : 1.0) * Pitch::kHalfWidth};
+  } else if (m != PlayMode::AfterGoalLeft && m != PlayMode::AfterGoalRight) {
+    pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength),
+           std::clamp(pos.y, -Pitch::kHalfWidth, Pitch::kHalfWidth)};
+  }
+  ball_reset(ball_, pos, iso(sigma), Vec2{}, iso(0.01));
+  ball_.known = true;
+}
+
 void WorldModel::on_hear(const protocol::Hear& hear) {
   ++stats_.hears;
   using From = protocol::Hear::From;
   if (hear.from == From::Referee && hear.message) {
     const std::string& m = *hear.message;
     if (auto pm = play_mode_from_string(m)) {
-      mode_ = *pm;
+      set_play_mode(*pm);
     } else if (m.rfind("goal_l_", 0) == 0 || m.rfind("goal_r_", 0) == 0) {
       const bool left = m[5] == 'l';
       int n = 0;
       for (char c : m.substr(7))
         if (c >= '0' && c <= '9') n = n * 10 + (c - '0');
       (left ? score_l_ : score_r_) = n;
-      mode_ = left ? PlayMode::AfterGoalLeft : PlayMode::AfterGoalRight;
+      set_play_mode(left ? PlayMode::AfterGoalLeft : PlayMode::AfterGoalRight);
     } else if (m == "half_time" || m == "time_extended") {
       mode_ = PlayMode::BeforeKickOff;
     } else if (m == "time_up" || m == "time_up_without_a_team") {

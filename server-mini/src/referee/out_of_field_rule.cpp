@@ -48,14 +48,11 @@ void OutOfFieldRule::analyse(Match& m) {
   // Goal line outside the goal (GoalRule runs first and handles the goal mouth).
   const Side defender = b.x < 0 ? Side::Left : Side::Right;
   const Side attacker = opposite(defender);
-  const double sx = b.x < 0 ? -1.0 : 1.0;
-  const double sy = b.y < 0 ? -1.0 : 1.0;
   if (toucher && toucher->side == defender) {
-    m.place_ball(
-        Vec2{sx * (Pitch::kHalfLength - sp.ckick_margin), sy * (Pitch::kHalfWidth - sp.ckick_margin)});
+    m.place_ball(Pitch::corner_kick_spot(b, sp.ckick_margin));
     m.change_mode(sided(PlayMode::CornerKickLeft, attacker));
   } else {
-    m.place_ball(Vec2{sx * (Pitch::kHalfLength - Pitch::kGoalAreaLength), sy * Pitch::kGoalAreaHalfWidth});
+    m.place_ball(Pitch::goal_kick_spot(b));
     m.change_mode(sided(PlayMode::GoalKickLeft, defender));
   }
 }

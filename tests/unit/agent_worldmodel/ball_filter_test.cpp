@@ -501,5 +501,44 @@ TEST(BallFilter, GaussianSeeProtocol19) {
   EXPECT_LT(s.vel, 0.1);
 }
 
+TEST(BallFilter, AStoppageStopsTheBallWhereTheRefereePlacesIt) {
+  // A ball rolling fast towards the right corner, seen for 12 cycles from 20 m. Then the referee
+  // announces a stoppage: rcssserver places the ball at rest, so the estimate stops too (at the
+  // spot the mode gives), instead of flying on through the set play.
+  Scenario sc;
+  sc.observer = Vec2{30.0, 15.0};
+  sc.ball = Vec2{40.0, 20.0};
+  sc.ball_vel = Vec2{1.2, 1.0};
+  sc.cycles = 12;
+  WorldModel flying;
+  run(sc, 7, &flying);
+  ASSERT_TRUE(flying.ball().known);
+  ASSERT_GT(flying.ball().state.vel.length(), 0.8);
+  const auto after = [&](const char* referee) {
+    WorldModel wm = flying;
+    protocol::Hear h;
+    h.message = referee;
+    h.quoted = false;
+    wm.on_hear(h);
+    return wm.ball();
+  };
+  const auto corner = after("corner_kick_l");
+  EXPECT_LT(corner.state.vel.length(), 1e-9);
+  EXPECT_LT(corner.vel_sigma, 0.02);
+  EXPECT_LT(corner.state.pos.dist(Pitch::corner_kick_spot({1.0, 1.0}, ServerParams{}.ckick_margin)), 1e-9);
+  const auto goal_kick = after("goal_kick_r");
+  EXPECT_LT(goal_kick.state.pos.dist(Vec2{47.0, 9.16}), 1e-9);
+  const auto kick_in = after("kick_in_r");
+  EXPECT_DOUBLE_EQ(kick_in.state.pos.y, Pitch::kHalfWidth);
+  EXPECT_NEAR(kick_in.state.pos.x, flying.ball().state.pos.x, 1e-9);
+  // A foul's (or a catch's) free kick: at rest where it is.
+  const auto foul = after("foul_charge_l");
+  EXPECT_LT(foul.state.vel.length(), 1e-9);
+  EXPECT_LT(foul.state.pos.dist(flying.ball().state.pos), 1e-9);
+  EXPECT_LT(after("kick_off_r").state.pos.length(), 1e-9);
+  // play_on changes nothing.
+  EXPECT_LT(after("play_on").state.vel.dist(flying.ball().state.vel), 1e-9);
+}
+
 }  // namespace
 }  // namespace unison

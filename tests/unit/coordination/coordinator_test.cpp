@@ -494,9 +494,16 @@ TEST(PassPlayed, OurRestartKickerHandsTheBallItDribbledToTheTeammateItsViewSends
   const auto to = handoff_after_kick(view(4, t, foot), kicked, decay, m, test::formations(), CoordParams{});
   ASSERT_TRUE(to.has_value());
   EXPECT_EQ(*to, Unum{9});
-  auto stopped = view(4, t, foot);
-  stopped.mode = PlayMode::KickInLeft;
-  EXPECT_FALSE(handoff_after_kick(stopped, kicked, decay, m, test::formations(), CoordParams{}));
+  // The kick-in itself (our set play: play_on from the next cycle) is handed off alike, not the
+  // opponents' restart nor our goal kick (its ball is in play only outside the penalty area).
+  const auto in_mode = [&](PlayMode mode) {
+    auto v = view(4, t, foot);
+    v.mode = mode;
+    return handoff_after_kick(v, kicked, decay, m, test::formations(), CoordParams{});
+  };
+  EXPECT_EQ(in_mode(PlayMode::KickInLeft), std::optional<Unum>{9});
+  EXPECT_FALSE(in_mode(PlayMode::KickInRight));
+  EXPECT_FALSE(in_mode(PlayMode::GoalKickLeft));
   // Next cycle, having heard the pass claim: 9 goes to the ball although it is slow and does not
   // head for it, 6 yields to the claim although the kicker is barred from the ball.
   t[1].restart = RestartKick::Done;

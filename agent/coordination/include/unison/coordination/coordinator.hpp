@@ -106,6 +106,8 @@ std::optional<double> claim_after_kick(const TeamView& own, const BallState& kic
 /// Our restart kicker's handoff: the kick that ends its legal touches (rcssserver's free_kick_fault
 /// bars it until another player touched the ball) gives the ball to the teammate that the own view,
 /// with the ball one step on and the kicker barred, sends to it (nullopt: nobody, or more than one).
+/// That kick is the second of a compound kick in play_on, or the set play's kick itself (in our
+/// restart mode, a goal kick's excepted: its ball is in play only outside the penalty area).
 /// The kicker says it as a pass to that teammate, which then goes to the ball (pass_played) while
 /// the others yield to the pass claim: without it they decide from views that have not all seen
 /// the kick, and nobody went for the first cycles (8 games: 76 such cycles).

@@ -83,6 +83,10 @@ struct WorldModelConfig {
   /// A sighting inconsistent with an estimate taken from a say is folded in as an unseen kick
   /// since that say (as after our own sightings) instead of restarting with zero velocity.
   bool soft_reset_after_heard = true;
+  /// The referee's announcement of a stoppage stops the ball (rcssserver places it, at rest) and
+  /// puts it where the mode says: the centre, the corner or goal-kick spot, the touch line.
+  /// Without it an estimate seen last in flight flies on through the set play.
+  bool ball_stops_with_play = true;
 };
 
 /// Our own state: core/model's PlayerState (global pos/vel/body, neck relative to body, stamina).
@@ -209,6 +213,7 @@ class WorldModel {
 
  private:
   void predict_step();
+  void set_play_mode(PlayMode m);
   void update_self_from_sense_body(const protocol::SenseBody& sb);
   void localize_from_see(const protocol::See& see);
   void update_ball_from_see(const protocol::See& see);

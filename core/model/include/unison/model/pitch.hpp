@@ -96,6 +96,17 @@ struct Pitch {
     const double s = side == Side::Right ? 1.0 : -1.0;
     return {s * (kHalfLength - kPenaltySpotDist), 0.0};
   }
+  /// Where rcssserver puts the ball for a corner kick, by the corner nearest `ball` (the point
+  /// where it went out): ckick_margin inside both lines.
+  static Vec2 corner_kick_spot(Vec2 ball, double ckick_margin) {
+    return {(ball.x < 0 ? -1.0 : 1.0) * (kHalfLength - ckick_margin),
+            (ball.y < 0 ? -1.0 : 1.0) * (kHalfWidth - ckick_margin)};
+  }
+  /// Where rcssserver puts the ball for a goal kick: the goal area's front corner on `ball`'s side.
+  static Vec2 goal_kick_spot(Vec2 ball) {
+    return {(ball.x < 0 ? -1.0 : 1.0) * (kHalfLength - kGoalAreaLength),
+            (ball.y < 0 ? -1.0 : 1.0) * kGoalAreaHalfWidth};
+  }
   /// The goal mouth of `side`'s goal on the goal line, top post end to bottom post end [m].
   static Segment goal_mouth(Side side, const ServerParams& sp);
   /// The 4 goal posts as rcssserver collides with them (object.cpp nearestPost()): circles of
