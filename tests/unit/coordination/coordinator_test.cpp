@@ -634,3 +634,68 @@ TEST(RestartKicker, TheKickerOfOurRestartIsBarredFromTheBallUntilAnotherTouchesI
 
 }  // namespace
 }  // namespace unison::coordination
+
+// ------------------------------------------------ a tackler's say: frozen for tackle_cycles
+#include "unison/base/rng.hpp"
+#include "unison/server/match.hpp"
+#include "unison/server/sensors.hpp"
+#include "unison/worldmodel/say_codec.hpp"
+
+namespace unison::coordination {
+namespace {
+
+TEST(Coordinator, ATeammateThatSaidItTackledIsLeftOutOfTheBallForTackleCycles) {
+  test::Env env;
+  // 9 watches the ball 6 m ahead; 11 stands at it. Without a say, 11 handles the ball in 9's
+  // view. 11 says it tackled: it is frozen (a tackle's effect on the ball is not said), so 9
+  // goes to the ball, until tackle_cycles after the say.
+  SeededRng rng(5);
+  server::Match m(ServerParams{}, rng);
+  m.change_mode(PlayMode::PlayOn);
+  m.team(Side::Left).name = "Unison";
+  PlayerState& me = m.add_player(PlayerId{Side::Left, 9}, false);
+  me.pos = {10.0, 5.0};
+  PlayerState& mate11 = m.add_player(PlayerId{Side::Left, 11}, false);
+  mate11.pos = {15.6, 5.2};
+  m.ball().pos = {16.0, 5.0};
+  server::SensorState s;
+  s.synch_see = true;
+  WorldModel wm{WorldModelConfig{}};
+  wm.set_team_name("Unison");
+  wm.set_identity(Side::Left, 9, false);
+  protocol::Hear play_on;
+  play_on.message = "play_on";
+  play_on.quoted = false;
+  wm.on_hear(play_on);
+  const auto step = [&] {
+    m.step();
+    PlayerState& p = *m.player(PlayerId{Side::Left, 9});
+    wm.on_sense_body(server::make_sense_body(m, p, s));
+    wm.on_see(server::make_see(m, p, s, rng));
+  };
+  for (int i = 0; i < 6; ++i) step();
+  ASSERT_TRUE(wm.ball().known);
+  const auto my_task = [&] {
+    Coordinator c(test::formations(), env.proj, std::nullopt);
+    const auto d = c.decide(wm, true);
+    return d.mine.task;
+  };
+  EXPECT_FALSE(is_ball_handling(my_task()));
+  SayIntent tackled;
+  tackled.frozen = true;
+  protocol::Hear say;
+  say.from = protocol::Hear::From::Teammate;
+  say.unum = Unum{11};
+  say.time = wm.time();
+  say.message = encode_say(TeamSay{mate11.pos, m.ball().pos, Vec2{}, false, tackled});
+  wm.on_hear(say);
+  EXPECT_EQ(my_task(), Task::Go2Ball);
+  const int tackle_cycles = ServerParams{}.tackle_cycles;
+  for (int i = 1; i < tackle_cycles; ++i) step();
+  EXPECT_EQ(my_task(), Task::Go2Ball);
+  step();  // tackle_cycles after the say: 11 may play again
+  EXPECT_FALSE(is_ball_handling(my_task()));
+}
+
+}  // namespace
+}  // namespace unison::coordination
