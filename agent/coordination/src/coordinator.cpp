@@ -323,12 +323,8 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
       continue;
     }
     const auto& h = wm.heard(u);
-    mem_.frozen[static_cast<std::size_t>(u)] = false;
     if (!comm || !h || !h->say || !h->say->intent) continue;
     const int age = static_cast<int>(wm.time() - h->time);
-    // A tackler is frozen for tackle_cycles after the cycle it said so in.
-    mem_.frozen[static_cast<std::size_t>(u)] =
-        h->say->intent->frozen && age >= 0 && age < wm.server_params().tackle_cycles;
     if (age < 0 || age > params_.view.claim_max_age) continue;
     if (h->say->intent->handling && withdrawn(age)) continue;
     c = Claim{age, h->say->intent->handling, static_cast<double>(h->say->intent->cost),

@@ -58,8 +58,7 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
       m.frozen = wm.self().tackle_expires > 0;
     } else if (const auto* e = best[iu]; e && e->age <= p.mate_max_age) {
       m.goalie = e->goalie;
-      // Seen tackling, or said it tackled: frozen for tackle_cycles.
-      m.frozen = (e->tackling && e->age <= 2) || mem.frozen[iu];
+      m.frozen = e->tackling && e->age <= 2;  // seen tackling: frozen for tackle_cycles
       m.state.pos = e->pos;
       m.state.vel = e->vel;
       // Unknown body: the direction it moves in, else towards the ball.

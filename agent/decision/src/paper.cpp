@@ -315,11 +315,7 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // teammate per cycle, so a round-robin say would hide the kick from half of the team (the pass
   // receiver among them).
   const bool rr_silent = !handles && !coordination::handler_slot(wm.time()) && paper_mate_holds_;
-  // A tackle freezes the tackler for tackle_cycles: it says so at once (SayIntent::frozen), so that
-  // the teammates, which cannot know it otherwise unless they saw it, go to the ball instead.
-  const bool tackles = d.action == "tackle";
-  const bool frozen = tackles || wm.self().tackle_expires > 0;
-  if (!passes && !challenges && !kicks_away && !tackles &&
+  if (!passes && !challenges && !kicks_away &&
       (rr_silent || !coordination::speaks_now(wm.time(), wm.unum(), handles))) {
     coord_->note_said(std::nullopt, wm.time());
     pass_announced_.reset();
@@ -362,10 +358,6 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
     if (passes) in.pass_to = paper_partner_;
   }
   if (handoff) in = SayIntent{true, 0, handoff};
-  if (frozen) {
-    in = SayIntent{};
-    in.frozen = true;
-  }
   pass_announced_.reset();
   if (in.pass_to && !handoff && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
   s.intent = in;

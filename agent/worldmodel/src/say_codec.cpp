@@ -53,9 +53,7 @@ Vec2 unpack_pos(std::uint64_t k) {
 
 char intent_char(const SayIntent& i) {
   std::uint64_t k = 70;
-  if (i.frozen) {
-    k = kSayIntentMaxCost + 1;
-  } else if (i.pass_to && *i.pass_to >= 1 && *i.pass_to <= 11) {
+  if (i.pass_to && *i.pass_to >= 1 && *i.pass_to <= 11) {
     k = 58 + static_cast<std::uint64_t>(*i.pass_to);
   } else if (i.handling) {
     k = static_cast<std::uint64_t>(std::clamp(i.cost, 0, kSayIntentMaxCost));
@@ -69,8 +67,6 @@ std::optional<SayIntent> intent_of(char c) {
   if (k <= static_cast<std::size_t>(kSayIntentMaxCost)) {
     i.handling = true;
     i.cost = static_cast<int>(k);
-  } else if (k == static_cast<std::size_t>(kSayIntentMaxCost) + 1) {
-    i.frozen = true;
   } else if (k < 70) {
     i.handling = true;
     i.pass_to = static_cast<Unum>(k - 58);

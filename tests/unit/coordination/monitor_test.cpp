@@ -130,7 +130,7 @@ namespace {
 TEST(SayCodec, IntentRoundTripsInTheTenthCharacter) {
   int checked = 0;
   for (bool ball : {false, true}) {
-    for (int kind = 0; kind < 5; ++kind) {
+    for (int kind = 0; kind < 4; ++kind) {
       TeamSay s{{-20.4, 13.2}, std::nullopt, std::nullopt, kind == 3};
       if (ball) {
         s.ball = Vec2{5.0, -6.2};
@@ -143,8 +143,6 @@ TEST(SayCodec, IntentRoundTripsInTheTenthCharacter) {
       } else if (kind == 2) {
         in.handling = true;
         in.pass_to = Unum{11};
-      } else if (kind == 4) {
-        in.frozen = true;  // the tackler
       }
       s.intent = in;
       const std::string text = encode_say(s);

@@ -96,7 +96,6 @@ struct ViewMemory {
   std::array<int, kMaxPlayers + 1> handling_for{};                     ///< Mate::handling_for
   std::array<bool, kMaxPlayers + 1> dead{};                            ///< left out of the assignment
   std::array<bool, kMaxPlayers + 1> stuck{};                           ///< announced (say) or own detection
-  std::array<bool, kMaxPlayers + 1> frozen{};  ///< said it tackled less than tackle_cycles ago (SayIntent)
   std::array<std::optional<Claim>, kMaxPlayers + 1> claim{};  ///< fresh said intents (the own: last said)
   int setplay_elapsed = 0;
   Unum restart_kicker = 0;    ///< took our last restart kick, nobody else touched the ball since (0: none)

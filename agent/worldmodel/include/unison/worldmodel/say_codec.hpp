@@ -9,10 +9,9 @@
 //   'U' / 'V': the same two layouts from a sender that believes itself stuck (coordination: the
 //   paper's stuck robot "is posted among the robots"; Δ-based detection in agent/coordination)
 //   optionally one more character (10 at most, say_msg_size): the sender's intent, a key feature
-//   of the paper's coordination (SayIntent): value 0..57 = handling the ball (go2ball or with the
-//   ball) at that many predicted cycles (capped at 57), 58 = frozen by its tackle (not handling;
-//   for tackle_cycles from the say), 59..69 = passing to teammate value - 58, 70 = not handling
-//   the ball. Messages without it decode with intent = nullopt.
+//   of the paper's coordination (SayIntent): value 0..58 = handling the ball (go2ball or with the
+//   ball) at that many predicted cycles (capped at 58), 59..69 = passing to teammate value - 58,
+//   70 = not handling the ball. Messages without it decode with intent = nullopt.
 // Frame: global (rcssserver's left-team frame), so both sides decode the same numbers.
 
 #include <optional>
@@ -27,12 +26,11 @@ namespace unison {
 /// What the sender is doing with the ball (agent/coordination: claims on the ball, the pass partner).
 struct SayIntent {
   bool handling = false;  ///< executes a ball-handling task (go2ball, pass2player, dribble, ...)
-  int cost = 0;           ///< [cycles, 0..57] its predicted cost c(r, a) for it (0 when holding the ball)
+  int cost = 0;           ///< [cycles, 0..58] its predicted cost c(r, a) for it (0 when holding the ball)
   std::optional<Unum> pass_to{};  ///< pass2player: the receiver it chose (implies handling, cost 0)
-  bool frozen = false;  ///< it tackled: frozen for tackle_cycles from the say (not handling, no action)
   friend bool operator==(const SayIntent&, const SayIntent&) = default;
 };
-inline constexpr int kSayIntentMaxCost = 57;
+inline constexpr int kSayIntentMaxCost = 58;
 
 /// The key features a teammate broadcasts (the coordination issue reads them as evidence).
 struct TeamSay {
