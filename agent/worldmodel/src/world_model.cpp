@@ -695,7 +695,8 @@ void WorldModel::set_play_mode(PlayMode m) {
   } else if (m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight) {
     pos = Pitch::goal_kick_spot(pos);
   } else if (m == PlayMode::KickInLeft || m == PlayMode::KickInRight) {
-    pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength), (pos.y < 0 ? -1.0 : 1.0) * Pitch::kHalfWidth};
+    pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength),
+           (pos.y < 0 ? -1.0 : 1.0) * Pitch::kHalfWidth};
   } else if (m != PlayMode::AfterGoalLeft && m != PlayMode::AfterGoalRight) {
     pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength),
            std::clamp(pos.y, -Pitch::kHalfWidth, Pitch::kHalfWidth)};

@@ -36,8 +36,8 @@
 //      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
 //      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one. While
 //      the ball is still at the kicker's foot (its compound kick) nobody takes the ball over from it.
-//      The kick that leaves it is said as a pass to the teammate its own view sends to the ball
-//      (handoff_after_kick).
+//      The kick that leaves it (the set play's own kick, or the second of a compound one) is said
+//      as a pass to the teammate its own view sends to the ball (handoff_after_kick).
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 

@@ -95,7 +95,8 @@ struct CoordParams {
                                       ///  that teammate's claim must have been heard if it goes)
   bool claim_after_kick = true;       ///< a shot's or clearance's kicker says whether it chases the ball
                                       ///  it sent (claim_after_kick in coordinator.hpp)
-  bool restart_handoff = true;        ///< our restart kicker says the kick that leaves it as a pass to the
+  bool restart_handoff = true;        ///< our restart kicker says the kick that leaves it (the set play's
+                                      ///  kick, or the second of a compound one) as a pass to the
                                       ///  teammate its view sends to the ball (handoff_after_kick)
   Method method = Method::Greedy;
 };
