@@ -694,12 +694,10 @@ void WorldModel::set_play_mode(PlayMode m) {
     pos = Pitch::corner_kick_spot(pos, server_.ckick_margin);
   } else if (m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight) {
     pos = Pitch::goal_kick_spot(pos);
-  } else if (m == PlayMode::KickInLeft || m == PlayMode::KickInRight) {
-    pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength),
-           (pos.y < 0 ? -1.0 : 1.0) * Pitch::kHalfWidth};
   } else if (m != PlayMode::AfterGoalLeft && m != PlayMode::AfterGoalRight) {
-    pos = {std::clamp(pos.x, -Pitch::kHalfLength, Pitch::kHalfLength),
-           std::clamp(pos.y, -Pitch::kHalfWidth, Pitch::kHalfWidth)};
+    pos = Pitch::field().clamp(pos);
+    if (m == PlayMode::KickInLeft || m == PlayMode::KickInRight)
+      pos.y = (pos.y < 0 ? -1.0 : 1.0) * Pitch::kHalfWidth;
   }
   ball_reset(ball_, pos, iso(sigma), Vec2{}, iso(0.01));
   ball_.known = true;
