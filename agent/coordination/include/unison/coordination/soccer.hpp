@@ -67,7 +67,9 @@ struct CoordParams {
   double home_stability_bonus = 0.5;  ///< [cycles] the same for offer/mark/block/gohome
   double go2ball_tie_cycles = 0.5;    ///< [cycles] go2ball costs within this + go2ball_tie_share x the
                                       ///  least are near ties: last cycle's handler goes, else the
-                                      ///  lower number (greedy only; both 0: the plain argmin)
+                                      ///  lower number (greedy only; both 0: the plain argmin; a wider
+                                      ///  window, 1.0 + 0.2, was measured over 16 games: exactly one
+                                      ///  on the ball 97.13% against 97.36% on the same seeds)
   double go2ball_tie_share = 0.1;     ///< see go2ball_tie_cycles
   int control_margin = 1;             ///< [cycles] we control the ball when our reach <= theirs + this
   int setplay_wait = 15;              ///< [cycles] our set-play kicker waits this long before kicking
@@ -86,8 +88,13 @@ struct CoordParams {
                                       ///  restart kicker's bar)
   int takeover_belief = 1;            ///< [cycles] the own view's handler that said no claim is taken over
                                       ///  only after it was believed to handle the ball this long (2 was
-                                      ///  measured over 3 games: more than one on the ball 2.09 -> 1.69 %,
-                                      ///  none 1.12 -> 1.59 %, exactly one unchanged, fewer goals)
+                                      ///  measured over 16 games, seeds 1-16: more than one on the ball
+                                      ///  1.31 -> 1.19 %, none 1.31 -> 1.54 %, exactly one 97.36 ->
+                                      ///  97.27 %; so was a taker that says its claim and goes only
+                                      ///  next cycle: 1.01 % / 1.71 % / 97.29 %. Of 279 takeovers in 6
+                                      ///  games 179 ran beside another player (the silent handler had
+                                      ///  started just then), but waiting leaves the ball to nobody
+                                      ///  more often than that)
   bool takeover_skips_yields = true;  ///< a cycle in which the own view's handler said no claim while
                                       ///  another's stood does not count towards takeover_belief
   int silent_yield_max = 2;           ///< [cycles] a newcomer yields to a teammate that goes in the
