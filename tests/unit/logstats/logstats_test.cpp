@@ -717,4 +717,7 @@ TEST(LogstatsHand, DirectionAndShotGeometry) {
   // Reach under decay 0.94: 1.3 m/cycle covers 21.7 m, not 25.
   EXPECT_FALSE(is_shot(Side::Left, 27.5, 0, 1.3, 0));
   EXPECT_TRUE(is_shot(Side::Left, 32.5, 0, 1.3, 0));
+  // The game's decay (server_param ball_decay): at 0.9 the same kick covers only 13 m.
+  EXPECT_TRUE(is_shot(Side::Left, 40.0, 0, 1.3, 0, 0.9));
+  EXPECT_FALSE(is_shot(Side::Left, 32.5, 0, 1.3, 0, 0.9));
 }

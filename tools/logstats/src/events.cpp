@@ -134,15 +134,15 @@ Direction direction_of(Side side, double x1, double y1, double x2, double y2) {
   return a < 0 ? Direction::Left : Direction::Right;
 }
 
-bool is_shot(Side attacker, double x, double y, double vx, double vy) {
+bool is_shot(Side attacker, double x, double y, double vx, double vy, double ball_decay) {
   const double s = attacker == Side::Right ? -1.0 : 1.0;
   // In the attacker's frame the goal is at +52.5.
   const double ax = s * x, ay = s * y, avx = s * vx, avy = s * vy;
   if (avx <= 0.0 || std::hypot(avx, avy) < kShotMinSpeed) return false;
   const double gx = Pitch::kHalfLength;
   if (std::hypot(gx - ax, ay) > kShotMaxDist) return false;
-  // Ball travel under rcssserver's decay: v / (1 - decay) along the kick direction in the limit.
-  const double reach_x = avx / (1.0 - kBallDecay);
+  // Ball travel under the decay: v / (1 - decay) along the kick direction in the limit.
+  const double reach_x = avx / (1.0 - ball_decay);
   if (reach_x < gx - ax) return false;
   const double y_at_line = ay + avy * (gx - ax) / avx;
   return std::abs(y_at_line) <= kGoalHalfWidth + kShotMouthMargin;
@@ -170,8 +170,8 @@ std::vector<Event> extract_events(const GameLog& game, const std::vector<Touch>&
   for (std::size_t i = 0; i < touches.size(); ++i) {
     const Touch& a = touches[i];
     if (contested(a.frame)) continue;
-    const bool shot =
-        a.kind != TouchKind::Catch && is_shot(a.player.side, a.ball_x, a.ball_y, a.ball_vx, a.ball_vy);
+    const bool shot = a.kind != TouchKind::Catch && is_shot(a.player.side, a.ball_x, a.ball_y, a.ball_vx,
+                                                            a.ball_vy, game.server.ball_decay);
     const std::size_t end = i + 1 < touches.size() ? touches[i + 1].frame : game.frames.size();
     // Did the play stop between A's touch and B's step? Frames a.frame .. end-1: the last of them
     // is the show B's command was answered from, so a B that restarts play (a set piece) sees it.

@@ -28,7 +28,7 @@
 //    the touches of one step are ordered l1..l11, r1..r11. A step in which both teams touched
 //    the ball is contested: it ends A's chain without a pass or interception (a shot still fails
 //    there) and starts no event itself (loganalyzer3 makes such a step's possession neutral too).
-// A kick is a Shoot when, with rcssserver's ball decay, the ball heads into the opponent goal
+// A kick is a Shoot when, with the game's ball decay, the ball heads into the opponent goal
 // mouth (widened by kShotMouthMargin) and would reach the goal line, from within kShotMaxDist.
 
 #include <cstdint>
@@ -88,12 +88,13 @@ struct Event {
 inline constexpr double kDribbleMinDist = 3.0;   ///< [m] ball travel between own touches for a dribble
 inline constexpr double kShotMaxDist = 35.0;     ///< [m] from the goal centre
 inline constexpr double kShotMouthMargin = 1.5;  ///< [m] added to each side of the 14.02 m mouth
-inline constexpr double kBallDecay = 0.94;       ///< rcssserver ball_decay default
 
 /// Direction of the move (x1,y1) -> (x2,y2) for a team on `side` (front within +-45 deg).
 Direction direction_of(Side side, double x1, double y1, double x2, double y2);
-/// Whether a kick from (x,y) with velocity (vx,vy) [m/cycle] is a shot at the goal `side` attacks.
-bool is_shot(Side attacker, double x, double y, double vx, double vy);
+/// Whether a kick from (x,y) with velocity (vx,vy) [m/cycle] is a shot at the goal `side` attacks,
+/// the ball slowing by `ball_decay` per cycle (the game's server_param, GameLog::server).
+bool is_shot(Side attacker, double x, double y, double vx, double vy,
+             double ball_decay = ServerParams{}.ball_decay);
 
 /// The events of the successful touches (see the header comment), in time order.
 std::vector<Event> extract_events(const GameLog& game, const std::vector<Touch>& touches);
