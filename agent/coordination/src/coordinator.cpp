@@ -42,6 +42,10 @@ bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, con
   return passer->state.pos.dist(own.ball.pos + vel) > reach;
 }
 
+bool kicker_claims_free_ball(const Mate& kicker) {
+  return kicker.claim && kicker.claim->age == 0 && kicker.claim->handling && !kicker.claim->pass_to;
+}
+
 bool yields_to_standing_claim(const TeamView& own, Unum u) {
   if (!own.claims_on) return false;
   const Mate* x = own.mate(u);
@@ -428,6 +432,7 @@ void Coordinator::update_restart_kicker(const WorldModel& wm, TeamView& own, boo
   }
   if (k != me && wm.self().state.pos.dist(own.ball.pos) < params_.touch_dist) touched = true;
   const Mate* kicker = own.mate(k);
+  if (k != me && mem_.restart_left && kicker && kicker_claims_free_ball(*kicker)) touched = true;
   if (touched || !kicker) {
     mem_.restart_kicker = 0;
     mem_.restart_left = false;

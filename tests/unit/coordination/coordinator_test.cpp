@@ -524,6 +524,23 @@ TEST(PassPlayed, OurRestartKickerHandsTheBallItDribbledToTheTeammateItsViewSends
               std::string(task_name(d9.mine.task)).c_str(), std::string(task_name(d6.mine.task)).c_str());
 }
 
+TEST(RestartKicker, AKickerThatClaimsTheBallAgainSawAnotherTouchIt) {
+  // 9's restart kick left it: in 7's view it is barred (RestartKick::Done) until another player
+  // touches the ball. 9's own view bars it alike, so a claim on the ball from 9 means that its
+  // view saw the touch that 7's missed: 7 lifts the bar (Coordinator::decide). Its handoff (a
+  // pass claim), an older claim or a say that it does not handle the ball lift nothing.
+  Mate k = mate(9, {0.5, 0});
+  EXPECT_FALSE(kicker_claims_free_ball(k));
+  k.claim = Claim{0, true, 4.0, std::nullopt};
+  EXPECT_TRUE(kicker_claims_free_ball(k));
+  k.claim = Claim{0, true, 0.0, Unum{7}};
+  EXPECT_FALSE(kicker_claims_free_ball(k));
+  k.claim = Claim{1, true, 4.0, std::nullopt};
+  EXPECT_FALSE(kicker_claims_free_ball(k));
+  k.claim = Claim{0, false, 0.0, std::nullopt};
+  EXPECT_FALSE(kicker_claims_free_ball(k));
+}
+
 }  // namespace
 }  // namespace unison::coordination
 

@@ -34,7 +34,8 @@
 //      (claim_after_kick): a claim the others yield to next cycle, as to any other.
 //    * Our restart kicker (RestartKick) is barred from the ball in every view until another
 //      player touched it (rcssserver's free_kick_fault), so a teammate goes to a restart kick
-//      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one. While
+//      played ahead (a kick-off or free-kick dribble) instead of the kicker and a second one; a claim
+//      on the ball said by the kicker lifts its bar (its own view saw the touch this one missed). While
 //      the ball is still at the kicker's foot (its compound kick) nobody takes the ball over from it.
 //      The kick that leaves it (the set play's own kick, or the second of a compound one) is said
 //      as a pass to the teammate its own view sends to the ball (handoff_after_kick).
@@ -87,6 +88,11 @@ struct TeamDecision {
 /// the receiver goes to the ball although its view may still show the passer at it (communication
 /// on only).
 bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p);
+
+/// Our restart kicker, barred in this view since its kick left it (RestartKick::Done), said last
+/// cycle that it handles the ball (not a pass): its own view, in which the bar bars its claim, saw
+/// another player touch the ball, which this view missed. The bar is lifted here too.
+bool kicker_claims_free_ball(const Mate& kicker);
 
 /// Whether teammate u, in the view `own` with the said claims on, said no claim on the ball while
 /// another teammate's stood (a pass claim is none): u yields to that claim whatever its own view
