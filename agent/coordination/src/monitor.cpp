@@ -79,6 +79,8 @@ std::vector<Unum> DeadDetector::dead_list() const {
 
 bool handler_slot(Cycle time) { return time % 3 != 0; }
 
+bool speaks_in_their_set_play(Cycle time, Unum me) { return static_cast<Unum>(time % kMaxPlayers) + 1 == me; }
+
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball) {
   if (handler_slot(time)) return i_handle_ball;
   return static_cast<Unum>((time / 3) % kMaxPlayers) + 1 == me;
