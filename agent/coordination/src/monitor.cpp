@@ -79,11 +79,11 @@ std::vector<Unum> DeadDetector::dead_list() const {
 
 bool handler_slot(Cycle time) { return time % 3 != 0; }
 
-bool speaks_in_their_set_play(Cycle time, Unum me) { return static_cast<Unum>(time % kMaxPlayers) + 1 == me; }
-
-bool speaks_now(Cycle time, Unum me, bool i_handle_ball) {
+bool speaks_now(Cycle time, Unum me, bool i_handle_ball, bool ball_handled) {
+  const auto turn_of = [me](Cycle k) { return static_cast<Unum>(k % kMaxPlayers) + 1 == me; };
+  if (!ball_handled) return turn_of(time);
   if (handler_slot(time)) return i_handle_ball;
-  return static_cast<Unum>((time / 3) % kMaxPlayers) + 1 == me;
+  return turn_of(time / 3);
 }
 
 std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const BallState& ball,

@@ -314,15 +314,15 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // its kick is said whatever the schedule (kicks_away, a pass), and a listener hears only one
   // teammate per cycle, so a round-robin say would hide the kick from half of the team (the pass
   // receiver among them).
-  const bool rr_silent = !handles && !coordination::handler_slot(wm.time()) && paper_mate_holds_;
-  // Not play_on and not our restart (their set play, a stoppage): nobody handles the ball.
-  // Measured over 32 games (seeds 1-32): one on the ball 97.51 -> 97.63%, pass-match 81.9 -> 83.6%.
-  const bool their_set_play =
-      wm.play_mode() != PlayMode::PlayOn && !coordination::our_restart(wm.play_mode(), wm.side());
-  const bool scheduled = their_set_play
-                             ? coordination::speaks_in_their_set_play(wm.time(), wm.unum())
-                             : !rr_silent && coordination::speaks_now(wm.time(), wm.unum(), handles);
-  if (!passes && !challenges && !kicks_away && !scheduled) {
+  // Not play_on and not our restart (their set play, a stoppage): nobody handles the ball, and
+  // every cycle goes round-robin (speaks_now). Measured over 32 games (seeds 1-32): one on the
+  // ball 97.51 -> 97.63%, pass-match 81.9 -> 83.6%.
+  const bool ball_handled =
+      wm.play_mode() == PlayMode::PlayOn || coordination::our_restart(wm.play_mode(), wm.side());
+  const bool rr_silent =
+      ball_handled && !handles && !coordination::handler_slot(wm.time()) && paper_mate_holds_;
+  if (!passes && !challenges && !kicks_away &&
+      (rr_silent || !coordination::speaks_now(wm.time(), wm.unum(), handles, ball_handled))) {
     coord_->note_said(std::nullopt, wm.time());
     pass_announced_.reset();
     return;

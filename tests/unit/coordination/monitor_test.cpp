@@ -102,15 +102,15 @@ TEST(SpeakSchedule, TheBallHandlerTwoCyclesOfThreeOneRoundRobinSpeakerOnTheThird
   std::printf("%d cycles: exactly one speaker each\n", checked);
 }
 
-TEST(SpeakSchedule, InTheirSetPlayEveryCycleHasOneSpeakerAndEachTurnComesWithinElevenCycles) {
+TEST(SpeakSchedule, WithoutABallHandlerEveryCycleHasOneSpeakerAndEachTurnComesWithinElevenCycles) {
   for (Cycle t = 1; t < 200; ++t) {
     int speakers = 0;
-    for (Unum u = 1; u <= kMaxPlayers; ++u) speakers += speaks_in_their_set_play(t, u);
+    for (Unum u = 1; u <= kMaxPlayers; ++u) speakers += speaks_now(t, u, false, false);
     EXPECT_EQ(speakers, 1) << t;
   }
   for (Unum u = 1; u <= kMaxPlayers; ++u) {
     bool spoke = false;
-    for (Cycle t = 100; t < 100 + kMaxPlayers; ++t) spoke = spoke || speaks_in_their_set_play(t, u);
+    for (Cycle t = 100; t < 100 + kMaxPlayers; ++t) spoke = spoke || speaks_now(t, u, false, false);
     EXPECT_TRUE(spoke) << u;
   }
 }

@@ -90,14 +90,13 @@ class DeadDetector {
 /// The speaking schedule: two cycles of three (time % 3 != 0) belong to the teammate handling the
 /// ball (its key features and its claim matter most for who goes to the ball), the third goes
 /// round-robin over the uniform numbers, so that at most one teammate (two when beliefs about the
-/// ball handler differ) speaks per cycle.
-bool speaks_now(Cycle time, Unum me, bool i_handle_ball);
+/// ball handler differ) speaks per cycle. Without a ball handler (`ball_handled` false: the
+/// opponents' set plays and stoppages) every cycle goes round-robin (time % 11), so that when their
+/// kick starts play every view has heard each teammate's position within the last 11 cycles
+/// instead of 33.
+bool speaks_now(Cycle time, Unum me, bool i_handle_ball, bool ball_handled = true);
 /// The cycles that belong to the ball handler (time % 3 != 0).
 bool handler_slot(Cycle time);
-/// The opponents' set plays have no ball handler: every cycle goes round-robin (time % 11), so
-/// that when their kick starts play every view has heard each teammate's position within the
-/// last 11 cycles instead of 33.
-bool speaks_in_their_set_play(Cycle time, Unum me);
 
 /// The ball a kicker tells its teammates in the cycle of its kick (the say is heard next cycle and
 /// the listener moves the said ball one free step: world_model / build_teammate_view): the
