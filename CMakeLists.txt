@@ -16,6 +16,17 @@ option(UNISON_TCMALLOC "Link the match processes with gperftools' tcmalloc_minim
 
 include(cmake/UnisonHelpers.cmake)
 
+# Debug information is most of a build's disk (build/ 1.9 GB): zlib-compressed debug sections
+# halve it, which matters where a CI machine's disk is short (gdb reads them as they are).
+include(CheckCXXCompilerFlag)
+include(CheckLinkerFlag)
+check_cxx_compiler_flag(-gz UNISON_CXX_HAS_GZ)
+check_linker_flag(CXX -gz UNISON_LINKER_HAS_GZ)
+if(UNISON_CXX_HAS_GZ AND UNISON_LINKER_HAS_GZ)
+  add_compile_options(-gz)
+  add_link_options(-gz)
+endif()
+
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
