@@ -10,6 +10,8 @@ fast=0
 [ "${1:-}" = "--fast" ] && fast=1
 jobs="${UNISON_JOBS:-$(nproc)}"
 "$root/scripts/setup.sh"
+# A full disk fails a build midway with "No space left on device": say up front what there is.
+echo "== disk: $(df -Ph "$root" | awk 'NR == 2 {print $4}') free for build/, build-asan/ and build-fuzz/"
 
 echo "== build (build/)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
@@ -39,4 +41,4 @@ for fuzzer in "$root"/build-fuzz/fuzz/*; do
   "$fuzzer" -max_total_time="${UNISON_FUZZ_SECONDS:-60}" -max_len=16384 -print_final_stats=1 \
     "$corpus" $( [ -d "$seeds" ] && echo "$seeds" ) 2>&1 | tail -n 12
 done
-echo "== all tests passed"
+echo "== all tests passed ($(du -sch "$root"/build "$root"/build-asan "$root"/build-fuzz | tail -n 1 | cut -f 1) of builds)"
