@@ -16,8 +16,9 @@ option(UNISON_TCMALLOC "Link the match processes with gperftools' tcmalloc_minim
 
 include(cmake/UnisonHelpers.cmake)
 
-# Debug information is most of a build's disk (build/ 1.9 GB): zlib-compressed debug sections
-# halve it, which matters where a CI machine's disk is short (gdb reads them as they are).
+# Debug information is most of a build's disk: zlib-compressed debug sections take build/ from
+# 2.0 to 0.8 GB (a whole .ci/run from 5.1 to 3.2 GB) at no measurable build time, which matters
+# where a CI machine's disk is short (gdb reads them as they are).
 include(CheckCXXCompilerFlag)
 include(CheckLinkerFlag)
 check_cxx_compiler_flag(-gz UNISON_CXX_HAS_GZ)
