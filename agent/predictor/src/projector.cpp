@@ -39,10 +39,25 @@ Expected<Projector> Projector::load(const std::string& path, const ServerParams&
 
 double Projector::cycles_to_reach(const MotionState& start, const TargetState& target,
                                   const PlayerType& type) const {
-  const ProjectorFeatures f = projector_features(start, target, type, sp_);
+  // P knows targets only as far as its training drew them (learning: max_target_distance), and
+  // flattens out beyond: from 55 m on every target takes it ~60 cycles, so that far players all
+  // look alike. A target farther than kProjectorReliableRun is reached through the point that far
+  // on the straight line, with the target's own arrival state there, plus the rest of the way run
+  // at top speed (continuous at the edge, and growing with the distance as running does).
+  const double top = std::max(0.05, type.real_speed_max(sp_.max_dash_power));
+  const Vec2 rel = target.pos - start.pos;
+  const double d = rel.length();
+  const double edge = kProjectorReliableRun * top;
+  TargetState near = target;
+  double rest = 0.0;
+  if (d > edge) {
+    near.pos = start.pos + rel * (edge / d);
+    rest = (d - edge) / top;
+  }
+  const ProjectorFeatures f = projector_features(start, near, type, sp_);
   std::array<double, 1> out{};
   fast_.predict(f, out);
-  return std::max(0.0, out[0]);
+  return std::max(0.0, out[0]) + rest;
 }
 
 double Projector::cycles_via(const MotionState& start, const TargetState& intermediate,

@@ -112,6 +112,17 @@ class Shipped : public ::testing::Test {
     ASSERT_TRUE(p) << p.error().to_string();
     projector.emplace(std::move(*p));
   }
+  /// The mean cycles core/sim with the server's noise takes from s to t over `runs` seeds.
+  double sim_mean_cycles(const PlayerState& s, const TargetState& t, int runs, std::uint64_t seed) const {
+    double sum = 0;
+    for (int i = 0; i < runs; ++i) {
+      SeededRng rng(seed + static_cast<std::uint64_t>(i));
+      const auto ep = run_projector_episode(sp, type, s, t, rng);
+      EXPECT_TRUE(ep.reached);
+      sum += ep.cycles();
+    }
+    return sum / runs;
+  }
   ServerParams sp;
   PlayerType type = PlayerType::default_type(sp);
   std::optional<Projector> projector;
@@ -128,15 +139,8 @@ TEST_F(Shipped, TenMetreStraightRunMatchesCoreSim) {
   PlayerState s;
   s.id = PlayerId{Side::Left, 1};
   const TargetState t{{10, 0}, Angle{}, 0.0};
-  double sum = 0;
   const int runs = 30;
-  for (int i = 0; i < runs; ++i) {
-    SeededRng rng(100 + static_cast<std::uint64_t>(i));
-    const auto ep = run_projector_episode(sp, type, s, t, rng);
-    ASSERT_TRUE(ep.reached);
-    sum += ep.cycles();
-  }
-  const double sim_mean = sum / runs;
+  const double sim_mean = sim_mean_cycles(s, t, runs, 100);
   const double p = projector->cycles_to_reach(MotionState::of(s), t);
   std::printf("[projector] 10 m straight run: P = %.2f cycles, core/sim with noise %.2f (mean of %d)\n", p,
               sim_mean, runs);
@@ -159,6 +163,33 @@ TEST_F(Shipped, PredictionsAreSensible) {
   EXPECT_GT(projector->cycles_to_reach(s, TargetState{{-10, 0}, Angle::deg(180), 0.0}),
             projector->cycles_to_reach(s, TargetState{{10, 0}, Angle{}, 0.0}) + 1.0);
   EXPECT_GE(projector->cycles_to_reach(s, TargetState{{0, 0}, Angle{}, 0.0}), 0.0);
+}
+
+// Beyond the training range (targets up to 40 m) P alone flattens out near 60 cycles; the far way
+// is run at top speed (kProjectorReliableRun), so a 60 m run takes what core/sim takes, and every
+// further metre adds a cycle (far players must not all look alike).
+TEST_F(Shipped, FarTargetsTakeTheRunAtTopSpeed) {
+  for (const double body_deg : {0.0, 90.0}) {
+    PlayerState s;
+    s.id = PlayerId{Side::Left, 1};
+    s.pos = {-45, 0};
+    s.body = Angle::deg(body_deg);
+    const TargetState t{{15, 0}, Angle{}, 0.0};
+    const int runs = 10;
+    const double sim_mean = sim_mean_cycles(s, t, runs, 200);
+    const double p = projector->cycles_to_reach(MotionState::of(s), t);
+    std::printf(
+        "[projector] 60 m run, body %.0f deg: P = %.2f cycles, core/sim with noise %.2f (mean of %d)\n",
+        body_deg, p, sim_mean, runs);
+    EXPECT_NEAR(p, sim_mean, 4.0);
+  }
+  const MotionState s{{-45, 0}, {0, 0}, Angle::deg(90)};
+  const double edge = kProjectorReliableRun * type.real_speed_max(sp.max_dash_power);
+  const auto at = [&](double d) {
+    return projector->cycles_to_reach(s, TargetState{{-45 + d, 0}, Angle{}, 0.0});
+  };
+  EXPECT_NEAR(at(edge + 1e-6), at(edge - 1e-6), 1e-3);  // continuous at the edge
+  for (double d = edge + 5.0; d <= 95.0; d += 10.0) EXPECT_NEAR(at(d + 10.0) - at(d), 10.0, 1e-6) << d;
 }
 
 // P on fresh random episodes (another seed than any training run) against the cycles core/sim took.

@@ -44,6 +44,13 @@ struct TargetState {
   [[nodiscard]] MotionState as_start() const { return {pos, Vec2::polar(speed, body), body}; }
 };
 
+/// [cycles at top speed] How far a target may lie for P itself to predict the time to it. The
+/// training draws targets up to 40 m away (learning: ProjectorEpisodeConfig::max_target_distance),
+/// 40 of these units for the default type (top speed 1 m/cycle); near that edge the patterns thin
+/// out and P bends (a turned start: +3 cycles from 38 to 40 m). Projector::cycles_to_reach runs
+/// the rest of a farther way at top speed.
+inline constexpr double kProjectorReliableRun = 35.0;
+
 /// Version of the feature definition below; bump it whenever projector_features() changes.
 inline constexpr std::string_view kProjectorFeatureSet = "proj-v1";
 inline constexpr int kProjectorNumFeatures = 11;
