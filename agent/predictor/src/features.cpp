@@ -4,11 +4,13 @@
 
 namespace unison::predictor {
 
+double projector_top_speed(const PlayerType& type, const ServerParams& sp) {
+  return std::max(0.05, type.real_speed_max(sp.max_dash_power));
+}
+
 ProjectorFeatures projector_features(const MotionState& start, const TargetState& target,
                                      const PlayerType& type, const ServerParams& sp) {
-  // Top speed of the type [m/cycle]; guarded so that a degenerate type cannot divide by zero.
-  const double top = std::max(0.05, type.real_speed_max(sp.max_dash_power));
-  const double inv = 1.0 / top;
+  const double inv = 1.0 / projector_top_speed(type, sp);
   const Vec2 rel = target.pos - start.pos;
   const double d = rel.length();
   const Vec2 rel_ego = rel.rotated(-start.body);  // start egocentric frame

@@ -44,7 +44,7 @@ double Projector::cycles_to_reach(const MotionState& start, const TargetState& t
   // look alike. A target farther than kProjectorReliableRun is reached through the point that far
   // on the straight line, with the target's own arrival state there, plus the rest of the way run
   // at top speed (continuous at the edge, and growing with the distance as running does).
-  const double top = std::max(0.05, type.real_speed_max(sp_.max_dash_power));
+  const double top = projector_top_speed(type, sp_);
   const Vec2 rel = target.pos - start.pos;
   const double d = rel.length();
   const double edge = kProjectorReliableRun * top;

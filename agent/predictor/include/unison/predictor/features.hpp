@@ -51,6 +51,10 @@ struct TargetState {
 /// the rest of a farther way at top speed.
 inline constexpr double kProjectorReliableRun = 35.0;
 
+/// The type's top speed [m/cycle], the unit of P's lengths (guarded: a degenerate type cannot make
+/// it zero).
+[[nodiscard]] double projector_top_speed(const PlayerType& type, const ServerParams& sp);
+
 /// Version of the feature definition below; bump it whenever projector_features() changes.
 inline constexpr std::string_view kProjectorFeatureSet = "proj-v1";
 inline constexpr int kProjectorNumFeatures = 11;
