@@ -39,7 +39,7 @@ Expected<Projector> Projector::load(const std::string& path, const ServerParams&
 
 double Projector::cycles_to_reach(const MotionState& start, const TargetState& target,
                                   const PlayerType& type) const {
-  // P knows targets only as far as its training drew them (learning: max_target_distance), and
+  // P knows targets only as far as its training drew them (kProjectorTrainingDistance), and
   // flattens out beyond: from 55 m on every target takes it ~60 cycles, so that far players all
   // look alike. A target farther than kProjectorReliableRun is reached through the point that far
   // on the straight line, with the target's own arrival state there, plus the rest of the way run

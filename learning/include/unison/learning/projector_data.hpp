@@ -25,9 +25,10 @@
 namespace unison {
 
 struct ProjectorEpisodeConfig {
-  double max_target_distance = 40.0;  ///< [m] target drawn uniformly up to this far from the start
-  double standing_share = 0.5;        ///< share of targets with speed 0 (the rest: a moving arrival)
-  double moving_start_share = 0.5;    ///< share of starts with a non-zero velocity
+  /// [m] target drawn uniformly up to this far from the start
+  double max_target_distance = predictor::kProjectorTrainingDistance;
+  double standing_share = 0.5;      ///< share of targets with speed 0 (the rest: a moving arrival)
+  double moving_start_share = 0.5;  ///< share of starts with a non-zero velocity
   /// Share of an episode's intermediate states (after the start) that become patterns; the start
   /// state always does. Below 1 it spreads a pattern budget over more episodes and keeps states at
   /// rest (only ever a start) from being swamped by running states.

@@ -44,12 +44,14 @@ struct TargetState {
   [[nodiscard]] MotionState as_start() const { return {pos, Vec2::polar(speed, body), body}; }
 };
 
-/// [cycles at top speed] How far a target may lie for P itself to predict the time to it. The
-/// training draws targets up to 40 m away (learning: ProjectorEpisodeConfig::max_target_distance),
-/// 40 of these units for the default type (top speed 1 m/cycle); near that edge the patterns thin
-/// out and P bends (a turned start: +3 cycles from 38 to 40 m). Projector::cycles_to_reach runs
-/// the rest of a farther way at top speed.
-inline constexpr double kProjectorReliableRun = 35.0;
+/// [m] The training draws targets up to this far from the start (the default of
+/// learning's ProjectorEpisodeConfig::max_target_distance; the shipped weights were made so).
+inline constexpr double kProjectorTrainingDistance = 40.0;
+/// [cycles at top speed] How far a target may lie for P itself to predict the time to it: 5 short
+/// of the training's edge for the default type (top speed 1 m/cycle), where the patterns thin out
+/// and P bends (a turned start: +3 cycles from 38 to 40 m). Projector::cycles_to_reach runs the
+/// rest of a farther way at top speed.
+inline constexpr double kProjectorReliableRun = kProjectorTrainingDistance - 5.0;
 
 /// The type's top speed [m/cycle], the unit of P's lengths (guarded: a degenerate type cannot make
 /// it zero).
