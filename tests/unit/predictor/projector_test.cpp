@@ -184,12 +184,13 @@ TEST_F(Shipped, FarTargetsTakeTheRunAtTopSpeed) {
     EXPECT_NEAR(p, sim_mean, 4.0);
   }
   const MotionState s{{-45, 0}, {0, 0}, Angle::deg(90)};
-  const double edge = kProjectorReliableRun * type.real_speed_max(sp.max_dash_power);
+  const double top = projector_top_speed(type, sp);
+  const double edge = kProjectorReliableRun * top;
   const auto at = [&](double d) {
     return projector->cycles_to_reach(s, TargetState{{-45 + d, 0}, Angle{}, 0.0});
   };
   EXPECT_NEAR(at(edge + 1e-6), at(edge - 1e-6), 1e-3);  // continuous at the edge
-  for (double d = edge + 5.0; d <= 95.0; d += 10.0) EXPECT_NEAR(at(d + 10.0) - at(d), 10.0, 1e-6) << d;
+  for (double d = edge + 5.0; d <= 95.0; d += 10.0) EXPECT_NEAR(at(d + 10.0) - at(d), 10.0 / top, 1e-6) << d;
 }
 
 // P on fresh random episodes (another seed than any training run) against the cycles core/sim took.
