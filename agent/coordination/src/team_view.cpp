@@ -58,7 +58,9 @@ TeamView build_own_view(const WorldModel& wm, const ViewMemory& mem, const ViewP
       m.frozen = wm.self().tackle_expires > 0;
     } else if (const auto* e = best[iu]; e && e->age <= p.mate_max_age) {
       m.goalie = e->goalie;
-      m.frozen = e->tackling && e->age <= 2;  // seen tackling: frozen for tackle_cycles
+      // Seen tackling (frozen for tackle_cycles) in a sighting of the last 2 cycles: the track's age
+      // alone is no evidence, as a say renews it (age 1) and keeps the marker of an older sighting.
+      m.frozen = e->tackling && e->last_seen >= 0 && wm.time() - e->last_seen <= 2;
       m.state.pos = e->pos;
       m.state.vel = e->vel;
       // Unknown body: the direction it moves in, else towards the ball.
