@@ -23,10 +23,10 @@ TEST(TeamView, ATeammateSeenTacklingIsFrozenOnlyWhileTheSightingIsFresh) {
   m.change_mode(PlayMode::PlayOn);
   m.team(Side::Left).name = "Unison";
   const PlayerId me{Side::Left, 7}, tackler{Side::Left, 8};
-  PlayerState& p7 = m.add_player(me, false);
-  p7.pos = {0.0, 0.0};
-  PlayerState& p8 = m.add_player(tackler, false);
-  p8.pos = {8.0, 0.0};
+  m.add_player(me, false);
+  m.add_player(tackler, false);  // (after this, a reference from the first add would dangle)
+  m.player(me)->pos = {0.0, 0.0};
+  m.player(tackler)->pos = {8.0, 0.0};
   m.ball().pos = {8.6, 0.0};
   server::SensorState s;
   s.version = 18;
