@@ -94,6 +94,14 @@ class DeadDetector {
 /// opponents' set plays and stoppages) every cycle goes round-robin (time % 11), so that when their
 /// kick starts play every view has heard each teammate's position within the last 11 cycles
 /// instead of 33.
+/// A newcomer on the ball waits for a handler slot: onsets of two handlers in the round-robin slot
+/// last 2 cycles (46 of 76 in 8 games) where the others last 1. Letting a newcomer on a ball that
+/// had just become unclaimed speak in that slot too, the round-robin speaker silent then, was
+/// measured over 48 games (seeds 1-48): two handlers for more than one cycle (both_continue,
+/// handover:incumbent_blind in scripts/handler_classes.py) fell by a third, but nobody went after
+/// a pass more often; exactly one on the ball 97.90 -> 97.96% (+-0.11), pass-match 82.6 -> 80.8%.
+/// Not kept. (Silencing the round robin for as long as the ball stays unclaimed is worse: two views
+/// that each defer to the other then hear nobody, drop the claims and stay deadlocked.)
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball, bool ball_handled = true);
 /// The cycles that belong to the ball handler (time % 3 != 0).
 bool handler_slot(Cycle time);

@@ -64,6 +64,11 @@ struct CoordParams {
   double block_dist = 3.5;            ///< [m] block point: goal-side of the ball
   double detour_radius = 2.0;         ///< [m] eq. 8: paths keep this far from assigned targets
   double stability_bonus = 2.0;       ///< [cycles] subtracted from c(r, a) when r keeps its task a
+                                      ///  (also giving it to a dribbler, clearer or shooter that
+                                      ///  chases its own ball was measured over 16 games, seeds
+                                      ///  1-16: exactly one on the ball 98.03 -> 97.87%; views that
+                                      ///  took a pass for a dribble gave the passer the bonus, and
+                                      ///  nobody went after a pass in 136 cycles instead of 65)
   double home_stability_bonus = 0.5;  ///< [cycles] the same for offer/mark/block/gohome
   double go2ball_tie_cycles = 0.5;    ///< [cycles] go2ball costs within this + go2ball_tie_share x the
                                       ///  least are near ties: last cycle's handler goes, else the
