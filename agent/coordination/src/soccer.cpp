@@ -489,7 +489,8 @@ struct Evaluator {
   // (Judging every player with its body towards the ball, so that a view's exact own body and its
   // guessed teammates' bodies do not make each of two equal chasers find the other faster, was
   // measured over 16 games, seeds 1-16: exactly one on the ball 98.03 -> 97.98%, paired -0.04 +-
-  // 0.24; declined:j_view_other 228 -> 193 and both_new 274 -> 246 cycles, but restart 161 -> 241.)
+  // 0.24; declined:j_view_other 228 -> 193 and both_new 274 -> 246 cycles, but restart 161 -> 241;
+  // a class varies by about 35 cycles between 16-game blocks of the same code.)
   const std::optional<CostModel::Intercept>& intercept_of(int r) {
     const auto i = static_cast<std::size_t>(r);
     if (!icpt_done[i]) {

@@ -15,8 +15,8 @@
 // Frame: global (rcssserver's left-team frame), so both sides decode the same numbers.
 // Measured and not kept (16 games, seeds 1-16, against exactly one on the ball 98.03%): a speaker
 // off the ball also saying its body (one character, in place of the intent it does not need) fell
-// to 97.92% (paired -0.10 +- 0.18) although the views declined less (declined:j_view_other 228 ->
-// 192 cycles); saying its body and velocity instead of the ball fell to 97.51% (-0.51 +- 0.25):
+// to 97.92% (paired -0.10 +- 0.18; declined:j_view_other 228 -> 192 cycles, within the noise of
+// 16 games); saying its body and velocity instead of the ball fell to 97.51% (-0.51 +- 0.25):
 // the off-ball speakers' ball is needed (declined:ball_unseen 20 -> 35, j_view_none 70 -> 122).
 
 #include <optional>
