@@ -16,6 +16,20 @@ bool better_claim(const Entry& a, const Entry& b) {
   return ca < cb || (ca == cb && a.unum < b.unum);
 }
 
+/// The ball leaves the passer's reach next step (not the first kick of a multi-kick pass, which
+/// keeps it at the foot).
+bool leaves_passer(const TeamView& own, const Mate& passer, const CostModel& m) {
+  const double reach = m.type_of(passer).kickable_area(m.prm().server.ball_size);
+  return passer.state.pos.dist(own.ball.pos + own.ball.vel) > reach;
+}
+
+/// The ball flies (not held) towards `pos` within the pass cone.
+bool flies_towards(const TeamView& own, const Vec2& pos, const CoordParams& p) {
+  const Vec2 vel = own.ball.vel;
+  return vel.length() >= p.claim_hold_speed &&
+         std::fabs(((pos - own.ball.pos).dir() - vel.dir()).deg()) <= p.pass_played_cone;
+}
+
 }  // namespace
 
 bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, const CoordParams& p) {
@@ -28,18 +42,14 @@ bool pass_played(const TeamView& own, const Entry& mine, const CostModel& m, con
       if (x.unum != own.viewer && x.claim && x.claim->pass_to == own.viewer) passer = &x;
   const Mate* self = own.mate(own.viewer);
   if (!passer || !self || !passer->claim || passer->claim->pass_to != own.viewer) return false;
-  const Vec2 vel = own.ball.vel;
   // The pass itself, not the first kick of a multi-kick pass (which keeps the ball at the passer
   // and leaves the receiver's receive_pass valid): the ball heads for this agent and leaves the
   // passer's reach next step. Our restart kicker's handoff (handoff_after_kick) is a dribble,
   // slower and sent where the play goes, not to the receiver: only its reach counts.
-  if (passer->restart == RestartKick::None) {
-    if (vel.length() < p.claim_hold_speed) return false;
-    const Vec2 to_me = self->state.pos - own.ball.pos;
-    if (std::fabs((to_me.dir() - vel.dir()).deg()) > p.pass_played_cone) return false;
-  }
-  const double reach = m.type_of(*passer).kickable_area(m.prm().server.ball_size);
-  return passer->state.pos.dist(own.ball.pos + vel) > reach;
+  if (passer->restart == RestartKick::None && !passer->claim->handoff &&
+      !flies_towards(own, self->state.pos, p))
+    return false;
+  return leaves_passer(own, *passer, m);
 }
 
 bool kicker_claims_free_ball(const Mate& kicker) {
@@ -128,8 +138,9 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     std::vector<const Mate*> claimants;
     // (Our restart kicker may not play the ball; its handoff, a pass claim, stands for its receiver.)
     for (const auto& m8 : own.mates)
-      if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me && !m8.frozen &&
-          !m8.stuck && (m8.restart != RestartKick::Done || m8.claim->pass_to))
+      if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me &&
+          (!m8.frozen || m8.claim->handoff) && !m8.stuck &&
+          (m8.restart != RestartKick::Done || m8.claim->pass_to))
         claimants.push_back(&m8);
     // (A pass claim is no claim on the ball once the pass is played: the receiver goes.)
     const bool i_claimed = self && self->claim && self->claim->handling && !self->claim->pass_to;
@@ -332,7 +343,7 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
     if (age < 0 || age > params_.view.claim_max_age) continue;
     if (h->say->intent->handling && withdrawn(age)) continue;
     c = Claim{age, h->say->intent->handling, static_cast<double>(h->say->intent->cost),
-              h->say->intent->pass_to};
+              h->say->intent->pass_to, h->say->handoff};
   }
   bool restart_began = false;
   if (wm.play_mode() != last_mode_) {
@@ -388,10 +399,14 @@ std::optional<double> Coordinator::claim_after_kick(const WorldModel& wm, const 
                                         params_);
 }
 
-std::optional<Unum> Coordinator::handoff_after_kick(const WorldModel& wm, const BallState& kicked) const {
+std::optional<Unum> Coordinator::handoff_after_kick(const WorldModel& wm, const BallState& kicked,
+                                                    bool open_play) const {
   // Our restart kicker: bound by the free-kick rule since its kick, or kicking in our set play now.
-  if (!params_.restart_handoff || last_own_.viewer != wm.unum() || last_own_.time != wm.time() ||
-      (mem_.restart_kicker != wm.unum() && !our_restart(wm.play_mode(), wm.side())))
+  // In play_on (open_play): a shot or clearance that its kicker does not chase, or a tackle.
+  const bool restart = mem_.restart_kicker == wm.unum() || our_restart(wm.play_mode(), wm.side());
+  const bool open = open_play && params_.open_play_handoff && wm.play_mode() == PlayMode::PlayOn;
+  if (last_own_.viewer != wm.unum() || last_own_.time != wm.time() ||
+      !((restart && params_.restart_handoff) || open))
     return std::nullopt;
   const CostModel cm(projector_, wm.sim_params());
   return coordination::handoff_after_kick(last_own_, kicked, wm.server_params().ball_decay, cm, formations_,

@@ -86,14 +86,18 @@ bool speaks_now(Cycle time, Unum me, bool i_handle_ball, bool ball_handled) {
   return turn_of(time / 3);
 }
 
-std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const BallState& ball,
-                                              const Kick& kick, const PlayerType& type,
-                                              const ServerParams& sp) {
+namespace {
+
+/// The ball a player's command sends this cycle, noise-free: `act` applies the command to the player
+/// and the ball (false: the ball is not moved), then both take their step.
+template <typename Act>
+std::optional<KickedBall> said_after(const PlayerState& self, const BallState& ball, const PlayerType& type,
+                                     const ServerParams& sp, Act act) {
   PlayerState p = self;
   BallState b = ball;
   b.accel = {};
-  ZeroNoiseRng rng;
-  if (!sim::apply_kick(p, b, kick, type, sp, PlayMode::PlayOn, rng).kicked) return std::nullopt;
+  ZeroNoiseRng rng;  // a tackle succeeds when its chance is above one half (those the skill chooses)
+  if (!act(p, b, rng)) return std::nullopt;
   BallState next = b;
   sim::move_ball(next, sp, rng);
   sim::move_player(p, type, sp, rng);
@@ -103,6 +107,26 @@ std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const Bal
   k.said.vel = next.pos - ball.pos;
   k.leaves = p.pos.dist(next.pos) > type.kickable_area(sp.ball_size);
   return k;
+}
+
+}  // namespace
+
+std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const BallState& ball,
+                                              const Kick& kick, const PlayerType& type,
+                                              const ServerParams& sp) {
+  return said_after(self, ball, type, sp, [&](PlayerState& p, BallState& b, Rng& rng) {
+    return sim::apply_kick(p, b, kick, type, sp, PlayMode::PlayOn, rng).kicked;
+  });
+}
+
+std::optional<KickedBall> ball_after_own_tackle(const PlayerState& self, const BallState& ball,
+                                                const Tackle& tackle, const PlayerType& type,
+                                                const ServerParams& sp) {
+  auto r = said_after(self, ball, type, sp, [&](PlayerState& p, BallState& b, Rng& rng) {
+    return sim::apply_tackle(p, b, tackle, false, type, sp, PlayMode::PlayOn, rng).ball_pushed;
+  });
+  if (r) r->leaves = true;  // the tackler is frozen: it plays the ball no more
+  return r;
 }
 
 }  // namespace unison::coordination

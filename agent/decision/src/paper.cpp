@@ -299,16 +299,23 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   const bool passes = paper_task_ == Task::Pass2Player && paper_partner_;
   const bool challenges = paper_challenge_.has_value() && !handles;
   const auto& b = wm.ball();
-  // A kick this cycle: the ball it sends (coordination::ball_after_own_kick). A kick that plays
+  // A kick (or a tackle in play_on) this cycle: the ball it sends (coordination::ball_after_own_kick,
+  // ball_after_own_tackle). A kick that plays
   // the ball away is said at once, whatever the schedule, so that the teammates learn of it one
   // cycle later instead of when they next see the ball (the receiver of a pass goes to it, the
   // others stop believing the kicker holds it).
   std::optional<coordination::KickedBall> kicked;
   if (d.body && b.known &&
-      (wm.play_mode() == PlayMode::PlayOn || coordination::our_restart(wm.play_mode(), wm.side())))
-    if (const auto* k = std::get_if<Kick>(&*d.body))
+      (wm.play_mode() == PlayMode::PlayOn || coordination::our_restart(wm.play_mode(), wm.side()))) {
+    if (const auto* k = std::get_if<Kick>(&*d.body)) {
       kicked =
           coordination::ball_after_own_kick(wm.self().state, b.state, *k, wm.my_type(), wm.server_params());
+    } else if (const auto* tk = std::get_if<Tackle>(&*d.body);
+               tk && wm.play_mode() == PlayMode::PlayOn && coord_->params().open_play_handoff) {
+      kicked = coordination::ball_after_own_tackle(wm.self().state, b.state, *tk, wm.my_type(),
+                                                   wm.server_params());
+    }
+  }
   const bool kicks_away = kicked && kicked->leaves;
   // The round-robin turn (not a ball handler's slot) is skipped while a teammate holds the ball:
   // its kick is said whatever the schedule (kicks_away, a pass), and a listener hears only one
@@ -345,9 +352,12 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
                                           ? coord_->claim_after_kick(wm, kicked->said)
                                           : std::nullopt;
   // Our restart kicker's kick that leaves it: said as a pass to the teammate its view sends to the
-  // ball (it may not touch the ball again before another player did).
+  // ball (it may not touch the ball again before another player did). In play_on so are a shot or
+  // clearance it does not chase and a tackle (it is frozen), as a handoff (TeamSay::handoff).
   const std::optional<Unum> handoff =
-      kicks_away && handles ? coord_->handoff_after_kick(wm, kicked->said) : std::nullopt;
+      kicks_away && handles
+          ? coord_->handoff_after_kick(wm, kicked->said, (away && !chase) || d.action == "tackle")
+          : std::nullopt;
   const bool leaves = (away && !chase) || d.action == "tackle";
   in.handling = handles && !leaves && wm.play_mode() == PlayMode::PlayOn;
   if (challenges && wm.play_mode() == PlayMode::PlayOn) {
@@ -364,6 +374,7 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
     if (passes) in.pass_to = paper_partner_;
   }
   if (handoff) in = SayIntent{true, 0, handoff};
+  s.handoff = handoff.has_value();
   pass_announced_.reset();
   if (in.pass_to && !handoff && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
   s.intent = in;

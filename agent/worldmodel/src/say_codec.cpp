@@ -84,7 +84,8 @@ std::string encode_say(const TeamSay& say) {
   const std::uint64_t vel = quant(v.x, kVMin, kVelStep, kNv) * kNv + quant(v.y, kVMin, kVelStep, kNv);
   // ball (577*393) * vel (61*61) * self (577*393) = 1.9e14 < 71^8 = 6.5e14.
   const std::uint64_t n = (pack_pos(*say.ball) * (kNv * kNv) + vel) * (kNx * kNy) + self;
-  return (say.stuck ? "U" : "u") + to_base(n, 8) + tail;
+  const bool handoff = say.handoff && say.intent && say.intent->pass_to;
+  return (handoff ? (say.stuck ? "H" : "h") : (say.stuck ? "U" : "u")) + to_base(n, 8) + tail;
 }
 
 std::optional<TeamSay> decode_say(std::string_view text) {
@@ -98,7 +99,8 @@ std::optional<TeamSay> decode_say(std::string_view text) {
     }
     return s;
   }
-  if ((text.size() == 9 || text.size() == 10) && (text[0] == 'u' || text[0] == 'U')) {
+  const bool handoff = text[0] == 'h' || text[0] == 'H';
+  if ((text.size() == 9 || text.size() == 10) && (text[0] == 'u' || text[0] == 'U' || handoff)) {
     const auto n = from_base(text.substr(1, 8));
     if (!n) return std::nullopt;
     const std::uint64_t self = *n % (kNx * kNy);
@@ -110,11 +112,13 @@ std::optional<TeamSay> decode_say(std::string_view text) {
     s.sender_pos = unpack_pos(self);
     s.ball = unpack_pos(ball);
     s.ball_vel = Vec2{dequant(vel / kNv, kVMin, kVelStep), dequant(vel % kNv, kVMin, kVelStep)};
-    s.stuck = text[0] == 'U';
+    s.stuck = text[0] == 'U' || text[0] == 'H';
     if (text.size() == 10) {
       s.intent = intent_of(text[9]);
       if (!s.intent) return std::nullopt;
     }
+    if (handoff && !(s.intent && s.intent->pass_to)) return std::nullopt;
+    s.handoff = handoff;
     return s;
   }
   return std::nullopt;

@@ -36,5 +36,25 @@ TEST(SayCodec, RoundTripWithinTheGrid) {
   std::printf("say codec: %d random round trips within 0.15 m / 0.075 m/cycle\n", n);
 }
 
+TEST(SayCodec, AHandoffKeepsItsReceiverAndNeedsOne) {
+  TeamSay s{{-10.0, 5.0}, Vec2{-9.5, 5.2}, Vec2{2.0, -0.4}, false, SayIntent{true, 0, Unum{7}}, true};
+  const std::string t = encode_say(s);
+  ASSERT_EQ(t.size(), 10u);
+  EXPECT_EQ(t[0], 'h');
+  const auto d = decode_say(t);
+  ASSERT_TRUE(d);
+  EXPECT_TRUE(d->handoff);
+  ASSERT_TRUE(d->intent && d->intent->pass_to);
+  EXPECT_EQ(*d->intent->pass_to, 7);
+  // Without a receiver there is nothing to hand off: said as a plain message.
+  s.intent = SayIntent{true, 12, std::nullopt};
+  EXPECT_EQ(encode_say(s)[0], 'u');
+  EXPECT_FALSE(decode_say(encode_say(s))->handoff);
+  // A handoff header with a plain claim is not one of our messages.
+  std::string bad = encode_say(s);
+  bad[0] = 'h';
+  EXPECT_FALSE(decode_say(bad));
+}
+
 }  // namespace
 }  // namespace unison

@@ -453,6 +453,29 @@ TEST(PassPlayed, TheReceiverGoesToTheKickedBallTheOthersLeaveIt) {
               std::string(task_name(d6.mine.task)).c_str());
 }
 
+TEST(PassPlayed, AHandoffIsTheReceiversBallWhereverItHeads) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 cleared (or tackled) the ball away, not towards 9, and said a handoff to 9: 9 goes to it,
+  // where a plain pass claim with that ball (the first kick of a multi-kick pass) leaves 9 waiting.
+  const PassScene s;
+  const Vec2 away{0.2, -1.9};
+  const auto decide_at = [&](Unum me, bool handoff) {
+    auto t = s.mates();
+    t[1].claim->handoff = handoff;
+    auto own = view(me, t, {0.9, 0.3}, away);
+    own.claims_on = true;
+    own.time = 101;
+    return simulate_team(own, {}, m, test::formations(), CoordParams{});
+  };
+  EXPECT_EQ(decide_at(9, false).mine.task, Task::ReceivePass);
+  const auto d9 = decide_at(9, true);
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+  EXPECT_EQ(d9.took_over, TakeOver::PassPlayed);
+  // The third player leaves the ball to 9 (the handoff claim stands for it).
+  EXPECT_FALSE(is_ball_handling(decide_at(6, true).mine.task));
+}
+
 TEST(PassPlayed, TheSaidReceiverGoesEvenWhenItsOwnViewNoLongerHasThePass) {
   test::Env env;
   const auto m = env.model();

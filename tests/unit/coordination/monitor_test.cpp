@@ -134,6 +134,29 @@ TEST(SayCodec, StuckFlagRoundTripsWithinTenCharacters) {
   }
 }
 
+TEST(KickedBall, ATacklesSaidBallIsTheSuccessfulTacklesStep) {
+  const ServerParams sp{};
+  const PlayerType type{};
+  PlayerState self;
+  self.pos = {10.0, 5.0};
+  self.body = Angle::deg(0.0);
+  const BallState ball{{10.8, 5.1}, {0.0, 0.0}, {}};  // in front: a near certain tackle
+  const auto k = ball_after_own_tackle(self, ball, Tackle{30.0, false}, type, sp);
+  ASSERT_TRUE(k.has_value());
+  EXPECT_TRUE(k->leaves);
+  EXPECT_EQ(k->said.pos, ball.pos);
+  PlayerState p = self;
+  BallState truth = ball;
+  ZeroNoiseRng rng;
+  ASSERT_TRUE(
+      sim::apply_tackle(p, truth, Tackle{30.0, false}, false, type, sp, PlayMode::PlayOn, rng).ball_pushed);
+  sim::move_ball(truth, sp, rng);
+  EXPECT_NEAR((ball.pos + k->said.vel).dist(truth.pos), 0.0, 1e-9);
+  EXPECT_GT(k->said.vel.length(), 0.5);
+  // Far behind the tackler: it cannot succeed, nothing to say.
+  EXPECT_FALSE(ball_after_own_tackle(self, BallState{{7.0, 5.0}, {}, {}}, Tackle{0.0, false}, type, sp));
+}
+
 }  // namespace
 }  // namespace unison::coordination
 

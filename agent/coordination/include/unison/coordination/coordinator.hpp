@@ -39,6 +39,9 @@
 //      the ball is still at the kicker's foot (its compound kick) nobody takes the ball over from it.
 //      The kick that leaves it (the set play's own kick, or the second of a compound one) is said
 //      as a pass to the teammate its own view sends to the ball (handoff_after_kick).
+//    * So are, in play_on, a shot or clearance that its kicker does not chase and a tackle (the
+//      tackler is frozen for tackle_cycles), as a handoff (TeamSay::handoff): its receiver takes the
+//      ball wherever it heads, where a pass's receiver goes only to a ball that heads for it.
 // simulate_team() is the pure core (views in, team assignment out), so that tests can check that
 // every agent given the same inputs computes the same assignment.
 
@@ -117,6 +120,11 @@ std::optional<double> claim_after_kick(const TeamView& own, const BallState& kic
 /// The kicker says it as a pass to that teammate, which then goes to the ball (pass_played) while
 /// the others yield to the pass claim: without it they decide from views that have not all seen
 /// the kick, and nobody went for the first cycles (8 games: 76 such cycles).
+/// In play_on the same hands off a shot or clearance that its kicker does not chase and a tackle
+/// (`kicked` from ball_after_own_tackle), said as a handoff (TeamSay::handoff): the receiver goes to
+/// that ball wherever it heads (pass_played without its cone; giving every pass that, the first kick
+/// of a multi-kick pass too, 16 games: more than one on the ball after a pass_prepare kick in 209
+/// cycles instead of 19).
 std::optional<Unum> handoff_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
                                        const CostModel& m, const FormationSet& f, const CoordParams& p);
 
@@ -136,8 +144,10 @@ class Coordinator {
   /// claim_after_kick() on this cycle's own view (after decide()); nullopt also for our restart
   /// kicker, which may not play its ball again.
   [[nodiscard]] std::optional<double> claim_after_kick(const WorldModel& wm, const BallState& kicked) const;
-  /// handoff_after_kick() on this cycle's own view when this agent is our restart kicker (else nullopt).
-  [[nodiscard]] std::optional<Unum> handoff_after_kick(const WorldModel& wm, const BallState& kicked) const;
+  /// handoff_after_kick() on this cycle's own view when this agent is our restart kicker, or with
+  /// `open_play` (a shot or clearance it does not chase, a tackle) in play_on; else nullopt.
+  [[nodiscard]] std::optional<Unum> handoff_after_kick(const WorldModel& wm, const BallState& kicked,
+                                                       bool open_play = false) const;
   /// After sending: the body command of this cycle (Δ's input for next cycle's stuck check).
   void note_sent(const WorldModel& wm, const std::optional<BodyCommand>& body);
   /// What this agent said at `time` (nullopt: it said nothing then; the last said intent stands

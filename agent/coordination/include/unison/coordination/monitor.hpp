@@ -126,5 +126,9 @@ struct KickedBall {
 std::optional<KickedBall> ball_after_own_kick(const PlayerState& self, const BallState& ball,
                                               const Kick& kick, const PlayerType& type,
                                               const ServerParams& sp);
+/// The same for a tackle, as if it succeeds (nullopt when it would not move the ball).
+std::optional<KickedBall> ball_after_own_tackle(const PlayerState& self, const BallState& ball,
+                                                const Tackle& tackle, const PlayerType& type,
+                                                const ServerParams& sp);
 
 }  // namespace unison::coordination

@@ -110,6 +110,11 @@ struct CoordParams {
   bool restart_handoff = true;        ///< our restart kicker says the kick that leaves it (the set play's
                                       ///  kick, or the second of a compound one) as a pass to the
                                       ///  teammate its view sends to the ball (handoff_after_kick)
+  bool open_play_handoff = true;      ///< in play_on, a shot or clearance that its kicker does not chase
+                                      ///  (claim_after_kick) and a tackle (the tackler is frozen) are said
+                                      ///  so too, as a handoff (TeamSay::handoff) that its receiver takes
+                                      ///  wherever the ball heads (16 games, seeds 1-16: exactly one on the
+                                      ///  ball 98.03 -> 98.23%, the gaps after a tackle 118 -> 27 cycles)
   Method method = Method::Greedy;
 };
 

@@ -28,6 +28,7 @@ struct Claim {
   bool handling = false;          ///< it executes a ball-handling task
   double cost = 0.0;              ///< [cycles] its own predicted cost then (0: at / with the ball)
   std::optional<Unum> pass_to{};  ///< it passes to this teammate
+  bool handoff = false;           ///< pass_to is a handoff: the ball it sent is that teammate's (TeamSay)
 };
 
 /// Where a teammate stands with rcssserver's free-kick rule after it took our restart kick

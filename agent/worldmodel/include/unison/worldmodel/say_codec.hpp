@@ -8,6 +8,7 @@
 //   'v' + 3 chars: sender position only (the sender does not know where the ball is)
 //   'U' / 'V': the same two layouts from a sender that believes itself stuck (coordination: the
 //   paper's stuck robot "is posted among the robots"; Δ-based detection in agent/coordination)
+//   'h' / 'H': the 'u' / 'U' layout with a pass intent that is a handoff (TeamSay::handoff)
 //   optionally one more character (10 at most, say_msg_size): the sender's intent, a key feature
 //   of the paper's coordination (SayIntent): value 0..58 = handling the ball (go2ball or with the
 //   ball) at that many predicted cycles (capped at 58), 59..69 = passing to teammate value - 58,
@@ -44,6 +45,9 @@ struct TeamSay {
   std::optional<Vec2> ball_vel{};     ///< [m/cycle, global]; only together with ball
   bool stuck = false;                 ///< the sender believes itself stuck (header letter upper case)
   std::optional<SayIntent> intent{};  ///< the trailing intent character, when sent
+  /// The intent's pass_to is a handoff: the ball the sender's kick (or tackle) sent is that
+  /// teammate's wherever it heads (header 'h' / 'H' in place of 'u' / 'U'; only with ball).
+  bool handoff = false;
   friend bool operator==(const TeamSay&, const TeamSay&) = default;
 };
 
