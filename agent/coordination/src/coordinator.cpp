@@ -137,6 +137,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     // said numbers), the simulation only shows who would go.
     std::vector<const Mate*> claimants;
     // (Our restart kicker may not play the ball; its handoff, a pass claim, stands for its receiver.)
+    // (Not kept: a pass claim whose ball left the passer but does not fly towards the receiver no
+    // longer counting here, 16 games, seeds 1-16: exactly one on the ball 98.24 -> 98.15%.)
     for (const auto& m8 : own.mates)
       if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me &&
           (!m8.frozen || m8.claim->handoff) && !m8.stuck &&

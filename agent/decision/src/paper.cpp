@@ -326,6 +326,8 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // ball 97.51 -> 97.63%, pass-match 81.9 -> 83.6%.
   const bool ball_handled =
       wm.play_mode() == PlayMode::PlayOn || coordination::our_restart(wm.play_mode(), wm.side());
+  // (Not kept: a claimant that stops handling the ball in a round-robin cycle, where its claim
+  // stands, saying so at once: 16 games, seeds 1-16, exactly one on the ball 98.24 -> 97.98%.)
   const bool rr_silent =
       ball_handled && !handles && !coordination::handler_slot(wm.time()) && paper_mate_holds_;
   if (!passes && !challenges && !kicks_away &&

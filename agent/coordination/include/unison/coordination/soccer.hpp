@@ -113,8 +113,9 @@ struct CoordParams {
   bool open_play_handoff = true;      ///< in play_on, a shot or clearance that its kicker does not chase
                                       ///  (claim_after_kick) and a tackle (the tackler is frozen) are said
                                       ///  so too, as a handoff (TeamSay::handoff) that its receiver takes
-                                      ///  wherever the ball heads (16 games, seeds 1-16: exactly one on the
-                                      ///  ball 98.03 -> 98.23%, the gaps after a tackle 118 -> 27 cycles)
+                                      ///  wherever the ball heads (48 games, seeds 1-48: exactly one on the
+                                      ///  ball 97.90 -> 98.21%, paired +0.31 +- 0.15; seeds 1-16: the gaps
+                                      ///  after a tackle 118 -> 27 cycles)
   Method method = Method::Greedy;
 };
 
