@@ -300,10 +300,9 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   const bool challenges = paper_challenge_.has_value() && !handles;
   const auto& b = wm.ball();
   // A kick (or a tackle in play_on) this cycle: the ball it sends (coordination::ball_after_own_kick,
-  // ball_after_own_tackle). A kick that plays
-  // the ball away is said at once, whatever the schedule, so that the teammates learn of it one
-  // cycle later instead of when they next see the ball (the receiver of a pass goes to it, the
-  // others stop believing the kicker holds it).
+  // ball_after_own_tackle). A kick that plays the ball away is said at once, whatever the schedule,
+  // so that the teammates learn of it one cycle later instead of when they next see the ball (the
+  // receiver of a pass goes to it, the others stop believing the kicker holds it).
   std::optional<coordination::KickedBall> kicked;
   if (d.body && b.known &&
       (wm.play_mode() == PlayMode::PlayOn || coordination::our_restart(wm.play_mode(), wm.side()))) {

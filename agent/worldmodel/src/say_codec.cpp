@@ -99,7 +99,7 @@ std::optional<TeamSay> decode_say(std::string_view text) {
     }
     return s;
   }
-  const bool handoff = text[0] == 'h' || text[0] == 'H';
+  const bool handoff = !text.empty() && (text[0] == 'h' || text[0] == 'H');
   if ((text.size() == 9 || text.size() == 10) && (text[0] == 'u' || text[0] == 'U' || handoff)) {
     const auto n = from_base(text.substr(1, 8));
     if (!n) return std::nullopt;

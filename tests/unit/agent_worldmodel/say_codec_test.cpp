@@ -54,6 +54,7 @@ TEST(SayCodec, AHandoffKeepsItsReceiverAndNeedsOne) {
   std::string bad = encode_say(s);
   bad[0] = 'h';
   EXPECT_FALSE(decode_say(bad));
+  EXPECT_FALSE(decode_say(""));
 }
 
 }  // namespace
