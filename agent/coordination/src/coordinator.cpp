@@ -141,7 +141,7 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     // longer counting here, 16 games, seeds 1-16: exactly one on the ball 98.24 -> 98.15%.)
     for (const auto& m8 : own.mates)
       if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me &&
-          (!m8.frozen || m8.claim->handoff) && !m8.stuck &&
+          (!m8.frozen || m8.claim->handoff) && (!m8.stuck || m8.claim->handoff) &&
           (m8.restart != RestartKick::Done || m8.claim->pass_to))
         claimants.push_back(&m8);
     // (A pass claim is no claim on the ball once the pass is played: the receiver goes.)
@@ -217,6 +217,14 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         if (const Entry* x = a.of(me); x && x->task == Task::Go2Ball) {
           d.mine = *x;
           d.kept = true;
+        } else if (p.release_handoff && hs.size() == 1) {
+          // It may no longer play the ball (go2ball infeasible for it: a goalie whose ball left
+          // the penalty area): it hands the ball to the own view's handler, which yields to its
+          // claim until then. It goes on for this cycle, in which it says the handoff, so that the
+          // ball is not left to nobody while the receiver learns of it (pass_played next cycle).
+          d.mine = Entry{me, Task::Go2Ball, std::nullopt, std::nullopt, std::nullopt};
+          d.kept = true;
+          d.release_to = hs.front();
         }
       }
     }
@@ -246,6 +254,13 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
           }
         }
       }
+    }
+    if (self && self->stuck && i_claimed && own.mode == PlayMode::PlayOn && p.release_handoff) {
+      // It claimed the ball and is stuck now (get_unstuck): the others yield to its claim until
+      // they learn of it. It hands the ball at once to the own view's handler (the view leaves
+      // it out), which takes it next cycle (pass_played), as from a tackler.
+      const auto hs = d.own.ball_handlers();
+      if (hs.size() == 1 && hs.front() != me) d.release_to = hs.front();
     }
     if (!frozen && pass_played(own, d.mine, m, p)) {
       // The cycle after the pass: the passer said it passes to this agent and the ball flies (the

@@ -60,6 +60,8 @@ void Brain::play_paper(const WorldModel& wm, Decision& d) {
            : td.took_over == coordination::TakeOver::SilentHandler ? "take:silent"
            : td.took_over == coordination::TakeOver::PassPlayed    ? "take:pass"
            : td.took_over == coordination::TakeOver::Unhandled     ? "take:free"
+           : td.release_to && td.kept                              ? "keep:handoff"
+           : td.release_to                                         ? "handoff"
            : td.kept                                               ? "keep"
                                                                    : "";
   if (td.challenge) d.rule += "+challenge";
@@ -87,6 +89,7 @@ void Brain::play_paper(const WorldModel& wm, Decision& d) {
   paper_partner_ = td.mine.partner;
   paper_cost_ = td.mine.cost;
   paper_challenge_ = td.challenge;
+  paper_release_to_ = td.release_to;
   paper_mate_holds_ = false;
   for (const auto& e : td.team)
     paper_mate_holds_ = paper_mate_holds_ || (e.unum != wm.unum() && coordination::needs_ball(e.task));
@@ -316,6 +319,9 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
     }
   }
   const bool kicks_away = kicked && kicked->leaves;
+  // The incumbent that may no longer play its ball, or is stuck, hands it over
+  // (TeamDecision::release_to) at once, whatever the schedule: its receiver takes it next cycle.
+  const bool releases = paper_release_to_ && !kicked && wm.play_mode() == PlayMode::PlayOn && b.known;
   // The round-robin turn (not a ball handler's slot) is skipped while a teammate holds the ball:
   // its kick is said whatever the schedule (kicks_away, a pass), and a listener hears only one
   // teammate per cycle, so a round-robin say would hide the kick from half of the team (the pass
@@ -329,7 +335,7 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   // stands, saying so at once: 16 games, seeds 1-16, exactly one on the ball 98.24 -> 97.98%.)
   const bool rr_silent =
       ball_handled && !handles && !coordination::handler_slot(wm.time()) && paper_mate_holds_;
-  if (!passes && !challenges && !kicks_away &&
+  if (!passes && !challenges && !kicks_away && !releases &&
       (rr_silent || !coordination::speaks_now(wm.time(), wm.unum(), handles, ball_handled))) {
     coord_->note_said(std::nullopt, wm.time());
     pass_announced_.reset();
@@ -339,7 +345,7 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   if (kicked) {
     s.ball = kicked->said.pos;
     s.ball_vel = kicked->said.vel;
-  } else if (b.known && b.pos_age <= 1 && !b.from_heard) {
+  } else if ((b.known && b.pos_age <= 1 && !b.from_heard) || releases) {
     s.ball = b.state.pos;
     s.ball_vel = b.state.vel;
   }
@@ -375,7 +381,8 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
     if (passes) in.pass_to = paper_partner_;
   }
   if (handoff) in = SayIntent{true, 0, handoff};
-  s.handoff = handoff.has_value();
+  if (releases) in = SayIntent{true, 0, paper_release_to_};
+  s.handoff = handoff.has_value() || releases;
   pass_announced_.reset();
   if (in.pass_to && !handoff && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
   s.intent = in;

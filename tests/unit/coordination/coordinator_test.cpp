@@ -219,6 +219,57 @@ TEST(Claims, IncumbentKeepsTheBallWhileNobodyElseClaims) {
   EXPECT_EQ(off.mine.task, Task::Go2Ball);
 }
 
+TEST(Claims, AnIncumbentThatMayNoLongerPlayTheBallGoesOnForTheCycleOfItsHandoff) {
+  test::Env env;
+  const auto m = env.model();
+  // The goalie said it goes; the ball now runs out of the penalty area, where it may not play it,
+  // towards 4, which yields to the goalie's claim: the goalie goes on this cycle and hands the
+  // ball to 4.
+  std::vector<Mate> t{mate(1, {-47, 0}, 0, true), mate(4, {-22, 2}, 180.0), mate(9, {0, 5}, 180.0)};
+  t[0].claim = claim(0, 3.0);
+  const Vec2 ball{-37, 0}, vel{1.6, 0.0};
+  const auto d1 = decide_for(1, t, env, m, ball, vel);
+  EXPECT_TRUE(d1.kept);
+  EXPECT_EQ(d1.mine.task, Task::Go2Ball);
+  ASSERT_TRUE(d1.release_to.has_value());
+  EXPECT_EQ(*d1.release_to, 4);
+  EXPECT_FALSE(is_ball_handling(decide_for(4, t, env, m, ball, vel).mine.task));
+  // A ball that stays in the area the goalie simply keeps, until 4 says it takes it.
+  const auto inside = decide_for(1, t, env, m, {-44, 0}, {0.3, 0.0});
+  EXPECT_FALSE(inside.release_to.has_value());
+}
+
+TEST(Claims, AStuckClaimantHandsTheBallToItsViewsHandlerAndTheOthersYieldToThat) {
+  test::Env env;
+  const auto m = env.model();
+  // 4 said it goes, then got stuck (Δ): the others yield to its claim until they learn of it, so
+  // it says a handoff to the teammate its view sends to the ball now, instead of leaving the
+  // ball to nobody.
+  auto t = two_chasers();
+  t.push_back(mate(6, {-12, 0}, 0.0));
+  t[1].claim = claim(0, 4.0);
+  t[1].stuck = true;
+  const auto d4 = decide_for(4, t, env, m);
+  EXPECT_EQ(d4.mine.task, Task::GetUnstuck);
+  ASSERT_TRUE(d4.release_to.has_value());
+  EXPECT_EQ(*d4.release_to, 9);
+  // Next cycle (its handoff heard, as after a tackle): 9 takes the ball, 6 leaves it to 9.
+  t[1].claim = Claim{0, true, 0.0, 9, true};
+  const auto d9 = decide_for(9, t, env, m, {0, 0}, {0.0, -0.2});
+  EXPECT_EQ(d9.mine.task, Task::Go2Ball);
+  EXPECT_EQ(d9.took_over, TakeOver::PassPlayed);
+  // 6, which its own view now finds nearer than 9, leaves the ball to 9 all the same.
+  auto t6 = t;
+  t6[3].state.pos = {-1.0, -4.0};
+  EXPECT_EQ(
+      assign_team(view(6, t6, {0, 0}, {0.0, -0.2}), m, test::formations(), CoordParams{}).ball_handlers(),
+      std::vector<Unum>{6});
+  EXPECT_FALSE(is_ball_handling(decide_for(6, t6, env, m, {0, 0}, {0.0, -0.2}).mine.task));
+  // A stuck player that had not claimed the ball hands nothing over.
+  t[1].claim.reset();
+  EXPECT_FALSE(decide_for(4, t, env, m).release_to.has_value());
+}
+
 TEST(Claims, SilentHandlerIsTakenOverOnlyAfterTakeoverBeliefCycles) {
   test::Env env;
   const auto m = env.model();

@@ -73,6 +73,10 @@ struct TeamDecision {
   bool yielded = false;                 ///< a teammate's better claim on the ball took it from this agent
   TakeOver took_over = TakeOver::None;  ///< it took the ball nobody else handles, and why
   bool kept = false;                    ///< it said it handles the ball, nobody else did: it keeps it
+  std::optional<Unum> release_to{};     ///< it claimed the ball but can no longer play it: it says a
+                                        ///  handoff to this teammate now (CoordParams::release_handoff;
+                                        ///  kept: go2ball is infeasible for it now and it goes on for
+                                        ///  this cycle; else it is stuck)
   bool sim_yielded = false;             ///< it yielded to a teammate that goes in the simulation, before
                                         ///  anybody said a claim (the silent-newcomer rule)
   std::optional<double> challenge{};    ///< [cycles] it is clearly faster than the claimant: say a claim

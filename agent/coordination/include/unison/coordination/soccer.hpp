@@ -116,6 +116,11 @@ struct CoordParams {
                                       ///  wherever the ball heads (48 games, seeds 1-48: exactly one on the
                                       ///  ball 97.90 -> 98.21%, paired +0.31 +- 0.15; seeds 1-16: the gaps
                                       ///  after a tackle 118 -> 27 cycles)
+  bool release_handoff = true;        ///< the incumbent that may no longer play the ball it claimed (a
+                                      ///  goalie outside its area), or is stuck, hands it to its view's
+                                      ///  handler (TeamDecision::release_to; with hearing_window 12,
+                                      ///  16 games, seeds 1-16 / 17-32: exactly one on the ball
+                                      ///  98.39 -> 98.73 / 98.49 -> 98.74%)
   Method method = Method::Greedy;
 };
 

@@ -116,10 +116,15 @@ struct ViewParams {
   double home_speed = 0.5;                ///< [m/cycle] the same for gohome / set_play
   int claim_max_age = 1;                  ///< [cycles] said intents older than this are not used (the
                                           ///  ball handler speaks 2 cycles of 3: speaks_now)
-  int hearing_window = 6;                 ///< [cycles] a view is `hearing` while some teammate was heard
+  int hearing_window = 12;                ///< [cycles] a view is `hearing` while some teammate was heard
                                           ///  this recently (speaks_now: the ball handler 2 cycles of 3,
-                                          ///  one other every third; the own turn and a cycle without a
-                                          ///  handler leave gaps of up to 5 cycles)
+                                          ///  one other every third, unheard beyond audio_cut_dist: a
+                                          ///  handler far up the pitch misses two or three round-robin
+                                          ///  speakers in a row). With 6 such a handler stopped hearing
+                                          ///  in 2.5% of its cycles and dropped its standing claim while
+                                          ///  the others still yielded to it: 49 of 110 gaps after one
+                                          ///  handler (4 games). 12 over 16 games, seeds 1-16 / 17-32:
+                                          ///  exactly one on the ball 98.24 -> 98.39 / 98.26 -> 98.49%
 };
 
 /// The viewer's own view, from its world model.

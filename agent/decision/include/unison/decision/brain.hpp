@@ -151,6 +151,7 @@ class Brain {
                                              ///  (coordination::handler_slot: no other teammate spoke)
   std::optional<double> paper_cost_{};       ///< [cycles] this cycle's own cost (said with the claim)
   std::optional<double> paper_challenge_{};  ///< [cycles] this cycle's challenge on the ball (said)
+  std::optional<Unum> paper_release_to_{};   ///< this cycle's handoff of a ball it can no longer reach (said)
   bool paper_mate_holds_ = false;  ///< a teammate holds the ball in this cycle's team assignment (its
                                    ///  kick may be said now: the round-robin speaker stays silent)
   PlayMode last_mode_ = PlayMode::Null;
