@@ -384,7 +384,8 @@ void Brain::paper_say(const WorldModel& wm, Decision& d) {
   if (releases) in = SayIntent{true, 0, paper_release_to_};
   s.handoff = handoff.has_value() || releases;
   pass_announced_.reset();
-  if (in.pass_to && !handoff && coordination::handler_slot(wm.time())) pass_announced_ = in.pass_to;
+  if (in.pass_to && !handoff && !releases && coordination::handler_slot(wm.time()))
+    pass_announced_ = in.pass_to;
   s.intent = in;
   coord_->note_said(in, wm.time());
   d.say = encode_say(s);
