@@ -95,9 +95,12 @@ struct DecisionParams {
   double setplay_clearance = 9.65;  ///< [m] keep this far from the ball in opponent set plays (9.15 + margin)
   int setplay_wait = 15;            ///< [cycles] our set-play kicker waits this long for the others
   double low_stamina = 3500.0;      ///< [stamina] below this, return to formation at reduced power
-  double pass_commit_free = 3.0;    ///< [m] paper: a passer with no opponent this close holds the ball
+  double pass_commit_free = 2.0;    ///< [m] paper: a passer with no opponent this close holds the ball
                                     ///  one cycle and says its receiver before the kick (the receiver
-                                    ///  decides receive_pass in the kick cycle)
+                                    ///  decides receive_pass in the kick cycle). An unsaid pass matched
+                                    ///  ~53%, a said one 99%: 3 m (kicking at once with an opponent at
+                                    ///  2-3 m) gave pass-match 81.2%, 2 m 89.9% (48 games each), one on
+                                    ///  the ball 98.69 / 98.64%, paired -0.05 +- 0.11 (within noise)
   double opp_control_margin = 2.0;  ///< [cycles] a side controls the ball when its reach is this much better
   double say_ball_dist = 20.0;      ///< [m] say the ball only when it was seen this cycle closer than this
                                     ///  (and this player believes it is the closest teammate to it)
