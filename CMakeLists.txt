@@ -55,16 +55,9 @@ if(UNISON_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# Where tests find the real-server recordings: ../shared/fixtures beside the checkout, else the
-# workplace's /work/shared/fixtures (a clone elsewhere), else what -DUNISON_FIXTURES_DIR says.
-set(fixtures_default "${CMAKE_SOURCE_DIR}/../shared/fixtures")
-if(NOT EXISTS "${fixtures_default}" AND EXISTS "/work/shared/fixtures")
-  set(fixtures_default "/work/shared/fixtures")
-endif()
-set(UNISON_FIXTURES_DIR "${fixtures_default}" CACHE PATH "rcssserver fixtures folder")
-if(NOT EXISTS "${UNISON_FIXTURES_DIR}/README.md")
-  message(WARNING "rcssserver fixtures not found at ${UNISON_FIXTURES_DIR}: golden tests will fail")
-endif()
+# The real-server recordings the tests replay live in the tree (tests/fixtures/README.md), so that
+# a clone in any folder passes its tests.
+set(UNISON_FIXTURES_DIR "${CMAKE_SOURCE_DIR}/tests/fixtures")
 
 add_subdirectory(core)
 foreach(dir agent server-mini learning tools)

@@ -53,7 +53,7 @@ endfunction()
 function(unison_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest unison_gtest_main)
   target_compile_definitions(${name} PRIVATE UNISON_FIXTURES_DIR="${UNISON_FIXTURES_DIR}"
                                              UNISON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   unison_target_defaults(${name})
@@ -62,7 +62,8 @@ function(unison_add_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  # tests/support/src/gtest_main.cpp exits 77 when every test of the binary was skipped.
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" SKIP_RETURN_CODE 77)
 endfunction()
 
 # unison_add_benchmark(<name> SOURCES ... DEPS ...): a Google Benchmark binary in build/bench.

@@ -1,5 +1,9 @@
 # Generator for the shipped formation files (kept outside formations/, which holds data only).
 import math
+import pathlib
+
+# formations/ of the checkout this script is in, wherever that is.
+FORMATIONS = pathlib.Path(__file__).resolve().parent.parent / "formations"
 ROLES = [(1,"Goalie","G",1),(2,"CenterBackL","DF",3),(3,"CenterBackR","DF",2),(4,"SideBackL","DF",5),
          (5,"SideBackR","DF",4),(6,"DefensiveHalf","MF",6),(7,"OffensiveHalfL","MF",8),(8,"OffensiveHalfR","MF",7),
          (9,"SideForwardL","FW",10),(10,"SideForwardR","FW",9),(11,"CenterForward","FW",11)]
@@ -66,5 +70,5 @@ for fname,(name,fn,desc) in KINDS.items():
             p = finish(fn(bx,by))
             homes = "  ".join(f"{p[u][0]:g} {p[u][1]:g}" for u in range(1,12))
             lines.append(f"sample {bx:g} {by:g} -> {homes}")
-    open(f"/work/main/formations/{fname}.conf","w").write("\n".join(lines)+"\n")
+    open(FORMATIONS / f"{fname}.conf", "w").write("\n".join(lines)+"\n")
 print("ok")

@@ -8,7 +8,7 @@ packages=(
   libboost-dev libboost-program-options-dev libboost-system-dev
   libeigen3-dev libceres-dev libfmt-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libgoogle-perftools-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev python3
 )
 
 missing=()

@@ -215,11 +215,10 @@ TEST(CoachApp, ShortSynchMatchOnUnisonServer) {
   ASSERT_TRUE(coach_wrote) << "the coach made no assignment";
   if (l.size() == 1 && *l.begin() == 0) {
     const std::string team_out = test::read_text(dir / "Unison.out");
-    GTEST_SKIP()
-        << "unison-server did not apply the coach's change_player_type (all types 0): not implemented there "
-           "yet? coach output: "
-        << team_out.substr(
-               team_out.find("unison-coach") == std::string::npos ? 0 : team_out.find("unison-coach"), 600);
+    FAIL() << "unison-server did not apply the coach's change_player_type (all types 0); coach output: "
+           << team_out.substr(
+                  team_out.find("unison-coach") == std::string::npos ? 0 : team_out.find("unison-coach"),
+                  600);
   }
   const auto j = nlohmann::json::parse(test::read_text(coach_json));
   int matched = 0;

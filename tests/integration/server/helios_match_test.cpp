@@ -45,14 +45,19 @@ struct ShowCheck : unison::logio::RcgVisitor {
 };
 
 TEST(HeliosMatch, FullMatchWith22PlayersConnectedThroughout) {
+  // HELIOS_BASE_DIR: the helios-base checkout (its programs stay in src/) or that src/ itself.
   const char* env = std::getenv("HELIOS_BASE_DIR");
-  if (!env || !fs::exists(fs::path(env) / "start.sh") || !fs::exists(fs::path(env) / "sample_player")) {
+  fs::path helios;
+  for (const fs::path& d : {fs::path(env ? env : ""), fs::path(env ? env : "") / "src"})
+    if (env && *env && helios.empty() && fs::exists(d / "start.sh") && fs::exists(d / "sample_player"))
+      helios = fs::absolute(d);
+  if (helios.empty()) {
     std::printf(
         "helios match: skipped (HELIOS_BASE_DIR does not name a helios-base build with start.sh and "
-        "sample_player)\n");
-    GTEST_SKIP() << "HELIOS_BASE_DIR not set to a helios-base build";
+        "sample_player in it or in its src/)\n");
+    GTEST_SKIP() << "env HELIOS_BASE_DIR does not name a helios-base build (start.sh and sample_player in it "
+                    "or in its src/)";
   }
-  const fs::path helios = fs::absolute(env);
   const fs::path dir = fs::temp_directory_path() / fmt::format("unison_helios_{}", ::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);

@@ -25,6 +25,12 @@ std::vector<std::string> read_text_lines(const std::string& path) {
   return out;
 }
 
+std::string read_text(const std::string& path) {
+  std::string out;
+  for (const std::string& l : read_text_lines(path)) out.append(l).push_back('\n');
+  return out;
+}
+
 Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path) {
   auto reader = logio::LineReader::open(path);
   if (!reader) return unexpected(reader.error());

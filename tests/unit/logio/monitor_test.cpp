@@ -25,9 +25,10 @@ struct MonitorCapture {
 /// Lines "S> [t=0.004308 from=59814] (show ...)"; the datagram follows "] ".
 MonitorCapture load(const std::string& rel) {
   MonitorCapture cap;
-  std::ifstream in(fixture(rel));
-  std::string line;
-  while (std::getline(in, line)) {
+  auto in = logio::LineReader::open(logio::test::fixture(rel));
+  if (!in) return cap;
+  while (auto next = in->next()) {
+    const std::string line(*next);
     const bool server = line.rfind("S> ", 0) == 0;
     const bool client = line.rfind("C> ", 0) == 0;
     if (!server && !client) continue;
@@ -84,11 +85,11 @@ void check_capture(const std::string& rel, int version, std::size_t expected_sho
 
 }  // namespace
 
-TEST(Monitor, V5ShowsRoundTripByteExact) { check_capture("rcssserver-19/monitor/monitor-v5.txt", 5, 40); }
-TEST(Monitor, V4ShowsRoundTripByteExact) { check_capture("rcssserver-19/monitor/monitor-v4.txt", 4, 10); }
+TEST(Monitor, V5ShowsRoundTripByteExact) { check_capture("rcssserver-19/monitor/monitor-v5.txt.gz", 5, 40); }
+TEST(Monitor, V4ShowsRoundTripByteExact) { check_capture("rcssserver-19/monitor/monitor-v4.txt.gz", 4, 10); }
 
 TEST(Monitor, ShowFieldsOfARealShow) {
-  const auto cap = load("rcssserver-19/monitor/monitor-v5.txt");
+  const auto cap = load("rcssserver-19/monitor/monitor-v5.txt.gz");
   auto show = parse_show(cap.shows.front());
   ASSERT_TRUE(show.has_value());
   // (show 189 (pm 24) (tm HELIOS_A HELIOS_B 1 0) ((b) -3.555 0.7438 0 0) ((l 1) 0 0x9 -49.4715 -0.021
@@ -116,7 +117,7 @@ TEST(Monitor, ShowFieldsOfARealShow) {
 }
 
 TEST(Monitor, VersionConversionAndDefaults) {
-  const auto cap = load("rcssserver-19/monitor/monitor-v5.txt");
+  const auto cap = load("rcssserver-19/monitor/monitor-v5.txt.gz");
   auto show = parse_show(cap.shows.front());
   ASSERT_TRUE(show.has_value());
   // As monitor v3 (= rcg 4): no fp, no capacity, 11 counts.
@@ -185,7 +186,7 @@ TEST(Monitor, OtherRecords) {
 }
 
 TEST(Monitor, ErrorsNameTheProblemAndNeverCrash) {
-  const auto cap = load("rcssserver-19/monitor/monitor-v5.txt");
+  const auto cap = load("rcssserver-19/monitor/monitor-v5.txt.gz");
   const std::string& text = cap.shows.front();
   auto cut = parse_show(text.substr(0, 200));
   ASSERT_FALSE(cut.has_value());

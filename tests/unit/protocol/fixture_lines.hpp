@@ -1,5 +1,5 @@
 #pragma once
-// Reads the recorded transcripts/traces of ../shared/fixtures line by line (gzip or plain), with
+// Reads the recorded transcripts/traces of tests/fixtures line by line (gzip or plain), with
 // core/logio's reader.
 
 #include <functional>

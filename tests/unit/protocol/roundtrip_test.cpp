@@ -370,7 +370,7 @@ TEST(RandomRoundTrip, ClientCommands) {
 TEST(Params, MonitorAndRcgListsAreReproduced) {
   int checked = 0;
   for (const std::string file :
-       {"/rcssserver-19/monitor/monitor-v5.txt", "/rcssserver-19/monitor/monitor-v4.txt",
+       {"/rcssserver-19/monitor/monitor-v5.txt.gz", "/rcssserver-19/monitor/monitor-v4.txt.gz",
         "/rcssserver-19/logs/20261213053638-HELIOS_A_2-vs-HELIOS_B_2.rcg.gz"}) {
     int lines = 0;
     ASSERT_TRUE(testing::for_each_line(std::string(UNISON_FIXTURES_DIR) + file, [&](const std::string& line) {

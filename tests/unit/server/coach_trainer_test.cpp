@@ -10,6 +10,7 @@
 // noise). Then unit tests of the coach view, the ball position, the substitution book and the
 // synch-mode handshake of trainer and coach.
 #include <gtest/gtest.h>
+#include <sstream>
 
 #include <algorithm>
 #include <cstdio>
@@ -63,7 +64,8 @@ struct RecordedRun {
 };
 
 std::vector<RecordedRun> load_runs() {
-  std::ifstream in(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/golden/errors/errors.txt");
+  std::istringstream in(test_support::read_text(std::string(UNISON_FIXTURES_DIR) +
+                                                "/rcssserver-19/golden/errors/errors.txt.gz"));
   std::vector<RecordedRun> runs;
   std::string line;
   static const std::regex other(R"(^  \((?:other socket|late/unsolicited on) (\S+) from port (\d+)\) (.*)$)");

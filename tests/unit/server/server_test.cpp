@@ -185,7 +185,7 @@ struct Probe {
 };
 
 std::vector<Probe> connected_player_probes() {
-  std::ifstream in(fixture("rcssserver-19/golden/errors/errors.txt"));
+  std::istringstream in(test_support::read_text(fixture("rcssserver-19/golden/errors/errors.txt.gz")));
   std::vector<Probe> probes;
   std::string line;
   bool active = false;
@@ -504,7 +504,7 @@ TEST(Server, GameLogVersion5And6) {
 }
 
 TEST(Server, MonitorGetsParamsThenShowsLikeTheRealServer) {
-  std::ifstream in(fixture("rcssserver-19/monitor/monitor-v5.txt"));
+  std::istringstream in(test_support::read_text(fixture("rcssserver-19/monitor/monitor-v5.txt.gz")));
   std::vector<std::string> real;
   for (std::string l; std::getline(in, l);)
     if (l.starts_with("S> ")) real.push_back(l.substr(l.find("] ") + 2));

@@ -6,6 +6,7 @@
 #include "unison/test_support/fixture_trace.hpp"
 
 #include <gtest/gtest.h>
+#include <sstream>
 
 #include <cstdio>
 #include <fstream>
@@ -26,7 +27,8 @@ struct Probe {
 };
 
 std::vector<Probe> load_probes() {
-  std::ifstream in(std::string(UNISON_FIXTURES_DIR) + "/rcssserver-19/golden/errors/errors.txt");
+  std::istringstream in(test_support::read_text(std::string(UNISON_FIXTURES_DIR) +
+                                                "/rcssserver-19/golden/errors/errors.txt.gz"));
   std::vector<Probe> out;
   std::string line, run;
   while (std::getline(in, line)) {

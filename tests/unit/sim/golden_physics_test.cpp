@@ -1,5 +1,5 @@
 // core/sim with noise off replays the real rcssserver 19 physics traces
-// (../shared/fixtures/rcssserver-19/golden/physics) cycle by cycle.
+// (tests/fixtures/rcssserver-19/golden/physics) cycle by cycle.
 //
 // For every scenario: start from the server's fullstate of the cycle before the scenario, apply
 // the trainer placements and mode changes, apply each player datagram's commands through core/sim

@@ -1,5 +1,5 @@
 #pragma once
-// TEST-ONLY: the recordings of ../shared/fixtures/rcssserver-19/golden (physics, referee,
+// TEST-ONLY: the recordings of tests/fixtures/rcssserver-19/golden (physics, referee,
 // sensors), read through core/logio (plain or gzip) and core/protocol (every datagram typed).
 //
 // File format (golden/*/README.txt): comment lines "# ...", server-to-client lines
@@ -29,6 +29,8 @@ struct TraceLine {
 /// Every line of a text file, plain or gzip (core/logio), without the '\n'; empty when the file
 /// cannot be read (the tests then fail on the missing content).
 std::vector<std::string> read_text_lines(const std::string& path);
+/// The whole text file, plain or gzip, its lines ended by '\n'; empty when it cannot be read.
+std::string read_text(const std::string& path);
 
 /// Every line of a recording. Errors name "file:line".
 Expected<std::vector<TraceLine>> read_fixture_trace(const std::string& path);

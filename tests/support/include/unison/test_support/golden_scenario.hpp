@@ -1,6 +1,6 @@
 #pragma once
 // TEST-ONLY: one scenario of the rcssserver-19 golden physics/referee recordings
-// (../shared/fixtures/rcssserver-19/golden/{physics,referee}/*.txt[.gz]), typed by core/protocol,
+// (tests/fixtures/rcssserver-19/golden/{physics,referee}/*.txt[.gz]), typed by core/protocol,
 // in the order the harness produced it: the trainer's commands, the players' datagrams and the
 // (fullstate ...) every player received. A replay (core/sim or our server) applies the events
 // in order, steps at the trainer's (done) and compares with the following fullstates.

@@ -1,8 +1,11 @@
 // World-model accuracy over a real match: compares every decision-log record (the player's own
-// estimates) with the server's ground truth in the rcg. Needs a played match: set
-// UNISON_MATCH_DIR to a folder holding one .rcg and the players' *.jsonl decision logs (directly
-// or under logs/); skipped otherwise.
+// estimates) with the server's ground truth in the rcg. The test plays its own short match
+// (Unison vs Solo on unison-server, synch mode, 2 x 300 cycles); env UNISON_MATCH_DIR instead names
+// a folder holding one played match (one .rcg and the players' *.jsonl[.gz] decision logs, directly
+// or under logs/), e.g. a full game of scripts/match.sh.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +15,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "../coach/process.hpp"
 #include "unison/geom/vec2.hpp"
 #include "unison/logio/rcg.hpp"
+#include "unison/logio/text_file.hpp"
 
 namespace unison {
 namespace {
@@ -44,14 +49,57 @@ struct Series {
   }
 };
 
+/// Plays Unison vs Solo on this build's unison-server into `dir` (rcg at the top, decision logs
+/// under logs/); false with the reason in `why` when the match did not finish.
+bool play_short_match(const fs::path& dir, std::string& why) {
+  fs::remove_all(dir);
+  fs::create_directories(dir / "pids");
+  const int port = test::free_port_triple();
+  if (port <= 0) {
+    why = "no free port triple";
+    return false;
+  }
+  const std::string src = UNISON_SOURCE_DIR;
+  for (const auto& [file, team, extra] :
+       {std::tuple{"left.sh", "Unison", ""}, std::tuple{"right.sh", "Solo", " --strategy solo"}}) {
+    test::write_script(dir / file, std::string("#!/bin/sh\n") + "UNISON_PLAYER='" + UNISON_PLAYER_BIN +
+                                       "' UNISON_COACH='" + UNISON_COACH_BIN + "' UNISON_PID_DIR='" +
+                                       (dir / "pids").string() + "' exec '" + src +
+                                       "/scripts/start-team.sh' -h 127.0.0.1 -p " + std::to_string(port) +
+                                       " -t " + team + extra + " --log-dir '" + (dir / "logs").string() +
+                                       "' > '" + (dir / team).string() + ".out' 2>&1\n");
+  }
+  const test::Child server = test::spawn(
+      {UNISON_SERVER_BIN, "server::synch_mode=true", "server::auto_mode=true", "server::half_time=30",
+       "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false", "server::port=" + std::to_string(port),
+       "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
+       "server::team_l_start=" + (dir / "left.sh").string(),
+       "server::team_r_start=" + (dir / "right.sh").string(), "server::game_log_dir=" + dir.string(),
+       "server::text_log_dir=" + dir.string()},
+      {}, (dir / "server.out").string());
+  const auto status = test::wait_for(server, std::chrono::minutes(5));
+  if (!status) test::end_group(server);
+  std::system(
+      ("UNISON_PID_DIR='" + (dir / "pids").string() + "' '" + src + "/scripts/kill-team.sh' >/dev/null 2>&1")
+          .c_str());
+  if (!status) why = "unison-server did not finish the short match; see " + dir.string();
+  return status.has_value();
+}
+
 TEST(MatchAccuracy, DecisionLogsAgainstTheRcg) {
-  const char* dir = std::getenv("UNISON_MATCH_DIR");
-  if (!dir) GTEST_SKIP() << "UNISON_MATCH_DIR not set: no played match to compare with";
+  const char* env = std::getenv("UNISON_MATCH_DIR");
+  const fs::path played = fs::temp_directory_path() / ("unison_match_accuracy_" + std::to_string(getpid()));
+  if (!env || !*env) {
+    std::string why;
+    ASSERT_TRUE(play_short_match(played, why)) << why;
+  }
+  const fs::path dir = env && *env ? fs::path(env) : played;
   std::string rcg;
   std::vector<fs::path> logs;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (e.path().extension() == ".rcg" || e.path().string().ends_with(".rcg.gz")) rcg = e.path().string();
-    if (e.path().extension() == ".jsonl") logs.push_back(e.path());
+    if (e.path().extension() == ".jsonl" || e.path().string().ends_with(".jsonl.gz"))
+      logs.push_back(e.path());
   }
   ASSERT_FALSE(rcg.empty()) << "no rcg in " << dir;
   ASSERT_FALSE(logs.empty()) << "no decision logs in " << dir;
@@ -61,10 +109,10 @@ TEST(MatchAccuracy, DecisionLogsAgainstTheRcg) {
   Series self, body, ball, ball_near, ball_vel;
   long records = 0;
   for (const auto& path : logs) {
-    std::ifstream in(path);
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto j = nlohmann::json::parse(line, nullptr, false);
+    auto in = logio::LineReader::open(path.string());
+    ASSERT_TRUE(in) << in.error().to_string();
+    while (const auto line = in->next()) {
+      const auto j = nlohmann::json::parse(*line, nullptr, false);
       if (j.is_discarded() || j["mode"] != "play_on") continue;
       const auto it = shows.by_time.find(j["t"].get<Cycle>());
       if (it == shows.by_time.end() || it->second.first != 1) continue;  // stoppage: ambiguous time
@@ -97,6 +145,7 @@ TEST(MatchAccuracy, DecisionLogsAgainstTheRcg) {
       body.p95(), ball.v.size(), ball.mean(), ball.p95(), ball_near.v.size(), ball_near.mean(),
       ball_vel.mean());
   ASSERT_GT(records, 1000);
+  if (!env || !*env) fs::remove_all(played);
   EXPECT_LE(self.mean(), 0.25);
   EXPECT_LE(self.p95(), 0.6);
   EXPECT_LE(body.mean(), 2.0);
