@@ -4,7 +4,8 @@
 
 #include <string>
 
-#include "unison/coordination/soccer.hpp"
+#include "unison/coordination/cost_model.hpp"
+#include "unison/coordination/team_assignment.hpp"
 #include "unison/formation/formation.hpp"
 #include "unison/predictor/projector.hpp"
 

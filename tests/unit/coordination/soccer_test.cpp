@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "unison/coordination/feasibility.hpp"
+#include "unison/coordination/pass_search.hpp"
+#include "unison/coordination/priority_list.hpp"
+#include "unison/coordination/situation.hpp"
 
 namespace unison::coordination {
 namespace {

@@ -49,8 +49,11 @@
 #include <span>
 #include <vector>
 
+#include "unison/coordination/coord_params.hpp"
+#include "unison/coordination/cost_model.hpp"
 #include "unison/coordination/monitor.hpp"
-#include "unison/coordination/soccer.hpp"
+#include "unison/coordination/situation.hpp"
+#include "unison/coordination/team_assignment.hpp"
 #include "unison/coordination/team_view.hpp"
 #include "unison/predictor/dynamics.hpp"
 #include "unison/predictor/projector.hpp"
