@@ -136,9 +136,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     // Communication on: the said intents decide ball conflicts (every claimant compares the same
     // said numbers), the simulation only shows who would go.
     std::vector<const Mate*> claimants;
-    // (Our restart kicker may not play the ball; its handoff, a pass claim, stands for its receiver.)
-    // (Not kept: a pass claim whose ball left the passer but does not fly towards the receiver no
-    // longer counting here, 16 games, seeds 1-16: exactly one on the ball 98.24 -> 98.15%.)
+    // (Our restart kicker may not play the ball; its handoff, a pass claim, stands for its receiver.
+    // A pass claim counts while it stands: docs/coordination-notes.md, standing pass claims.)
     for (const auto& m8 : own.mates)
       if (m8.unum != me && m8.claim && m8.claim->handling && m8.claim->pass_to != me &&
           (!m8.frozen || m8.claim->handoff) && (!m8.stuck || m8.claim->handoff) &&
@@ -182,12 +181,11 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     if (d.mine.task == Task::Go2Ball && claimants.empty() && !i_claimed && own.mode == PlayMode::PlayOn &&
         own.claims_on && own.silent_yields < p.silent_yield_max) {
       // Nobody said a claim yet: the simulation shows who else goes. Only while teammates are
-      // heard: the yield relies on the other's claim being heard within silent_yield_max cycles;
-      // without it (--comm=off, a breakdown) two views that differ would both yield, and nobody
-      // would go (2 games --comm=off: none on the ball 21 -> 26%). The order (holding the ball
-      // in its view, handled the ball last cycle, number) is computed alike by both sides from
-      // their memories of last cycle's team assignment, so that of two newcomers that see each
-      // other go exactly one yields.
+      // heard, as the yield relies on the other's claim being heard within silent_yield_max cycles
+      // (docs/coordination-notes.md: silent newcomers). The order (holding the ball in its view,
+      // handled the ball last cycle, number) is computed alike by both sides from their memories
+      // of last cycle's team assignment, so that of two newcomers that see each other go exactly
+      // one yields.
       const auto rank = [&](Unum u, Task now) {
         const Mate* x = own.mate(u);
         const int r = needs_ball(now) ? 0 : (x && is_ball_handling(x->previous)) ? 1 : 2;
@@ -238,9 +236,8 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
         // Two cycles of belief: one alone may be a simulation error of last cycle while j only
         // now starts to go (a newcomer that has had no speaking slot yet), and both would go.
         // j's silence is evidence only when the cycles it was believed to handle the ball include
-        // a handler slot (speaks_now), in which it would have said its claim: believed for last
-        // cycle alone, a round-robin one, j may have started then and not spoken yet (4 games:
-        // of 93 such takeovers 80 ran beside j). Any two cycles include a handler slot.
+        // a handler slot (speaks_now), in which it would have said its claim (any two cycles do;
+        // docs/coordination-notes.md: silent takeover).
         const bool j_had_slot = j && (j->handling_for >= 2 || handler_slot(own.time - 1));
         // Our restart kicker with the ball still at its foot (RestartKick::Compound) said no claim
         // in the set play, and its compound kick is legal: it plays the ball, and the ball is taken

@@ -58,6 +58,19 @@ inline TeamView view(Unum viewer, std::vector<Mate> mates, Vec2 ball, Vec2 ball_
   return v;
 }
 
+/// A full team: goalie 1 in its goal, field players 2..11 spread over our half.
+inline std::vector<Mate> team() {
+  std::vector<Mate> t;
+  t.push_back(mate(1, {-50.0, 0.0}, 0.0, true));
+  const Vec2 pos[10] = {{-35, -15}, {-35, -5},  {-35, 5},  {-35, 15}, {-20, -10},
+                        {-20, 10},  {-10, -20}, {-10, 20}, {-5, -5},  {-5, 5}};
+  for (int i = 0; i < 10; ++i) t.push_back(mate(static_cast<Unum>(i + 2), pos[i]));
+  return t;
+}
+
+/// How many teammates have a ball-handling task.
+inline int ball_handlers(const TeamAssignment& a) { return static_cast<int>(a.ball_handlers().size()); }
+
 inline const Entry& entry(const TeamAssignment& a, Unum u) {
   const Entry* e = a.of(u);
   if (!e) throw std::runtime_error("no entry for " + std::to_string(u));

@@ -113,9 +113,8 @@ bool yields_to_standing_claim(const TeamView& own, Unum u);
 /// The kicker's claim on the ball it has just played away (a shot, a clearance): its cost [cycles]
 /// when the own view, with the ball one step on (`kicked`: position now, velocity right after the
 /// kick, KickedBall::said), assigns go2ball to the viewer; nullopt when it gives the ball to a
-/// teammate. The kicker says it with the kick, so that the teammates learn next cycle whether it
-/// chases its ball: without it they decide from their views alone, which tie for a long ball
-/// (8 games: after a clearance the kicker and one more went in 57 of 411 cases, 8 of 399 with it).
+/// teammate. The kicker says it with the kick: without it the teammates' views tie for a long
+/// ball (docs/coordination-notes.md: the kicker's claim).
 std::optional<double> claim_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
                                        const CostModel& m, const FormationSet& f, const CoordParams& p);
 
@@ -125,13 +124,10 @@ std::optional<double> claim_after_kick(const TeamView& own, const BallState& kic
 /// That kick is the second of a compound kick in play_on, or the set play's kick itself (in our
 /// restart mode, a goal kick's excepted: its ball is in play only outside the penalty area).
 /// The kicker says it as a pass to that teammate, which then goes to the ball (pass_played) while
-/// the others yield to the pass claim: without it they decide from views that have not all seen
-/// the kick, and nobody went for the first cycles (8 games: 76 such cycles).
+/// the others yield to the pass claim (their views may not all have seen the kick).
 /// In play_on the same hands off a shot or clearance that its kicker does not chase and a tackle
 /// (`kicked` from ball_after_own_tackle), said as a handoff (TeamSay::handoff): the receiver goes to
-/// that ball wherever it heads (pass_played without its cone; giving every pass that, the first kick
-/// of a multi-kick pass too, 16 games: more than one on the ball after a pass_prepare kick in 209
-/// cycles instead of 19).
+/// that ball wherever it heads (pass_played without its cone; docs/coordination-notes.md: handoffs).
 std::optional<Unum> handoff_after_kick(const TeamView& own, const BallState& kicked, double ball_decay,
                                        const CostModel& m, const FormationSet& f, const CoordParams& p);
 

@@ -94,22 +94,10 @@ class DeadDetector {
 /// opponents' set plays and stoppages) every cycle goes round-robin (time % 11), so that when their
 /// kick starts play every view has heard each teammate's position within the last 11 cycles
 /// instead of 33.
-/// A newcomer on the ball waits for a handler slot: onsets of two handlers in the round-robin slot
-/// last 2 cycles (46 of 76 in 8 games) where the others last 1. Letting a newcomer on a ball that
-/// had just become unclaimed speak in that slot too, the round-robin speaker silent then, was
-/// measured over 48 games (seeds 1-48): two handlers for more than one cycle (both_continue,
-/// handover:incumbent_blind in scripts/handler_classes.py) fell by a third, but nobody went after
-/// a pass more often; exactly one on the ball 97.90 -> 97.96% (+-0.11), pass-match 82.6 -> 80.8%.
-/// Not kept. (Silencing the round robin for as long as the ball stays unclaimed is worse: two views
-/// that each defer to the other then hear nobody, drop the claims and stay deadlocked.)
+/// A newcomer on the ball waits for a handler slot (docs/coordination-notes.md: speaking schedule).
 bool speaks_now(Cycle time, Unum me, bool i_handle_ball, bool ball_handled = true);
-/// The cycles that belong to the ball handler (time % 3 != 0). The period trades the two failures
-/// (16 games, seeds 1-16, scripts/handler_classes.py; exactly one on the ball 98.03% with 3):
-/// with 4 (the round robin every 4th cycle) the views heard each teammate's position every 40
-/// cycles instead of 30 and disagreed more on who goes: none on the ball 1.07 -> 1.55%
-/// (declined:j_view_other 228 -> 391 cycles), more than one 0.92 -> 0.80%, exactly one 97.64%
-/// (paired -0.38 +- 0.18). With 2: none 1.01% (j_view_other 151), more than one 1.08%
-/// (both_continue 101 -> 170), exactly one 97.91% (-0.11 +- 0.32), pass-match 78.9%.
+/// The cycles that belong to the ball handler (time % 3 != 0). The period trades hearing each
+/// teammate often against hearing the handler often (docs/coordination-notes.md: speaking schedule).
 bool handler_slot(Cycle time);
 
 /// The ball a kicker tells its teammates in the cycle of its kick (the say is heard next cycle and

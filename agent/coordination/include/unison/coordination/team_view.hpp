@@ -1,7 +1,7 @@
 #pragma once
 // A team view: the world as one robot believes it (paper section 2: "the robot constructs a model
 // of the environment from each other robot's local view by primarily relying on the key features
-// of that robot"). The assignment (soccer.hpp) is a pure function of a TeamView, so that every
+// of that robot"). The assignment (team_assignment.hpp) is a pure function of a TeamView, so that every
 // agent given the same view computes the same assignment.
 //
 // Frame: rcssserver's global frame (m, m/cycle). Teammates are kept sorted by uniform number;
@@ -117,14 +117,8 @@ struct ViewParams {
   int claim_max_age = 1;                  ///< [cycles] said intents older than this are not used (the
                                           ///  ball handler speaks 2 cycles of 3: speaks_now)
   int hearing_window = 12;                ///< [cycles] a view is `hearing` while some teammate was heard
-                                          ///  this recently (speaks_now: the ball handler 2 cycles of 3,
-                                          ///  one other every third, unheard beyond audio_cut_dist: a
-                                          ///  handler far up the pitch misses two or three round-robin
-                                          ///  speakers in a row). With 6 such a handler stopped hearing
-                                          ///  in 2.5% of its cycles and dropped its standing claim while
-                                          ///  the others still yielded to it: 49 of 110 gaps after one
-                                          ///  handler (4 games). 12 over 16 games, seeds 1-16 / 17-32:
-                                          ///  exactly one on the ball 98.24 -> 98.39 / 98.26 -> 98.49%
+                                          ///  this recently (a handler far up the pitch misses two or
+                                          ///  three round-robin speakers in a row; docs/coordination-notes.md)
 };
 
 /// The viewer's own view, from its world model.
