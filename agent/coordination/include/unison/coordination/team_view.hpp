@@ -118,7 +118,8 @@ struct ViewParams {
                                           ///  ball handler speaks 2 cycles of 3: speaks_now)
   int hearing_window = 12;                ///< [cycles] a view is `hearing` while some teammate was heard
                                           ///  this recently (a handler far up the pitch misses two or
-                                          ///  three round-robin speakers in a row; docs/coordination-notes.md)
+                                          ///  three round-robin speakers in a row; see
+                                          ///  docs/coordination-notes.md)
 };
 
 /// The viewer's own view, from its world model.
