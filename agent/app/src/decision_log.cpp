@@ -100,7 +100,9 @@ void DecisionLog::append_record(std::string& out, const WorldModel& wm, const De
     j.end_object();
   }
   j.end_array();
-  j.field("strategy", d.strategy).field("comm", d.comm).field("action", d.action).field("task", d.task);
+  j.field("strategy", d.strategy ? strategy_name(*d.strategy) : std::string_view{}).field("comm", d.comm);
+  j.field("action", action_name(d.action))
+      .field("task", d.task ? coordination::task_name(*d.task) : std::string_view{});
   j.field("partner", d.partner);
   xy("target", d.target);
   j.field("receiver", d.receiver);
@@ -112,7 +114,7 @@ void DecisionLog::append_record(std::string& out, const WorldModel& wm, const De
     j.begin_array();
     for (const auto& e : *d.assignment) {
       j.begin_object();
-      j.field("unum", e.unum).field("task", e.task).field("partner", e.partner);
+      j.field("unum", e.unum).field("task", coordination::task_name(e.task)).field("partner", e.partner);
       j.key("cost");
       if (e.cost)
         j.value(r3(*e.cost));

@@ -19,6 +19,13 @@ bool is_move_mode(PlayMode m) {
   return m == PlayMode::BeforeKickOff || m == PlayMode::AfterGoalLeft || m == PlayMode::AfterGoalRight;
 }
 
+bool closest_teammate_to(const WorldModel& wm, const Vec2& point, int max_age) {
+  const double my_d = wm.self().state.pos.dist(point);
+  for (const auto& p : wm.players())
+    if (p.side == wm.side() && p.age <= max_age && p.pos.dist(point) < my_d) return false;
+  return true;
+}
+
 skills::SkillContext skill_context(const WorldModel& wm) {
   skills::SkillContext c{wm.sim_params(), wm.self().state, wm.ball().state, wm.play_mode()};
   if (static_cast<std::size_t>(c.self.type_id) >= wm.player_types().size()) c.self.type_id = 0;

@@ -139,6 +139,12 @@ Segment Pitch::goal_mouth(Side side, const ServerParams& sp) {
   return {{x, -sp.goal_width / 2.0}, {x, sp.goal_width / 2.0}};
 }
 
+Vec2 clamp_to_field(Vec2 p, double margin) {
+  p.x = std::clamp(p.x, -Pitch::kHalfLength + margin, Pitch::kHalfLength - margin);
+  p.y = std::clamp(p.y, -Pitch::kHalfWidth + margin, Pitch::kHalfWidth - margin);
+  return p;
+}
+
 std::array<Circle, 4> Pitch::goal_posts(const ServerParams& sp) {
   const double x = kHalfLength - kGoalPostRadius;
   const double y = sp.goal_width / 2.0 + kGoalPostRadius;

@@ -115,4 +115,8 @@ struct Pitch {
   static std::array<Circle, 4> goal_posts(const ServerParams& sp);
 };
 
+/// `p` [m, either frame: the pitch is symmetric] clamped into the pitch shrunk by `margin` on every
+/// side (a negative margin lets it lie that far outside the lines).
+Vec2 clamp_to_field(Vec2 p, double margin = 0.0);
+
 }  // namespace unison

@@ -1,0 +1,63 @@
+#include "solo_strategy.hpp"
+
+#include "execution.hpp"
+#include "say_policy.hpp"
+#include "unison/decision/situation.hpp"
+#include "unison/model/pitch.hpp"
+
+namespace unison {
+
+void SoloStrategy::play(const PlayContext& ctx, Decision& d) {
+  const WorldModel& wm = ctx.wm;
+  Execution x(ctx, d);
+  const skills::SkillContext& c = x.skill();
+  if (!wm.ball().known) return x.search_ball();
+  const PlayMode mode = wm.play_mode();
+  const Side us = wm.side(), them = opposite(wm.side());
+  if (is_kick_off_of(mode, them) || is_set_play_of(mode, them)) return x.defend_set_play();
+  if (wm.goalie() && mode == PlayMode::PlayOn && x.catch_ball(std::nullopt)) return;
+  if (x.kickable()) return with_ball(ctx, d);
+  if (closest_teammate_to(wm, c.ball.pos, ctx.params.track_max_age) &&
+      (!wm.goalie() || Pitch::penalty_area(us).contains(c.ball.pos))) {
+    if (!x.intercept(false)) {
+      x.chase(c.ball.pos);
+      d.target = c.ball.pos;
+    }
+    d.action = Action::Chase;
+    return;
+  }
+  if (wm.goalie()) return x.guard_goal();
+  x.formation_position(Situation::Normal);
+}
+
+void SoloStrategy::with_ball(const PlayContext& ctx, Decision& d) {
+  const WorldModel& wm = ctx.wm;
+  const DecisionParams& dp = ctx.params;
+  Execution x(ctx, d);
+  const skills::SkillContext& c = x.skill();
+  const Side us = wm.side();
+  const Vec2 goal = opponent_goal(us);
+  const OpponentsSeen opps = opponents_seen(wm, dp.opponent_max_age);
+  if (c.self.pos.dist(goal) < dp.shoot_dist && x.shoot(opps.goalie)) return;
+  // The nearest teammate in pass range, nothing else.
+  const PlayerEstimate* nearest = nullptr;
+  double nearest_dist = 0.0;
+  for (const auto& p : wm.players()) {
+    if (p.side != us || p.age > dp.teammate_max_age) continue;
+    const double dist = p.pos.dist(c.ball.pos);
+    if (dist < dp.pass_min || dist > dp.pass_max) continue;
+    if (!nearest || dist < nearest_dist) {
+      nearest = &p;
+      nearest_dist = dist;
+    }
+  }
+  if (nearest && x.pass(nearest->pos, nearest->unum)) return;
+  const Vec2 t =
+      c.self.pos.dist(goal) < dp.kick_forward_aim_dist ? skills::shoot_target(c.sp(), us, opps.goalie) : goal;
+  if (x.kick_forward(t)) return;
+  x.hold(std::nullopt);
+}
+
+void SoloStrategy::say(const PlayContext& ctx, Decision& d) { d.say = closest_ball_say(ctx.wm, ctx.params); }
+
+}  // namespace unison
