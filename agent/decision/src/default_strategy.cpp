@@ -131,20 +131,17 @@ void DefaultStrategy::with_ball(const PlayContext& ctx, Decision& d) {
   const Side us = wm.side();
   const Vec2 goal = opponent_goal(us);
   const OpponentsSeen opps = opponents_seen(wm, dp.opponent_max_age);
-  if (c.self.pos.dist(goal) < dp.shoot_dist && x.shoot(opps.goalie)) return;
+  if (x.shoot_in_range(opps.goalie)) return;
   // Pass targets: teammates seen lately, in range, with an open lane; the farthest forward.
   const coordination::LaneShape shape{dp.lane_width, dp.lane_growth, dp.lane_beyond};
   std::optional<std::pair<double, const PlayerEstimate*>> best;
-  for (const auto& p : wm.players()) {
-    if (p.side != us || p.age > dp.teammate_max_age) continue;
-    const double dist = p.pos.dist(c.ball.pos);
-    if (dist < dp.pass_min || dist > dp.pass_max) continue;
-    const coordination::PassLane lane(c.ball.pos, p.pos, shape);
+  for (const auto& [mate, dist] : pass_candidates(wm, c.ball.pos, dp)) {
+    const coordination::PassLane lane(c.ball.pos, mate->pos, shape);
     if (std::any_of(opps.positions.begin(), opps.positions.end(),
                     [&](const Vec2& o) { return lane.blocked_by(o); }))
       continue;
-    const double score = own_x(wm, p.pos) - dp.pass_length_weight * dist;
-    if (!best || score > best->first) best = {score, &p};
+    const double score = own_x(wm, mate->pos) - dp.pass_length_weight * dist;
+    if (!best || score > best->first) best = {score, mate};
   }
   const Angle forward = (goal - c.self.pos).dir();
   std::optional<double> nearest_opp;

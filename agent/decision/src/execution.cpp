@@ -28,6 +28,16 @@ OpponentsSeen opponents_seen(const WorldModel& wm, int max_age) {
   return o;
 }
 
+std::vector<PassCandidate> pass_candidates(const WorldModel& wm, const Vec2& ball, const DecisionParams& dp) {
+  std::vector<PassCandidate> out;
+  for (const auto& p : wm.players()) {
+    if (p.side != wm.side() || p.age > dp.teammate_max_age) continue;
+    const double dist = p.pos.dist(ball);
+    if (!(dist < dp.pass_min || dist > dp.pass_max)) out.push_back({&p, dist});
+  }
+  return out;
+}
+
 Execution::Execution(const PlayContext& ctx, Decision& d)
     : ctx_(ctx), p_(ctx.params), d_(d), c_(skill_context(ctx.wm)) {}
 
@@ -45,6 +55,10 @@ bool Execution::shoot(const std::optional<Vec2>& goalie) {
   if (!kick(skills::shoot(c_, us, goalie), Action::Shoot)) return false;
   d_.target = skills::shoot_target(c_.sp(), us, goalie);
   return true;
+}
+
+bool Execution::shoot_in_range(const std::optional<Vec2>& goalie) {
+  return c_.self.pos.dist(opponent_goal(ctx_.wm.side())) < p_.shoot_dist && shoot(goalie);
 }
 
 bool Execution::pass(const Vec2& to, std::optional<Unum> receiver) {

@@ -22,6 +22,8 @@ class Execution {
 
   // --- with the ball
   bool shoot(const std::optional<Vec2>& goalie);  ///< target: skills::shoot_target
+  /// shoot() when the opponent goal centre is closer than shoot_dist.
+  bool shoot_in_range(const std::optional<Vec2>& goalie);
   bool pass(const Vec2& to, std::optional<Unum> receiver);
   bool kick_forward(const Vec2& to);
   bool dribble(const Vec2& to);
@@ -77,5 +79,13 @@ struct OpponentsSeen {
   std::optional<Vec2> goalie;   ///< [m, global]
 };
 OpponentsSeen opponents_seen(const WorldModel& wm, int max_age);
+
+/// A teammate a pass may go to: seen at most teammate_max_age cycles ago, pass_min..pass_max
+/// [m] from the ball.
+struct PassCandidate {
+  const PlayerEstimate* mate;
+  double dist;  ///< [m] from the ball
+};
+std::vector<PassCandidate> pass_candidates(const WorldModel& wm, const Vec2& ball, const DecisionParams& dp);
 
 }  // namespace unison

@@ -1,5 +1,7 @@
 #include "solo_strategy.hpp"
 
+#include <algorithm>
+
 #include "execution.hpp"
 #include "say_policy.hpp"
 #include "unison/decision/situation.hpp"
@@ -38,19 +40,13 @@ void SoloStrategy::with_ball(const PlayContext& ctx, Decision& d) {
   const Side us = wm.side();
   const Vec2 goal = opponent_goal(us);
   const OpponentsSeen opps = opponents_seen(wm, dp.opponent_max_age);
-  if (c.self.pos.dist(goal) < dp.shoot_dist && x.shoot(opps.goalie)) return;
+  if (x.shoot_in_range(opps.goalie)) return;
   // The nearest teammate in pass range, nothing else.
-  const PlayerEstimate* nearest = nullptr;
-  double nearest_dist = 0.0;
-  for (const auto& p : wm.players()) {
-    if (p.side != us || p.age > dp.teammate_max_age) continue;
-    const double dist = p.pos.dist(c.ball.pos);
-    if (dist < dp.pass_min || dist > dp.pass_max) continue;
-    if (!nearest || dist < nearest_dist) {
-      nearest = &p;
-      nearest_dist = dist;
-    }
-  }
+  const auto candidates = pass_candidates(wm, c.ball.pos, dp);
+  const auto nearest_mate =
+      std::min_element(candidates.begin(), candidates.end(),
+                       [](const PassCandidate& a, const PassCandidate& b) { return a.dist < b.dist; });
+  const PlayerEstimate* nearest = nearest_mate == candidates.end() ? nullptr : nearest_mate->mate;
   if (nearest && x.pass(nearest->pos, nearest->unum)) return;
   const Vec2 t =
       c.self.pos.dist(goal) < dp.kick_forward_aim_dist ? skills::shoot_target(c.sp(), us, opps.goalie) : goal;
