@@ -73,7 +73,7 @@ void PaperStrategy::note_sent(const WorldModel& wm, const std::optional<BodyComm
 
 void PaperStrategy::say(const PlayContext& ctx, Decision& d) {
   if (!coord_) return fallback_.say(ctx, d);
-  say_.say(ctx.wm, *coord_, own_, d);
+  say_.say(ctx.wm, ctx.params, *coord_, own_, d);
 }
 
 void PaperStrategy::play_frozen(const PlayContext& ctx, Decision& d) {

@@ -26,7 +26,8 @@ void PaperSay::stay_silent(coordination::Coordinator& coord, Cycle now) {
   pass_announced_.reset();
 }
 
-void PaperSay::say(const WorldModel& wm, coordination::Coordinator& coord, const OwnPart& own, Decision& d) {
+void PaperSay::say(const WorldModel& wm, const DecisionParams& p, coordination::Coordinator& coord,
+                   const OwnPart& own, Decision& d) {
   using coordination::Task;
   // A passer speaks whenever it passes (the receiver must hear it before the kick).
   if (!wm.self().localized) return stay_silent(coord, wm.time());
@@ -72,7 +73,7 @@ void PaperSay::say(const WorldModel& wm, coordination::Coordinator& coord, const
   if (kicked) {
     s.ball = kicked->said.pos;
     s.ball_vel = kicked->said.vel;
-  } else if ((b.known && b.pos_age <= 1 && !b.from_heard) || releases) {
+  } else if ((b.known && b.pos_age <= p.say_ball_max_age && !b.from_heard) || releases) {
     s.ball = b.state.pos;
     s.ball_vel = b.state.vel;
   }

@@ -33,7 +33,8 @@ struct OwnPart {
 class PaperSay {
  public:
   /// d.say from `own` and this cycle's body command; tells `coord` what was said.
-  void say(const WorldModel& wm, coordination::Coordinator& coord, const OwnPart& own, Decision& d);
+  void say(const WorldModel& wm, const DecisionParams& p, coordination::Coordinator& coord,
+           const OwnPart& own, Decision& d);
   /// The receiver said last cycle in a ball handler's slot (coordination::handler_slot: no other
   /// teammate spoke), so the pass may be kicked now.
   [[nodiscard]] const std::optional<Unum>& pass_announced() const { return pass_announced_; }

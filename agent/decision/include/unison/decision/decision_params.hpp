@@ -15,7 +15,7 @@ struct DecisionParams {
                                ///  set-play kicker choice and the closest-teammate test
   int teammate_max_age = 12;   ///< [cycles] teammates seen longer ago are not pass targets
   int opponent_max_age = 10;   ///< [cycles] with the ball: opponents seen longer ago are ignored (lanes,
-                               ///  cone, pressure, the opponent goalie)
+                               ///  cone, the threat held off, the opponent goalie)
   int catch_ball_max_age = 1;  ///< [cycles] Default/Paper goalie: catch only a ball seen this recently
   int tackle_opp_max_age = 1;  ///< [cycles] Paper: an opponent at the ball seen this recently is tackled
   int press_max_age = 2;       ///< [cycles] Paper: an opponent seen this recently may press the passer
@@ -25,7 +25,8 @@ struct DecisionParams {
 
   // --- who gets to the ball
   int reach_horizon = 60;           ///< [cycles] closed-form reach estimates look this far ahead
-  double reach_extra_cycles = 1.0;  ///< [cycles] added to each closed-form reach (turning, a lower bound)
+  double reach_extra_cycles = 1.0;  ///< [cycles] a player reaches a ball point when its running cycles plus
+                                    ///  this (a turn) are at most the ball's
   int intercept_margin = 0;         ///< [cycles] chase when my reach <= best teammate's reach + margin
   double opp_control_margin = 2.0;  ///< [cycles] a side controls the ball when its reach is this much better
   double chase_tolerance = 0.5;     ///< [m] go_to_point tolerance chasing a ball without an intercept plan
@@ -86,6 +87,7 @@ struct DecisionParams {
   // --- neck, view and say
   double kick_soon_run = 1.0;    ///< [m] a player may kick next step within kickable reach + this run
   double neck_min_moment = 0.5;  ///< [deg] smaller neck turns are not sent
+  int say_ball_max_age = 1;      ///< [cycles] Paper: say the ball when seen (not heard) this recently
   double say_ball_dist = 20.0;   ///< [m] say the ball only when it was seen this cycle closer than this
                                  ///  (and this player believes it is the closest teammate to it)
 };
