@@ -111,7 +111,8 @@ class Scene {
     return *this;
   }
 
-  /// `who`'s decision in the scene's decision cycle, after it looked around.
+  /// `who`'s decision in the scene's decision cycle, after it looked around. Every decide() and
+  /// play() lays the scene out afresh, so one scene can be decided from several viewpoints.
   Decision decide(Unum who, Strategy strategy) {
     Brain brain = make_brain(strategy);
     watch(who);
@@ -147,23 +148,14 @@ class Scene {
     return out;
   }
 
-  // ---- after decide(): the Match as it stands in the decision cycle
-  /// Plays `who`'s kick on the Match and follows the ball; nullopt when the ball did not move.
-  std::optional<BallPath> kick_on_match(Unum who, const BodyCommand& cmd) {
-    const auto r = match_->apply_command(PlayerId{us_, who}, cmd);
-    if (!r.kick || !r.kick->kicked) return std::nullopt;
-    match_->step();
-    return BallPath{match_->ball()};
-  }
+  // ---- after decide() or play(): the Match as it stands then
   /// The outcome of `who`'s catch on the Match.
   std::optional<sim::CatchResult> catch_on_match(Unum who, const BodyCommand& cmd) {
     return match_->apply_command(PlayerId{us_, who}, cmd).catch_;
   }
   [[nodiscard]] const WorldModel& world() const { return *wm_; }
-  /// The true state of one of our players, and the play mode, on the Match.
+  /// The true state of one of our players on the Match.
   [[nodiscard]] const PlayerState& truth(Unum u) { return *match_->player(PlayerId{us_, u}); }
-  [[nodiscard]] PlayMode match_mode() const { return match_->mode(); }
-  [[nodiscard]] Side us() const { return us_; }
 
  private:
   struct Person {
