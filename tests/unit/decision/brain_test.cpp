@@ -240,6 +240,20 @@ TEST(PaperPass, ThePasserSaysItsReceiverThenKicksToIt) {
   EXPECT_LT(closest_approach(*play.kicked, {12.0, 5.0}), 1.0) << "the ball reaches 9";
 }
 
+// ---------------------------------------------------------------------------- after a tackle
+
+TEST(Tackled, AFrozenPlayerSendsNoBodyCommand) {
+  // The server ignores body commands while a tackle freezes the player (tackle_cycles).
+  for (Strategy strategy : {Strategy::Default, Strategy::Paper, Strategy::Solo}) {
+    SCOPED_TRACE(name(strategy));
+    Scene scene;
+    scene.observer_tackled(5).mate(7, {0.0, 0.0}).opp(4, {1.5, 0.5}).ball({3.0, 0.0}, {0.8, 0.0});
+    const Decision d = scene.decide(7, strategy);
+    ASSERT_GT(scene.world().self().tackle_expires, 0);
+    EXPECT_FALSE(d.body.has_value()) << action_of(d);
+  }
+}
+
 // ------------------------------------------------------------------------------ no ball
 
 TEST(NoBall, APlayerThatHasNotSeenTheBallTurnsToFindIt) {

@@ -105,6 +105,12 @@ class Scene {
     mates_talk_ = true;
     return *this;
   }
+  /// The observer tackled just before the scene: still frozen for `cycles` cycles in the decision
+  /// cycle (tackle_cycles counting down).
+  Scene& observer_tackled(int cycles) {
+    frozen_cycles_ = cycles;
+    return *this;
+  }
   /// The observer does not look around: it sees only its view cone ahead.
   Scene& no_look_around() {
     look_around_ = false;
@@ -224,6 +230,7 @@ class Scene {
       found = found || p.id == id;
     }
     if (!found) throw std::logic_error("the observer is not in the scene");
+    if (frozen_cycles_ > 0) match_->player(id)->tackle_cycles = frozen_cycles_ + kLookCycles;
     BallState b = ball_;
     for (int i = 0; i < kLookCycles; ++i) {
       b.vel = b.vel * (1.0 / match_->params().ball_decay);
@@ -262,6 +269,7 @@ class Scene {
   BallState ball_{};
   bool look_around_ = true;
   bool mates_talk_ = false;
+  int frozen_cycles_ = 0;
 };
 
 // ---- what a decision is: the one place that knows Decision's representation
