@@ -162,7 +162,7 @@ def svg_plot(rows, path):
     out.append(f'<circle cx="{pad}" cy="{ly}" r="4.5" fill="#1f5fbf"/><text x="{pad + 10}" y="{ly + 4}">Unison '
                '(95% interval)</text>')
     out.append(f'<rect x="{pad + 180}" y="{ly - 4}" width="8" height="8" fill="#999"/><text x="{pad + 194}" '
-               f'y="{ly + 4}">paper (Isik et al.)</text>')
+               f'y="{ly + 4}">paper (Buck et al.)</text>')
     out.append(f'<text x="{pad + 340}" y="{ly + 4}">full, breakdown every 120/60/30 s (U[0,30] s), no communication</text>')
     out.append("</svg>")
     with open(path, "w") as f:

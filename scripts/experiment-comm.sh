@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's communication experiment (Isik et al., table of section 4.1) in one command: Unison
+# The paper's communication experiment (Buck et al., table of section 4.1) in one command: Unison
 # vs Solo on unison-server under five conditions, N games each with the same seeds, then the table
 # in the paper's form (pass-match %, goals per game) beside the paper's figures, the go2ball table,
 # Markdown + CSV files and an SVG plot in the run folder.

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's coordination measures (Isik et al., section 4) from a game's rcg/rcl and the players'
+// The paper's coordination measures (Buck, Schmitt, Beetz, section 4) from a game's rcg/rcl and the players'
 // decision logs (agent/decision-log.md).
 //
 // Pass-match quotient (4.1). The passes are the logstats library's Pass events (two consecutive
