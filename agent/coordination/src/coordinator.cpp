@@ -372,8 +372,10 @@ TeamDecision Coordinator::decide(const WorldModel& wm, bool comm) {
   // 2.-4. Views, assignments, own part.
   TeamView own = build_own_view(wm, mem_, params_.view);
   update_restart_kicker(wm, own, restart_began);
-  for (Unum u = 1; u <= kMaxPlayers && comm && !own.hearing; ++u)
-    own.hearing = u != me && wm.heard_age(u) <= params_.view.hearing_window;
+  for (Unum u = 1; u <= kMaxPlayers && comm && !own.hearing; ++u) {
+    const std::optional<int> age = wm.heard_age(u);
+    own.hearing = u != me && age && *age <= params_.view.hearing_window;
+  }
   // The said intents resolve ball conflicts only while says arrive: in a breakdown every agent
   // still has its own claim but hears none, and each would keep the ball as the unchallenged
   // incumbent; the mental simulation resolves the conflicts then, as without communication.

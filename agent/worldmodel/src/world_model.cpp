@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <type_traits>
 #include <variant>
 
 #include "unison/base/rng.hpp"
 #include "unison/model/pitch.hpp"
+#include "unison/model/view.hpp"
 #include "unison/sim/physics.hpp"
 
 #include <Eigen/Dense>
@@ -15,16 +17,30 @@
 namespace unison {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
-/// Half of the view cone of a synch_see (protocol >= 18) player [deg]: narrow 60, normal 120, wide 180.
-double view_half_angle(ViewWidth w) {
-  switch (w) {
-    case ViewWidth::Narrow: return 30.0;
-    case ViewWidth::Normal: return 60.0;
-    case ViewWidth::Wide: return 90.0;
-  }
-  return 60.0;
+// What a see reports, as rcssserver's visualsenderplayer.cpp rounds it.
+constexpr double kSeenDistStep = 0.1;                 ///< [m] distances are rounded to 0.1 m
+constexpr double kSeenDistRoundingVar = 0.01 / 12.0;  ///< [m^2] variance of that rounding: 0.1^2 / 12
+constexpr double kDirStep = 1.0;                      ///< [deg] directions are rounded to whole degrees
+constexpr double kDirChgStep = 0.1;                   ///< [deg/cycle] dir_chg steps
+constexpr double kDistChgStep = 0.02;                 ///< [1] dist_chg = dist * Quantize(chg / dist, 0.02)
+constexpr double kDistChgStepGaussian =
+    0.01;  ///< [m/cycle] (gaussian_see): Quantize(chg * dist / true, 0.01)
+
+constexpr double kMinVariance = 1e-8;  ///< [m^2, m^2/cycle^2] keeps the ball covariance invertible
+constexpr double kNoInformationSigma =
+    1e3;                              ///< [m] a measurement's sigma along a direction it does not inform
+constexpr int kSayDelayCycles = 1;    ///< a say is heard the cycle after it was said
+constexpr int kMaxPlayerTypeId = 64;  ///< player_type ids beyond this are a bad message (rcssserver has 18)
+/// Where the prediction puts a ball we do not know, so that our kick or tackle acts on nothing
+/// while the command still acts on us (a tackle freezes us, hit or not): out of every reach.
+constexpr Vec2 kOutOfReach{1e6, 1e6};
+
+/// Half our view cone less `margin` [deg]. Our client speaks protocol 18+, always in synch_see
+/// mode: that cone also for a replay's older protocol version (the one the model always assumed).
+double view_half_inside(ViewWidth w, const ServerParams& sp, double margin) {
+  return view_cone_deg(w, /*synch_see=*/true, sp.visible_angle) / 2.0 - margin;
 }
 
 // The ball filter: a Kalman filter on (px, py, vx, vy) with rcssserver's ball model
@@ -41,7 +57,10 @@ Mat4 cov_of(const BallEstimate& b) {
 }
 void set_cov(BallEstimate& b, Mat4 c) {
   c = 0.5 * (c + c.transpose());  // keep it symmetric against rounding
-  for (int i = 0; i < 4; ++i) c(i, i) = std::clamp(c(i, i), 1e-8, i < 2 ? 1e4 : 100.0);
+  for (int i = 0; i < 4; ++i)
+    c(i, i) =
+        std::clamp(c(i, i), kMinVariance,
+                   i < 2 ? kUnknownPosSigma * kUnknownPosSigma : kUnknownBallVelSigma * kUnknownBallVelSigma);
   Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(b.cov.data()) = c;
   b.cov_pp = 0.5 * (c(0, 0) + c(1, 1));
   b.cov_pv = 0.5 * (c(0, 2) + c(1, 3));
@@ -114,14 +133,15 @@ std::optional<std::pair<double, double>> quantized_interval(double obs, double q
   std::optional<std::pair<double, double>> out;
   for (long n = n0 - 2; n <= n0 + 2; ++n) {
     const double dq = std::exp(static_cast<double>(n) * q);
-    if (std::fabs(std::rint(dq / 0.1) * 0.1 - obs) > 1e-6) continue;
+    if (std::fabs(std::rint(dq / kSeenDistStep) * kSeenDistStep - obs) > 1e-6)
+      continue;  // not obs as printed
     const double lo = std::exp((static_cast<double>(n) - 0.5) * q) - kEps;
     const double hi = std::exp((static_cast<double>(n) + 0.5) * q) - kEps;
     out = out ? std::pair{std::min(out->first, lo), std::max(out->second, hi)} : std::pair{lo, hi};
   }
   return out;
 }
-double normal_pdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * 3.14159265358979323846); }
+double normal_pdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); }
 double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 /// Mean and variance of N(mu, var) restricted to [lo, hi]; nullopt when (almost) no mass is there.
 std::optional<std::pair<double, double>> truncated_normal(double mu, double var, double lo, double hi) {
@@ -143,7 +163,9 @@ WorldModel::WorldModel(WorldModelConfig config) : config_(std::move(config)) {
   self_.state.stamina = server_.stamina_max;
   self_.state.capacity = server_.stamina_capacity;
   Mat4 c = Mat4::Zero();
-  c.diagonal() << 1e4, 1e4, 100.0, 100.0;
+  constexpr double kPosVar = kUnknownPosSigma * kUnknownPosSigma;
+  constexpr double kVelVar = kUnknownBallVelSigma * kUnknownBallVelSigma;
+  c.diagonal() << kPosVar, kPosVar, kVelVar, kVelVar;
   set_cov(ball_, c);
 }
 
@@ -156,7 +178,7 @@ void WorldModel::set_identity(Side side, Unum unum, bool goalie) {
 }
 
 void WorldModel::set_player_type(const PlayerType& t) {
-  if (t.id < 0 || t.id > 64) return;
+  if (t.id < 0 || t.id > kMaxPlayerTypeId) return;
   const auto idx = static_cast<std::size_t>(t.id);
   if (types_.size() <= idx) types_.resize(idx + 1, types_.front());
   types_[idx] = t;
@@ -180,9 +202,9 @@ const std::optional<HeardTeammate>& WorldModel::heard(Unum unum) const {
   return heard_[i];
 }
 
-int WorldModel::heard_age(Unum unum) const {
+std::optional<int> WorldModel::heard_age(Unum unum) const {
   const auto& h = heard(unum);
-  return h ? time_ - h->time : 100000;
+  return h ? std::optional<int>{time_ - h->time} : std::nullopt;
 }
 
 bool WorldModel::update(const protocol::ServerMessage& msg) {
@@ -252,7 +274,7 @@ void WorldModel::predict_step() {
   Vec2 own_kick{};  // velocity our own kick (or tackle) gave the ball, as core/sim models it
   if (last_body_) {
     // A kick of a ball we do not know acts on nothing: keep the estimate apart from it.
-    if (!ball_.known) w.ball.pos = Vec2{1e6, 1e6};
+    if (!ball_.known) w.ball.pos = kOutOfReach;
     const Vec2 v_before = w.ball.vel;
     sim::apply_command(w, 0, *last_body_, prm, rng);
     if (std::holds_alternative<Kick>(*last_body_) || std::holds_alternative<Tackle>(*last_body_))
@@ -268,12 +290,12 @@ void WorldModel::predict_step() {
   self_.state.body = out.body;
   self_.state.neck = out.neck;
   self_.state.accel = {};
-  self_.pos_sigma = std::min(100.0, self_.pos_sigma + config_.self_pos_sigma_growth);
+  self_.pos_sigma = std::min(kUnknownPosSigma, self_.pos_sigma + config_.self_pos_sigma_growth);
   // Turn noise: rcssserver scales the turn by (1 + U(-player_rand, player_rand)).
   const double turned = std::fabs((out.body - body_before).deg());
   if (turned > 0.0)
-    self_.head_sigma =
-        std::min(180.0, self_.head_sigma + config_.self_head_sigma_growth + server_.player_rand * turned);
+    self_.head_sigma = std::min(
+        kUnknownDirSigma, self_.head_sigma + config_.self_head_sigma_growth + server_.player_rand * turned);
   if (ball_.known) {
     ball_.state = w.ball;
     ++ball_.pos_age;
@@ -287,9 +309,12 @@ void WorldModel::predict_step() {
     // been kicked: its velocity is much less certain then.
     double q_kick = 0.0;
     for (const auto& p : players_)
-      if (p.age <= 3 && p.pos.dist(ball_.state.pos) < config_.kick_reach) q_kick = config_.kick_vel_sigma;
+      if (p.age <= config_.kick_track_max_age && p.pos.dist(ball_.state.pos) < config_.kick_reach)
+        q_kick = config_.kick_vel_sigma;
     // Our own kick: kick_rand and the error of our relative ball position make its effect uncertain.
-    const double own = own_kick.length() > 0.0 ? config_.own_kick_sigma_rate * own_kick.length() + 0.03 : 0.0;
+    const double own = own_kick.length() > 0.0
+                           ? config_.own_kick_sigma_rate * own_kick.length() + config_.own_kick_sigma_base
+                           : 0.0;
     // Either kick's velocity change moved the ball already in this step (rcssserver adds a kick's
     // acceleration before the move): noise entering before the move, as ball_rand does, which
     // correlates the position with the velocity so that the next sighting's displacement
@@ -308,7 +333,7 @@ void WorldModel::predict_step() {
       p.vel *= types_.front().player_decay;
     }
     ++p.age;
-    p.pos_sigma = std::min(100.0, p.pos_sigma + 0.4);
+    p.pos_sigma = std::min(kUnknownPosSigma, p.pos_sigma + config_.player_sigma_growth);
   }
   const auto before = players_.size();
   std::erase_if(players_, [&](const PlayerEstimate& p) { return p.age > config_.player_forget_cycles; });
@@ -324,7 +349,7 @@ void WorldModel::on_sense_body(const protocol::SenseBody& sb) {
   if (time_ >= 0) {
     // One server step per sense_body; more if cycles were missed (the clock also stands still in
     // stoppages, when every step still sends a sense_body with the same time).
-    const int steps = sb.time > time_ ? std::min(sb.time - time_, 10) : 1;
+    const int steps = sb.time > time_ ? std::min(sb.time - time_, config_.max_predict_steps) : 1;
     for (int i = 0; i < steps; ++i) predict_step();
   }
   time_ = sb.time;
@@ -383,8 +408,9 @@ void WorldModel::localize_from_see(const protocol::See& see) {
   in.focus_dist = self_.focus_dist;
   in.focus_dir = self_.focus_dir;
   if (self_.localized) {
-    in.seed = PoseSeed{self_.state.pos * s, self_.head() + flip, std::max(0.05, self_.pos_sigma),
-                       std::max(1.0, self_.head_sigma)};
+    in.seed = PoseSeed{self_.state.pos * s, self_.head() + flip,
+                       std::max(config_.seed_pos_sigma_min, self_.pos_sigma),
+                       std::max(config_.seed_head_sigma_min, self_.head_sigma)};
   }
   LocalizationParams prm = config_.localization;
   prm.noise = config_.protocol_version >= 18
@@ -396,9 +422,10 @@ void WorldModel::localize_from_see(const protocol::See& see) {
   auto r = localize(in, prm);
   // A seed far from the truth (teleported by a move, a collision, a wrong fix) shows as
   // residuals far beyond the noise: then solve again from the landmarks alone, keep the better.
-  const auto inconsistent = [](const LocalizationResult& x) {
+  const auto inconsistent = [this](const LocalizationResult& x) {
     const int n = std::max(1, x.flags_used + x.lines_used);
-    return x.outliers * 3 > x.flags_used || x.chi2 / n > 9.0;
+    return x.outliers * config_.relocalize_outlier_ratio > x.flags_used ||
+           x.chi2 / n > config_.relocalize_chi2_per_residual;
   };
   if (in.seed && (!r || inconsistent(*r))) {
     in.seed.reset();
@@ -413,8 +440,8 @@ void WorldModel::localize_from_see(const protocol::See& see) {
   ++stats_.localizations;
   self_.state.pos = r->pos * s;
   self_.state.body = r->body + flip;
-  self_.pos_sigma = std::max(0.02, r->pos_sigma);
-  self_.head_sigma = std::max(0.2, r->head_sigma);
+  self_.pos_sigma = std::max(config_.fix_pos_sigma_min, r->pos_sigma);
+  self_.head_sigma = std::max(config_.fix_head_sigma_min, r->head_sigma);
   self_.localized = true;
   self_.last_fix = see.time;
   self_.fix_flags = r->flags_used;
@@ -436,12 +463,14 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     if (ball_.known) {
       const Vec2 rel = ball_.state.pos - self_.state.pos;
       const double ang = std::fabs((rel.dir() - self_.head()).deg());
-      if (rel.length() < 30.0 && ang < view_half_angle(self_.view_width) - 5.0 && ball_.pos_age > 0) {
+      if (rel.length() < config_.unseen_ball_dist &&
+          ang < view_half_inside(self_.view_width, server_, config_.view_edge_margin) && ball_.pos_age > 0) {
+        const double var = config_.unseen_ball_pos_sigma * config_.unseen_ball_pos_sigma;
         Mat4 c = cov_of(ball_);
-        c(0, 0) = std::max(c(0, 0), 25.0);
-        c(1, 1) = std::max(c(1, 1), 25.0);
+        c(0, 0) = std::max(c(0, 0), var);
+        c(1, 1) = std::max(c(1, 1), var);
         set_cov(ball_, c);
-        if (ball_.pos_age > 3) ball_.known = false;
+        if (ball_.pos_age > config_.unseen_ball_forget_age) ball_.known = false;
       }
     }
     return;
@@ -466,11 +495,12 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
       radial = d * my_type().dist_noise_rate + f * my_type().focus_dist_noise_rate;
     } else {
       const double q = server_.quantize_step;  // log step: relative error U(-q/2, q/2)
-      const double var = std::fabs(f - d) < 0.05 * d ? q * q * d * d / 12.0 : q * q * (d * d + f * f) / 48.0;
-      radial = std::sqrt(var + 0.01 / 12.0);
+      const double var = std::fabs(f - d) < config_.focus_at_head_rel * d ? q * q * d * d / 12.0
+                                                                          : q * q * (d * d + f * f) / 48.0;
+      radial = std::sqrt(var + kSeenDistRoundingVar);
     }
   }
-  const double tangential = std::hypot(d * kDeg / std::sqrt(12.0), d * head_rad);
+  const double tangential = std::hypot(d * kDirStep * kDeg / std::sqrt(12.0), d * head_rad);
   Mat2 r_pos = polar_cov(e, radial, tangential) + iso(self_.pos_sigma);
   // With the focus at the head the quantised distance says exactly which interval of true
   // distances it came from: the position update then uses that interval (a truncated normal),
@@ -485,7 +515,8 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
       const Eigen::Vector2d ev(e.x, e.y);
       const double s_r = ev.dot(cov_of(ball_).block<2, 2>(0, 0) * ev) + self_.pos_sigma * self_.pos_sigma;
       const double lo = interval->first - self_.pos_sigma, hi = interval->second + self_.pos_sigma;
-      if (const auto t = truncated_normal(mu, s_r, lo, hi); t && t->second < 0.999 * s_r) {
+      if (const auto t = truncated_normal(mu, s_r, lo, hi);
+          t && t->second < config_.interval_var_ratio * s_r) {
         // The equivalent Gaussian measurement: gives the truncated mean and variance.
         const double r_eff = 1.0 / (1.0 / t->second - 1.0 / s_r);
         const double z_eff = mu + (t->first - mu) * (s_r + r_eff) / s_r;
@@ -495,25 +526,30 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
       }
       if (const auto t = truncated_normal(mu, s_r, lo, hi); t) {
         // The interval says nothing the prediction does not: only the direction informs.
-        ball_update(ball_, 0, self_.state.pos + e * mu, polar_cov(e, 1e3, tangential) + iso(self_.pos_sigma));
+        ball_update(ball_, 0, self_.state.pos + e * mu,
+                    polar_cov(e, kNoInformationSigma, tangential) + iso(self_.pos_sigma));
         return;
       }
     }
     ball_update(ball_, 0, meas, r_pos);
   };
   std::optional<Vec2> vel_meas;
-  Mat2 r_vel = iso(1.0);
+  Mat2 r_vel = iso(config_.ball_reset_vel_sigma);
   if (seen->dist_chg && seen->dir_chg) {
     // Relative motion in polar form: radial dist_chg [m/cycle], tangential dist*dir_chg [rad].
     // dist_chg = noisy_d * Quantize(chg/d, 0.02) (Gaussian: Quantize(chg*noisy_d/d, 0.01)),
     // dir_chg in 0.1 deg steps; both scaled by the distance error, plus our own speed's error.
     const Vec2 rel = e * *seen->dist_chg + Vec2{-e.y, e.x} * (d * *seen->dir_chg * kDeg);
     vel_meas = rel + self_.state.vel;
-    const double rel_d = radial / std::max(d, 0.1);  // relative distance error
+    const double rel_d = radial / std::max(d, kSeenDistStep);  // relative distance error
     const double r_rad =
-        std::hypot(gaussian ? 0.01 / std::sqrt(12.0) : d * 0.02 / std::sqrt(12.0), *seen->dist_chg * rel_d);
-    const double r_tan = std::hypot(d * 0.1 * kDeg / std::sqrt(12.0), rel.length() * (rel_d + head_rad));
-    const double own = std::hypot(0.01, self_.state.vel.length() * (head_rad + 0.5 * kDeg));
+        std::hypot(gaussian ? kDistChgStepGaussian / std::sqrt(12.0) : d * kDistChgStep / std::sqrt(12.0),
+                   *seen->dist_chg * rel_d);
+    const double r_tan =
+        std::hypot(d * kDirChgStep * kDeg / std::sqrt(12.0), rel.length() * (rel_d + head_rad));
+    // Our own velocity: the speed's error and its direction's (rounded to whole degrees, +-0.5).
+    const double own =
+        std::hypot(config_.self_vel_sigma, self_.state.vel.length() * (head_rad + 0.5 * kDirStep * kDeg));
     r_vel = polar_cov(e, r_rad, r_tan) + iso(own);
   }
   // Cycles predicted since the last information, seen or heard (0: several sees a cycle): a
@@ -525,7 +561,8 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
   bool seen_kick = false;
   for (const auto& o : see.objects)
     if (o.name.kind == protocol::ObjectKind::Player && o.dist && (o.kick || o.tackle) &&
-        seen_to_global(*o.dist, o.dir).dist(meas) < 2.5 + 0.05 * d)
+        seen_to_global(*o.dist, o.dir).dist(meas) <
+            config_.seen_kicker_dist + config_.seen_kicker_dist_rate * d)
       seen_kick = true;
   if (seen_kick && k >= 1) consistent = false;
   if (consistent) {
@@ -549,9 +586,10 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
     const double dec = server_.ball_decay;
     const double sum = kick_steps >= 1 ? (1.0 - std::pow(dec, kick_steps)) / (1.0 - dec) : 0.0;
     const double sum_all = k >= 1 ? (1.0 - std::pow(dec, k)) / (1.0 - dec) : 0.0;
-    const bool soft =
-        ball_.known && (config_.soft_reset_after_heard || !ball_.from_heard) && k >= 1 && k <= 3 &&
-        meas.dist(ball_.state.pos) <= server_.ball_speed_max * sum_all + 3.0 * std::sqrt(r_pos.trace());
+    const bool soft = ball_.known && (config_.soft_reset_after_heard || !ball_.from_heard) && k >= 1 &&
+                      k <= config_.soft_reset_max_cycles &&
+                      meas.dist(ball_.state.pos) <= server_.ball_speed_max * sum_all +
+                                                        config_.soft_reset_sigmas * std::sqrt(r_pos.trace());
     if (soft) {
       const double kv = config_.kick_reset_sigma * config_.kick_reset_sigma;
       const double dk = std::pow(dec, kick_steps);
@@ -567,7 +605,8 @@ void WorldModel::update_ball_from_see(const protocol::See& see) {
       if (vel_meas) ball_update(ball_, 2, *vel_meas, r_vel);
     } else {
       // Lost, or placed elsewhere: restart from this sighting.
-      ball_reset(ball_, meas, r_pos, vel_meas.value_or(Vec2{}), vel_meas ? r_vel : iso(1.0));
+      ball_reset(ball_, meas, r_pos, vel_meas.value_or(Vec2{}),
+                 vel_meas ? r_vel : iso(config_.ball_reset_vel_sigma));
     }
   }
   ball_.state.accel = {};
@@ -596,7 +635,8 @@ void WorldModel::update_players_from_see(const protocol::See& see) {
     }
     obs.kicking = o.kick;
     obs.tackling = o.tackle;
-    obs.pos_sigma = 0.03 * *o.dist + 0.1 + self_.pos_sigma;
+    obs.pos_sigma =
+        config_.player_seen_sigma_rate * *o.dist + config_.player_seen_sigma_base + self_.pos_sigma;
     obs.last_seen = see.time;
     // Association: the same identity first, else the nearest compatible track inside the gate.
     std::optional<std::size_t> best;
@@ -605,15 +645,16 @@ void WorldModel::update_players_from_see(const protocol::See& see) {
         if (!matched[i] && players_[i].side == obs.side && players_[i].unum == obs.unum) best = i;
     }
     if (!best) {
-      double best_d = 1e9;
+      std::optional<double> best_d;
       for (std::size_t i = 0; i < players_.size(); ++i) {
         const auto& p = players_[i];
         if (matched[i]) continue;
         if (obs.side != Side::Neutral && p.side != Side::Neutral && p.side != obs.side) continue;
         if (obs.unum && p.unum && *p.unum != *obs.unum) continue;
         const double dd = p.pos.dist(obs.pos);
-        const double gate = config_.player_gate + 1.1 * p.age + 0.05 * *o.dist;
-        if (dd < gate && dd < best_d) best_d = dd, best = i;
+        const double gate = config_.player_gate + config_.player_gate_growth * p.age +
+                            config_.player_gate_dist_rate * *o.dist;
+        if (dd < gate && (!best_d || dd < *best_d)) best_d = dd, best = i;
       }
     }
     if (best) {
@@ -627,7 +668,8 @@ void WorldModel::update_players_from_see(const protocol::See& see) {
       if (obs.side == Side::Neutral) p.side = old_side;
       if (!obs.unum) p.unum = old_unum;
       p.goalie = obs.goalie || old_goalie;
-      if (!o.dist_chg && old_age >= 1 && old_age <= 3) p.vel = (obs.pos - old_pos) * (0.4 / old_age);
+      if (!o.dist_chg && old_age >= 1 && old_age <= config_.player_vel_max_age)
+        p.vel = (obs.pos - old_pos) * (config_.player_vel_gain / old_age);
       matched[*best] = true;
     } else {
       players_.push_back(obs);
@@ -639,7 +681,7 @@ void WorldModel::update_players_from_see(const protocol::See& see) {
 }
 
 void WorldModel::drop_unseen_in_view(const std::vector<bool>& matched) {
-  const double half = view_half_angle(self_.view_width) - 5.0;
+  const double half = view_half_inside(self_.view_width, server_, config_.view_edge_margin);
   std::vector<PlayerEstimate> kept;
   kept.reserve(players_.size());
   for (std::size_t i = 0; i < players_.size(); ++i) {
@@ -649,7 +691,7 @@ void WorldModel::drop_unseen_in_view(const std::vector<bool>& matched) {
       const double ang = std::fabs((rel.dir() - self_.head()).deg());
       const bool in_view =
           rel.length() < config_.unseen_drop_dist && ang < half && p.pos_sigma < rel.length();
-      if (in_view || rel.length() < server_.visible_distance - 0.5) {
+      if (in_view || rel.length() < server_.visible_distance - config_.visible_distance_margin) {
         ++stats_.players_dropped;
         continue;
       }
@@ -664,7 +706,7 @@ void WorldModel::drop_unseen_in_view(const std::vector<bool>& matched) {
     if (!p.unum && p.age > 0) {
       for (const auto& q : kept)
         if (&q != &p && q.unum && q.age == 0 && (p.side == Side::Neutral || q.side == p.side) &&
-            q.pos.dist(p.pos) < 2.0 + 1.1 * p.age)
+            q.pos.dist(p.pos) < config_.duplicate_dist + config_.player_gate_growth * p.age)
           dup = true;
     }
     if (dup)
@@ -689,7 +731,7 @@ void WorldModel::set_play_mode(PlayMode m) {
   double sigma = ball_.pos_sigma;
   if (kick_off) {
     pos = {0.0, 0.0};
-    sigma = 0.1;
+    sigma = config_.placed_ball_sigma;
   } else if (m == PlayMode::CornerKickLeft || m == PlayMode::CornerKickRight) {
     pos = Pitch::corner_kick_spot(pos, server_.ckick_margin);
   } else if (m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight) {
@@ -699,7 +741,7 @@ void WorldModel::set_play_mode(PlayMode m) {
     if (m == PlayMode::KickInLeft || m == PlayMode::KickInRight)
       pos.y = (pos.y < 0 ? -1.0 : 1.0) * Pitch::kHalfWidth;
   }
-  ball_reset(ball_, pos, iso(sigma), Vec2{}, iso(0.01));
+  ball_reset(ball_, pos, iso(sigma), Vec2{}, iso(config_.placed_ball_vel_sigma));
   ball_.known = true;
 }
 
@@ -774,25 +816,25 @@ void WorldModel::on_hear(const protocol::Hear& hear) {
           ball_.from_heard = true;
         }
         // The speaker saw it one cycle ago; pos_age stays the age of our own sighting.
-        if (consistent || better) ball_.heard_age = std::min(ball_.heard_age, 1);
+        if (consistent || better) ball_.heard_age = std::min(ball_.heard_age, kSayDelayCycles);
       }
       // The speaker's own position updates its track when ours is older.
       PlayerEstimate* track = nullptr;
       for (auto& p : players_)
         if (p.side == side_ && p.unum == h.unum) track = &p;
-      if (!track) {
+      const bool created = !track;
+      if (created) {
         players_.push_back(PlayerEstimate{});
         track = &players_.back();
         track->side = side_;
         track->unum = h.unum;
-        track->age = 1000;
         ++stats_.players_created;
       }
-      if (track->age >= 1) {
+      if (created || track->age >= kSayDelayCycles) {
         track->pos = h.say->sender_pos;
         track->vel = {};
-        track->age = 1;
-        track->pos_sigma = 0.3;
+        track->age = kSayDelayCycles;
+        track->pos_sigma = config_.heard_player_sigma;
         track->heard = true;
       }
     }

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "unison/model/pitch.hpp"
+#include "unison/model/view.hpp"
 
 namespace unison::server {
 namespace {
@@ -104,19 +105,9 @@ double quantize_dist(double d, double qstep) {
 }
 
 double view_width_deg(const SensorState& s) {
-  if (s.synch_see || s.version >= 18) {
-    switch (s.width) {
-      case ViewWidth::Narrow: return 60.0;
-      case ViewWidth::Normal: return 120.0;
-      case ViewWidth::Wide: return 180.0;
-    }
-  }
-  switch (s.width) {
-    case ViewWidth::Narrow: return 45.0;
-    case ViewWidth::Normal: return 90.0;
-    case ViewWidth::Wide: return 180.0;
-  }
-  return 90.0;
+  // server::visible_angle at its default: the sensor state does not carry the match's parameters.
+  static const double kVisibleAngle = ServerParams{}.visible_angle;
+  return view_cone_deg(s.width, synch_see_mode(s.version, s.synch_see), kVisibleAngle);
 }
 
 int see_interval_steps(ViewWidth w) {

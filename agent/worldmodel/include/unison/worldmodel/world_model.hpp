@@ -40,9 +40,24 @@ struct WorldModelConfig {
   bool gaussian_see = false;            ///< the client sent (gaussian_see): Gaussian landmark noise
   double self_pos_sigma_growth = 0.05;  ///< [m/cycle] dead-reckoning uncertainty added per step
   double self_head_sigma_growth = 2.0;  ///< [deg/cycle] body uncertainty added per step (turn noise)
+  /// [cycles] at most this many steps are predicted for the cycles a sense_body skipped: beyond
+  /// that the dead reckoning is worthless and the next see relocalizes anyway.
+  int max_predict_steps = 10;
+  // ---- localization: the seed, the relocalization test and the fix's floors
+  double seed_pos_sigma_min =
+      0.05;  ///< [m] the seed's position sigma is at least this (no overconfident prior)
+  double seed_head_sigma_min = 1.0;  ///< [deg] the seed's head sigma is at least this
+  int relocalize_outlier_ratio =
+      3;  ///< [1] more than 1 in this many flags outliers: the seeded fix is inconsistent
+  double relocalize_chi2_per_residual =
+      9.0;  ///< [1] chi2 per residual block beyond this (3 sigma): inconsistent
+  double fix_pos_sigma_min =
+      0.02;  ///< [m] a fix's position sigma is at least this (the solver's is optimistic)
+  double fix_head_sigma_min = 0.2;      ///< [deg] a fix's head sigma is at least this
   double ball_vel_sigma_growth = 0.01;  ///< [m/cycle per cycle] ball velocity uncertainty added per step
   double ball_pos_sigma_growth = 0.02;  ///< [m/cycle] ball position uncertainty added per predicted step
   double kick_reach = 1.3;              ///< [m] a tracked player this close to the ball may kick it
+  int kick_track_max_age = 3;           ///< [cycles] only a player seen this recently counts as near the ball
   double kick_vel_sigma = 0.5;          ///< [m/cycle] velocity uncertainty added per step then
   /// The kick's velocity change enters the move of the same step (rcssserver applies a kick's
   /// acceleration before moving the ball), so it is added like ball_rand, correlated with the
@@ -58,11 +73,53 @@ struct WorldModelConfig {
   /// match change the velocity by ~1.4 m/cycle on average (|dv| over the rcg), ~1.0 per axis.
   double kick_reset_sigma = 1.0;
   double own_kick_sigma_rate = 0.15;  ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
-  int ball_forget_cycles = 60;        ///< [cycles] the ball estimate is dropped after this long unseen
-  int player_forget_cycles = 40;      ///< [cycles] a tracked player unseen this long is dropped
-  double player_gate = 2.5;           ///< [m] association gate (+1.1 m per cycle of age)
+  double own_kick_sigma_base =
+      0.03;  ///< [m/cycle] plus this: kick_rand and our relative ball position's error
+  /// [cycles] a ball predicted at most this long since the last information may have been kicked
+  /// meanwhile (soft reset); older, an inconsistent sighting restarts the estimate.
+  int soft_reset_max_cycles = 3;
+  double soft_reset_sigmas =
+      3.0;  ///< [1] sigmas of the sighting beyond the ball's reach that still soft-reset
+  double ball_reset_vel_sigma = 1.0;  ///< [m/cycle] velocity 1-sigma of a restart without a measured velocity
+  /// A ball estimate inside the view cone but unseen is wrong: within this distance [m] its
+  /// position sigma grows to unseen_ball_pos_sigma [m], and it is dropped after
+  /// unseen_ball_forget_age [cycles] unseen.
+  double unseen_ball_dist = 30.0;
+  double unseen_ball_pos_sigma = 5.0;
+  int unseen_ball_forget_age = 3;
+  double view_edge_margin =
+      5.0;  ///< [deg] "inside the view cone" keeps this far from its edge (our head's error)
+  /// Seen with the kick (or tackle) marker within seen_kicker_dist + seen_kicker_dist_rate * (ball
+  /// distance) [m] of the seen ball, a player kicked it in the last step (the rate: seen distances' error).
+  double seen_kicker_dist = 2.5, seen_kicker_dist_rate = 0.05;
+  /// [1] the focus point counts as at the head (one quantisation error, not two) while the focus
+  /// distance to the ball is within this fraction of the ball's distance.
+  double focus_at_head_rel = 0.05;
+  /// [1] the quantisation interval informs the distance only when it shrinks the predicted
+  /// radial variance below this fraction of it.
+  double interval_var_ratio = 0.999;
+  double self_vel_sigma = 0.01;   ///< [m/cycle] our measured speed's error (sense_body speed in 0.01 steps)
+  int ball_forget_cycles = 60;    ///< [cycles] the ball estimate is dropped after this long unseen
+  int player_forget_cycles = 40;  ///< [cycles] a tracked player unseen this long is dropped
+  double player_gate = 2.5;       ///< [m] association gate (+ player_gate_growth per cycle of age)
+  /// [m/cycle] how far a track may have moved per cycle of age (a little over player_speed_max
+  /// 1.05): widens the association gate and the duplicate radius.
+  double player_gate_growth = 1.1;
+  double player_gate_dist_rate =
+      0.05;                          ///< [1] the gate grows by this fraction of the seen distance (its error)
+  double player_sigma_growth = 0.4;  ///< [m/cycle] a tracked player's position uncertainty added per step
+  /// 1-sigma of a seen player: base + rate * (its distance) [m] (+ ours): the distance quantisation.
+  double player_seen_sigma_base = 0.1, player_seen_sigma_rate = 0.03;
+  /// A track seen again after 1..player_vel_max_age cycles without dist_chg takes its velocity
+  /// from the displacement, times player_vel_gain [1] (damped: the positions are noisy).
+  int player_vel_max_age = 3;
+  double player_vel_gain = 0.4;
   double unseen_drop_dist =
       25.0;  ///< [m] a track inside the view cone closer than this but not seen is dropped
+  /// [m] a track this much inside visible_distance (seen all around) but not seen is dropped.
+  double visible_distance_margin = 0.5;
+  double duplicate_dist =
+      2.0;  ///< [m] an anonymous track this near an identified one is its duplicate (+ growth)
   int heard_forget_cycles = 50;  ///< [cycles] heard teammate information older than this is ignored
   /// 1-sigma of a heard ball: base + rate * (speaker's distance to it) [m] and [m/cycle]: the
   /// speaker's own error grows with that distance (plus the say grid, 0.2 m / 0.1 m/cycle). The
@@ -71,6 +128,8 @@ struct WorldModelConfig {
   /// mean -0.017..-0.023 m, vel -0.003..-0.004 m/cycle; 0.005 and 0.015 within 0.001 of it).
   double heard_pos_sigma_base = 0.1, heard_pos_sigma_rate = 0.01;
   double heard_vel_sigma_base = 0.06, heard_vel_sigma_rate = 0.006;
+  double heard_player_sigma =
+      0.3;  ///< [m] 1-sigma of a speaker's said position (the say grid and its own error)
   /// A heard ball inconsistent with our own sighting of last cycle does not replace ours when we
   /// measured the velocity then (dist_chg) or are nearer the ball than the speaker, unless the
   /// speaker is at the ball (its kicker). Off: the more certain position wins (the old rule).
@@ -87,16 +146,24 @@ struct WorldModelConfig {
   /// puts it where the mode says: the centre, the corner or goal-kick spot, the touch line.
   /// Without it an estimate seen last in flight flies on through the set play.
   bool ball_stops_with_play = true;
+  double placed_ball_sigma = 0.1;       ///< [m] 1-sigma of a ball placed for the kick-off (at the centre)
+  double placed_ball_vel_sigma = 0.01;  ///< [m/cycle] 1-sigma of a placed ball's velocity (at rest)
 };
+
+/// The 1-sigma of an estimate that knows nothing, which the uncertainties grow up to: a position
+/// [m] (beyond the pitch), a direction [deg] (any), a ball velocity [m/cycle] (beyond ball_speed_max).
+inline constexpr double kUnknownPosSigma = 100.0;
+inline constexpr double kUnknownDirSigma = 180.0;
+inline constexpr double kUnknownBallVelSigma = 10.0;
 
 /// Our own state: core/model's PlayerState (global pos/vel/body, neck relative to body, stamina).
 struct SelfEstimate {
   PlayerState state{};
-  double pos_sigma = 100.0;   ///< [m]
-  double head_sigma = 180.0;  ///< [deg]
-  bool localized = false;     ///< at least one successful localization
-  Cycle last_fix = -1;        ///< time of the last successful localization
-  int fix_flags = 0;          ///< flags used by the last fix
+  double pos_sigma = kUnknownPosSigma;   ///< [m]
+  double head_sigma = kUnknownDirSigma;  ///< [deg]
+  bool localized = false;                ///< at least one successful localization
+  Cycle last_fix = -1;                   ///< time of the last successful localization
+  int fix_flags = 0;                     ///< flags used by the last fix
   ViewWidth view_width = ViewWidth::Normal;
   ViewQuality view_quality = ViewQuality::High;
   std::optional<double> focus_dist{};  ///< v18 focus point [m, deg relative to the head]
@@ -111,15 +178,16 @@ struct SelfEstimate {
 struct BallEstimate {
   BallState state{};  ///< [m, m/cycle, global]
   bool known = false;
-  int pos_age = 1000;        ///< [cycles] since the ball was last SEEN (a heard ball does not reset it)
-  int vel_age = 1000;        ///< [cycles] since its velocity was last measured (seen dist_chg/dir_chg)
-  int heard_age = 1000;      ///< [cycles] since a teammate's say last updated the estimate
-  double pos_sigma = 100.0;  ///< [m] 1-sigma: sqrt of the mean of the position variances
-  double vel_sigma = 10.0;   ///< [m/cycle] 1-sigma: sqrt of the mean of the velocity variances
+  int pos_age = 1000;    ///< [cycles] since the ball was last SEEN (a heard ball does not reset it)
+  int vel_age = 1000;    ///< [cycles] since its velocity was last measured (seen dist_chg/dir_chg)
+  int heard_age = 1000;  ///< [cycles] since a teammate's say last updated the estimate
+  double pos_sigma = kUnknownPosSigma;      ///< [m] 1-sigma: sqrt of the mean of the position variances
+  double vel_sigma = kUnknownBallVelSigma;  ///< [m/cycle] 1-sigma: sqrt of the mean of the velocity variances
   /// Full Kalman covariance of the state (px, py, vx, vy), row-major 4x4:
   /// [m^2], [m^2/cycle], [m^2/cycle^2]. The scalar cov_* below are its per-axis means.
   std::array<double, 16> cov{};
-  double cov_pp = 1e4, cov_pv = 0.0, cov_vv = 100.0;
+  double cov_pp = kUnknownPosSigma * kUnknownPosSigma, cov_pv = 0.0,
+         cov_vv = kUnknownBallVelSigma * kUnknownBallVelSigma;
   Cycle seen_time = -1;
   std::optional<double> seen_dist{};  ///< [m] distance at the last sighting
   bool from_heard = false;            ///< the last update came from a teammate's say
@@ -198,7 +266,7 @@ class WorldModel {
   [[nodiscard]] const std::vector<PlayerEstimate>& players() const { return players_; }
   /// Heard information of teammate unum (index 1..11), if any.
   [[nodiscard]] const std::optional<HeardTeammate>& heard(Unum unum) const;
-  [[nodiscard]] int heard_age(Unum unum) const;  ///< [cycles], large when never heard
+  [[nodiscard]] std::optional<int> heard_age(Unum unum) const;  ///< [cycles]; none when never heard
   [[nodiscard]] const ServerParams& server_params() const { return server_; }
   [[nodiscard]] const std::vector<PlayerType>& player_types() const { return types_; }
   [[nodiscard]] const PlayerType& my_type() const;
