@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
+/// [m] 1-sigma of rcssserver's rounding of a distance to 0.1 m (Quantize(., 0.1)).
+const double kRoundingSigma = 0.1 / std::sqrt(12.0);
 
 /// a wrapped to [-pi, pi): a minus a whole number of turns, so its derivative is 1 (Jets too) and
 /// it costs a floor instead of the sin, cos and atan2 of atan2(sin a, cos a).
@@ -159,7 +161,7 @@ struct PriorResidual {
 
 /// 1-sigma of an observed landmark distance d [m] with focus distance f [m].
 double flag_dist_sigma(double d, double f, const LocalizationParams& p) {
-  const double rounding = 0.1 / std::sqrt(12.0);  // Quantize(., 0.1)
+  const double rounding = kRoundingSigma;
   double s = 0.0;
   switch (p.noise) {
     case DistNoise::FocusQuantize: {
@@ -182,7 +184,7 @@ double flag_dist_sigma(double d, double f, const LocalizationParams& p) {
 /// Lines are always log-quantized (calcLineDist), also in Gaussian mode.
 double line_dist_sigma(double d, const LocalizationParams& p) {
   const double a = p.quantize_step_l / 2.0 / std::sqrt(3.0);
-  const double rounding = 0.1 / std::sqrt(12.0);
+  const double rounding = kRoundingSigma;
   return std::max(std::sqrt(a * a * d * d + rounding * rounding), p.min_dist_sigma);
 }
 
@@ -216,13 +218,16 @@ Vec2 position_for_head(std::span<const FlagObservation> flags, std::span<const V
 }
 
 /// Sum of squared, clipped normalized flag residuals: picks the best initial candidate.
-double candidate_cost(std::span<const FlagObservation> flags, const Vec2& pos, double head) {
+double candidate_cost(std::span<const FlagObservation> flags, const Vec2& pos, double head,
+                      const LocalizationParams& p) {
   double c = 0.0;
   for (const FlagObservation& f : flags) {
     const Vec2 d = f.pos - pos;
-    const double er = (d.length() - f.dist) / (0.05 + 0.01 * f.dist);
-    const double ea = Angle::normalize_rad(std::atan2(d.y, d.x) - head - f.dir * kDeg) / (0.5 * kDeg);
-    c += std::min(er * er + ea * ea, 100.0);
+    const double er =
+        (d.length() - f.dist) / (p.candidate_dist_sigma_base + p.candidate_dist_sigma_rate * f.dist);
+    const double ea =
+        Angle::normalize_rad(std::atan2(d.y, d.x) - head - f.dir * kDeg) / (p.candidate_dir_sigma * kDeg);
+    c += std::min(er * er + ea * ea, p.candidate_cost_clip);
   }
   return c;
 }
@@ -299,7 +304,7 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     for (std::size_t i = 0; i < flags.size(); ++i)
       for (std::size_t j = i + 1; j < flags.size(); ++j) {
         const double d = rel[i].dist(rel[j]);
-        if (d > best && flags[i].pos.dist(flags[j].pos) > 1.0) best = d, bi = i, bj = j;
+        if (d > best && flags[i].pos.dist(flags[j].pos) > params.min_flag_pair_dist) best = d, bi = i, bj = j;
       }
     if (best > 0.0) {
       const Vec2 g = flags[bj].pos - flags[bi].pos;
@@ -317,12 +322,13 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
     for (const Candidate& cand : heads) {
       const double h = cand.head;
       const Vec2 p = position_for_head(flags, rel, h);
-      double c = candidate_cost(flags, p, h);
+      double c = candidate_cost(flags, p, h, params);
       // A line candidate must put the player on the side of the line its normal assumed, and
       // every pose must be where rcssserver keeps players.
-      if (cand.line && std::fabs(Angle::normalize_rad(line_normal(*cand.line, p) - cand.normal)) > 1.0)
-        c += 1e4;
-      if (!allowed.contains(p)) c += 1e4;
+      if (cand.line && std::fabs(Angle::normalize_rad(line_normal(*cand.line, p) - cand.normal)) >
+                           params.line_normal_mismatch)
+        c += params.candidate_penalty;
+      if (!allowed.contains(p)) c += params.candidate_penalty;
       if (in.seed) {
         const double ep = p.dist(in.seed->pos) / std::max(in.seed->pos_sigma, 1e-3);
         const double eh =
@@ -370,7 +376,8 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
       const double e = std::fabs(Angle::normalize_rad(n - s - head));
       if (e < best) best = e, sight = s;
     }
-    if (best > 20.0 * kDeg) continue;  // inconsistent with the flags: wrong side guess or bad data
+    if (best > params.max_line_head_error * kDeg)
+      continue;  // inconsistent with the flags: wrong side guess or bad data
     ++res.lines_used;
     blocks.push_back(
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LineDirResidual, 1, 1>(
@@ -397,8 +404,8 @@ Expected<LocalizationResult> localize(const LocalizationInput& in, const Localiz
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;
   opt.num_threads = 1;
-  opt.function_tolerance = 1e-10;
-  opt.parameter_tolerance = 1e-10;
+  opt.function_tolerance = params.solver_tolerance;
+  opt.parameter_tolerance = params.solver_tolerance;
   ceres::Solver::Summary summary;
   ceres::Solve(opt, &problem, &summary);
   if (!summary.IsSolutionUsable()) return unexpected("solver failed: " + summary.message);

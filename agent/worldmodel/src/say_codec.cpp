@@ -19,6 +19,11 @@ constexpr double kXMin = -57.6, kYMin = -39.2;
 constexpr double kVelStep = 0.1;
 constexpr std::uint64_t kNv = 61;
 constexpr double kVMin = -3.0;
+// The intent character's codes (say_codec.hpp): 0..kSayIntentMaxCost handling at that cost,
+// kPassCodeBase + unum passing to that teammate, kNoIntentCode not handling the ball.
+constexpr std::uint64_t kPassCodeBase = kSayIntentMaxCost;
+constexpr std::uint64_t kNoIntentCode = kPassCodeBase + kMaxPlayers + 1;  // 70, the alphabet's last
+static_assert(kNoIntentCode == kBase - 1);
 
 std::uint64_t quant(double v, double lo, double step, std::uint64_t n) {
   const double k = std::round((v - lo) / step);
@@ -52,9 +57,9 @@ Vec2 unpack_pos(std::uint64_t k) {
 }
 
 char intent_char(const SayIntent& i) {
-  std::uint64_t k = 70;
-  if (i.pass_to && *i.pass_to >= 1 && *i.pass_to <= 11) {
-    k = 58 + static_cast<std::uint64_t>(*i.pass_to);
+  std::uint64_t k = kNoIntentCode;
+  if (i.pass_to && *i.pass_to >= 1 && *i.pass_to <= kMaxPlayers) {
+    k = kPassCodeBase + static_cast<std::uint64_t>(*i.pass_to);
   } else if (i.handling) {
     k = static_cast<std::uint64_t>(std::clamp(i.cost, 0, kSayIntentMaxCost));
   }
@@ -67,9 +72,9 @@ std::optional<SayIntent> intent_of(char c) {
   if (k <= static_cast<std::size_t>(kSayIntentMaxCost)) {
     i.handling = true;
     i.cost = static_cast<int>(k);
-  } else if (k < 70) {
+  } else if (k < kNoIntentCode) {
     i.handling = true;
-    i.pass_to = static_cast<Unum>(k - 58);
+    i.pass_to = static_cast<Unum>(k - kPassCodeBase);
   }
   return i;
 }

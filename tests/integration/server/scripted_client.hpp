@@ -13,6 +13,7 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -200,7 +201,7 @@ class ScriptedClient {
     const double d = dist_to_ball(*me);
     const double goal_x = side_ == Side::Left ? 52.5 : -52.5;
     auto rel = [&](double tx, double ty) {
-      double a = std::atan2(ty - me->y, tx - me->x) * 180.0 / 3.14159265358979323846 - me->body;
+      double a = std::atan2(ty - me->y, tx - me->x) * 180.0 / std::numbers::pi - me->body;
       while (a > 180.0) a -= 360.0;
       while (a < -180.0) a += 360.0;
       return a;

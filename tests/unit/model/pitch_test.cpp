@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,7 +18,6 @@
 namespace unison {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double norm_deg(double a) {
   while (a > 180.0) a -= 360.0;
   while (a <= -180.0) a += 360.0;
@@ -139,9 +139,10 @@ void process(const std::string& client, const protocol::ServerMessage& msg,
       const double p2l = vert ? lm.pos.x - me.x : lm.pos.y - me.y;
       const double normal = vert ? (p2l > 0 ? 0.0 : 180.0) : (p2l > 0 ? 90.0 : -90.0);
       const double a = norm_deg(normal - head);
-      const double dist = std::abs(p2l / std::cos(a * kPi / 180.0));
+      const double dist = std::abs(p2l / std::cos(a * std::numbers::pi / 180.0));
       const double dir = a > 0 ? a - 90.0 : a + 90.0;
-      const double tol_d = kRel * dist + 0.05 + 0.01 + dist * std::abs(std::tan(a * kPi / 180.0)) * 2e-5;
+      const double tol_d =
+          kRel * dist + 0.05 + 0.01 + dist * std::abs(std::tan(a * std::numbers::pi / 180.0)) * 2e-5;
       const double rd = std::abs(seen_dist - dist) / tol_d, ra = std::abs(norm_deg(seen_dir - dir)) / kDirTol;
       ++st.line_sightings;
       if (rd > 1.0 || ra > 1.0) ++st.failures;
@@ -151,7 +152,7 @@ void process(const std::string& client, const protocol::ServerMessage& msg,
     if (std::abs(pos.y) == 7.01) pos.y = std::copysign(post_y, pos.y);
     const double dx = pos.x - me.x, dy = pos.y - me.y;
     const double dist = std::hypot(dx, dy);
-    const double dir = norm_deg(std::atan2(dy, dx) * 180.0 / kPi - head);
+    const double dir = norm_deg(std::atan2(dy, dx) * 180.0 / std::numbers::pi - head);
     const double fd_max = dist + me.focus_dist;  // triangle inequality for the focus distance
     const double tol_d = kRel * (dist + fd_max) / 2.0 + 0.05 + 0.001;
     const double rd = std::abs(seen_dist - dist) / tol_d, ra = std::abs(norm_deg(seen_dir - dir)) / kDirTol;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <tuple>
 
 #include "unison/model/pitch.hpp"
@@ -127,7 +128,7 @@ std::string_view to_string(Direction d) {
 
 Direction direction_of(Side side, double x1, double y1, double x2, double y2) {
   const double s = side == Side::Right ? -1.0 : 1.0;  // the right team attacks towards -x
-  const double a = std::atan2(s * (y2 - y1), s * (x2 - x1)) * 180.0 / M_PI;
+  const double a = std::atan2(s * (y2 - y1), s * (x2 - x1)) * 180.0 / std::numbers::pi;
   if (std::abs(a) <= 45.0) return Direction::Front;
   if (std::abs(a) >= 135.0) return Direction::Back;
   // y points down: facing the attack direction, the left hand is towards -y.

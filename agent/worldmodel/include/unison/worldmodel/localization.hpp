@@ -65,6 +65,21 @@ struct LocalizationParams {
   double robust_k = 3.0;         ///< [sigmas] Huber loss: residuals beyond k sigmas count linearly
   double max_line_sight = 75.0;  ///< [deg] a line's distance is used only when |sight angle| is below this
   int max_iterations = 25;       ///< Levenberg–Marquardt iterations
+  /// The closed-form start: a candidate pose costs each flag's squared error in units of
+  /// candidate_dist_sigma_base + candidate_dist_sigma_rate * dist [m] and candidate_dir_sigma
+  /// [deg], clipped to candidate_cost_clip [1] (one wrong flag does not decide).
+  double candidate_dist_sigma_base = 0.05, candidate_dist_sigma_rate = 0.01;
+  double candidate_dir_sigma = 0.5;
+  double candidate_cost_clip = 100.0;
+  /// [1] added to a candidate off the pitch (and its margin) or on the wrong side of its line.
+  double candidate_penalty = 1e4;
+  /// [rad] a line candidate is on the wrong side when its normal differs this much from the one
+  /// it assumed (the two sides' normals differ by pi).
+  double line_normal_mismatch = 1.0;
+  double min_flag_pair_dist = 1.0;  ///< [m] a flag pair this close does not give the head angle
+  double max_line_head_error =
+      20.0;  ///< [deg] a line whose direction disagrees this much with the start is dropped
+  double solver_tolerance = 1e-10;  ///< [1] Ceres function and parameter tolerance
 };
 
 /// The per-see input. The landmark positions come from the pitch table (pitch.hpp).

@@ -22,6 +22,7 @@
 // unison/sim/world.hpp has the whole-cycle entry points.
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <span>
 
@@ -37,8 +38,8 @@ namespace unison::sim {
 // Small numeric helpers with rcssserver's exact arithmetic (results are compared to the server's
 // printed values cycle by cycle, so the formulas follow its operation order).
 
-inline constexpr double kEps = 1.0e-10;  ///< rcssserver's EPS
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kEps = 1.0e-10;          ///< rcssserver's EPS
+inline constexpr double kPi = std::numbers::pi;  ///< std::numbers::pi, the one pi the project uses
 inline constexpr double kDeg2Rad = kPi / 180.0;
 inline constexpr double kRad2Deg = 180.0 / kPi;
 
