@@ -25,12 +25,12 @@ constexpr double kSeenDistRoundingVar = 0.01 / 12.0;  ///< [m^2] variance of tha
 constexpr double kDirStep = 1.0;                      ///< [deg] directions are rounded to whole degrees
 constexpr double kDirChgStep = 0.1;                   ///< [deg/cycle] dir_chg steps
 constexpr double kDistChgStep = 0.02;                 ///< [1] dist_chg = dist * Quantize(chg / dist, 0.02)
-constexpr double kDistChgStepGaussian =
-    0.01;  ///< [m/cycle] (gaussian_see): Quantize(chg * dist / true, 0.01)
+/// [m/cycle] (gaussian_see): dist_chg = Quantize(chg * dist / true dist, 0.01)
+constexpr double kDistChgStepGaussian = 0.01;
 
 constexpr double kMinVariance = 1e-8;  ///< [m^2, m^2/cycle^2] keeps the ball covariance invertible
-constexpr double kNoInformationSigma =
-    1e3;                              ///< [m] a measurement's sigma along a direction it does not inform
+/// [m] a measurement's sigma along a direction it does not inform
+constexpr double kNoInformationSigma = 1e3;
 constexpr int kSayDelayCycles = 1;    ///< a say is heard the cycle after it was said
 constexpr int kMaxPlayerTypeId = 64;  ///< player_type ids beyond this are a bad message (rcssserver has 18)
 /// Where the prediction puts a ball we do not know, so that our kick or tackle acts on nothing

@@ -77,8 +77,8 @@ struct LocalizationParams {
   /// it assumed (the two sides' normals differ by pi).
   double line_normal_mismatch = 1.0;
   double min_flag_pair_dist = 1.0;  ///< [m] a flag pair this close does not give the head angle
-  double max_line_head_error =
-      20.0;  ///< [deg] a line whose direction disagrees this much with the start is dropped
+  /// [deg] a line whose direction disagrees this much with the start pose's head is dropped
+  double max_line_head_error = 20.0;
   double solver_tolerance = 1e-10;  ///< [1] Ceres function and parameter tolerance
 };
 

@@ -44,15 +44,15 @@ struct WorldModelConfig {
   /// that the dead reckoning is worthless and the next see relocalizes anyway.
   int max_predict_steps = 10;
   // ---- localization: the seed, the relocalization test and the fix's floors
-  double seed_pos_sigma_min =
-      0.05;  ///< [m] the seed's position sigma is at least this (no overconfident prior)
+  /// [m] the seed's position sigma is at least this (no overconfident prior)
+  double seed_pos_sigma_min = 0.05;
   double seed_head_sigma_min = 1.0;  ///< [deg] the seed's head sigma is at least this
-  int relocalize_outlier_ratio =
-      3;  ///< [1] more than 1 in this many flags outliers: the seeded fix is inconsistent
-  double relocalize_chi2_per_residual =
-      9.0;  ///< [1] chi2 per residual block beyond this (3 sigma): inconsistent
-  double fix_pos_sigma_min =
-      0.02;  ///< [m] a fix's position sigma is at least this (the solver's is optimistic)
+  /// [1] more than 1 in this many flags outliers: the seeded fix is inconsistent
+  int relocalize_outlier_ratio = 3;
+  /// [1] chi2 per residual block beyond this (3 sigma): inconsistent
+  double relocalize_chi2_per_residual = 9.0;
+  /// [m] a fix's position sigma is at least this (the solver's is optimistic)
+  double fix_pos_sigma_min = 0.02;
   double fix_head_sigma_min = 0.2;      ///< [deg] a fix's head sigma is at least this
   double ball_vel_sigma_growth = 0.01;  ///< [m/cycle per cycle] ball velocity uncertainty added per step
   double ball_pos_sigma_growth = 0.02;  ///< [m/cycle] ball position uncertainty added per predicted step
@@ -73,13 +73,13 @@ struct WorldModelConfig {
   /// match change the velocity by ~1.4 m/cycle on average (|dv| over the rcg), ~1.0 per axis.
   double kick_reset_sigma = 1.0;
   double own_kick_sigma_rate = 0.15;  ///< [1] velocity 1-sigma of our own kick, per m/cycle of its effect
-  double own_kick_sigma_base =
-      0.03;  ///< [m/cycle] plus this: kick_rand and our relative ball position's error
+  /// [m/cycle] plus this: kick_rand and our relative ball position's error
+  double own_kick_sigma_base = 0.03;
   /// [cycles] a ball predicted at most this long since the last information may have been kicked
   /// meanwhile (soft reset); older, an inconsistent sighting restarts the estimate.
   int soft_reset_max_cycles = 3;
-  double soft_reset_sigmas =
-      3.0;  ///< [1] sigmas of the sighting beyond the ball's reach that still soft-reset
+  /// [1] sigmas of the sighting beyond the ball's reach that still soft-reset
+  double soft_reset_sigmas = 3.0;
   double ball_reset_vel_sigma = 1.0;  ///< [m/cycle] velocity 1-sigma of a restart without a measured velocity
   /// A ball estimate inside the view cone but unseen is wrong: within this distance [m] its
   /// position sigma grows to unseen_ball_pos_sigma [m], and it is dropped after
@@ -87,8 +87,8 @@ struct WorldModelConfig {
   double unseen_ball_dist = 30.0;
   double unseen_ball_pos_sigma = 5.0;
   int unseen_ball_forget_age = 3;
-  double view_edge_margin =
-      5.0;  ///< [deg] "inside the view cone" keeps this far from its edge (our head's error)
+  /// [deg] "inside the view cone" keeps this far from its edge (our head's error)
+  double view_edge_margin = 5.0;
   /// Seen with the kick (or tackle) marker within seen_kicker_dist + seen_kicker_dist_rate * (ball
   /// distance) [m] of the seen ball, a player kicked it in the last step (the rate: seen distances' error).
   double seen_kicker_dist = 2.5, seen_kicker_dist_rate = 0.05;
@@ -105,8 +105,8 @@ struct WorldModelConfig {
   /// [m/cycle] how far a track may have moved per cycle of age (a little over player_speed_max
   /// 1.05): widens the association gate and the duplicate radius.
   double player_gate_growth = 1.1;
-  double player_gate_dist_rate =
-      0.05;                          ///< [1] the gate grows by this fraction of the seen distance (its error)
+  /// [1] the gate grows by this fraction of the seen distance (its error)
+  double player_gate_dist_rate = 0.05;
   double player_sigma_growth = 0.4;  ///< [m/cycle] a tracked player's position uncertainty added per step
   /// 1-sigma of a seen player: base + rate * (its distance) [m] (+ ours): the distance quantisation.
   double player_seen_sigma_base = 0.1, player_seen_sigma_rate = 0.03;
@@ -118,8 +118,8 @@ struct WorldModelConfig {
       25.0;  ///< [m] a track inside the view cone closer than this but not seen is dropped
   /// [m] a track this much inside visible_distance (seen all around) but not seen is dropped.
   double visible_distance_margin = 0.5;
-  double duplicate_dist =
-      2.0;  ///< [m] an anonymous track this near an identified one is its duplicate (+ growth)
+  /// [m] an anonymous track this near an identified one is its duplicate (+ growth)
+  double duplicate_dist = 2.0;
   int heard_forget_cycles = 50;  ///< [cycles] heard teammate information older than this is ignored
   /// 1-sigma of a heard ball: base + rate * (speaker's distance to it) [m] and [m/cycle]: the
   /// speaker's own error grows with that distance (plus the say grid, 0.2 m / 0.1 m/cycle). The
@@ -128,8 +128,8 @@ struct WorldModelConfig {
   /// mean -0.017..-0.023 m, vel -0.003..-0.004 m/cycle; 0.005 and 0.015 within 0.001 of it).
   double heard_pos_sigma_base = 0.1, heard_pos_sigma_rate = 0.01;
   double heard_vel_sigma_base = 0.06, heard_vel_sigma_rate = 0.006;
-  double heard_player_sigma =
-      0.3;  ///< [m] 1-sigma of a speaker's said position (the say grid and its own error)
+  /// [m] 1-sigma of a speaker's said position (the say grid and its own error)
+  double heard_player_sigma = 0.3;
   /// A heard ball inconsistent with our own sighting of last cycle does not replace ours when we
   /// measured the velocity then (dist_chg) or are nearer the ball than the speaker, unless the
   /// speaker is at the ball (its kicker). Off: the more certain position wins (the old rule).
