@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pitch_helpers.hpp"
+#include "unison/coordination/pitch_rules.hpp"
 #include "unison/coordination/situation.hpp"
 #include "view_frame.hpp"
 
@@ -31,7 +31,7 @@ bool feasible_go2ball(const TeamView& v, const Mate& r, bool ball_action_assigne
                       std::optional<Vec2> meet_point) {
   if (r.stuck || !v.ball_known || ball_action_assigned) return false;
   if (phase == Phase::OppSetPlay) return false;
-  if (phase == Phase::OurSetPlay) return goal_kick_ours(v) ? r.goalie : !r.goalie;
+  if (phase == Phase::OurSetPlay) return goalie_restart(v.mode, v.side, v.ball.pos) ? r.goalie : !r.goalie;
   if (r.goalie) return meet_point && Pitch::penalty_area(v.side).contains(*meet_point);
   return true;
 }

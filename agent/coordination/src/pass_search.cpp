@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "pitch_helpers.hpp"
+#include "unison/coordination/pitch_rules.hpp"
 #include "unison/coordination/situation.hpp"
 #include "view_frame.hpp"
 
@@ -31,7 +31,9 @@ std::optional<PassChoice> best_pass(const TeamView& v, const Mate& r, const Cost
     // Without opponents all of pass_free_cap counts as free space.
     const std::optional<double> free = nearest_opp_dist(v, k.state.pos);
     if (free && *free < p.receiver_free + slack) return {};
-    if (pass_lane_blocked(v.opps, ball, k.state.pos, dist, p.lane_width + slack, p.lane_growth)) return {};
+    const PassLane lane(ball, k.state.pos, LaneShape{p.lane_width + slack, p.lane_growth, p.lane_beyond});
+    if (std::any_of(v.opps.begin(), v.opps.end(), [&](const Opponent& o) { return lane.blocked_by(o.pos); }))
+      return {};
     double score = kx - p.pass_dist_weight * dist +
                    p.pass_free_weight * std::min(p.pass_free_cap, free.value_or(p.pass_free_cap));
     // Keep the receiver chosen last cycle (so that the receiver's receive_pass stays valid).

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pitch_helpers.hpp"
 #include "unison/sim/closed_form.hpp"
 #include "view_frame.hpp"
 
@@ -36,7 +35,7 @@ Vec2 home_of(const TeamView& v, const Mate& r, Phase phase, const FormationSet& 
     case Phase::OurSetPlay: s = Situation::SetplayOur; break;
     case Phase::OppSetPlay: s = Situation::SetplayOpp; break;
   }
-  const Vec2 ball_own = clamp_field(to_own(v, v.ball.pos), 0.0);
+  const Vec2 ball_own = clamp_to_field(to_own(v, v.ball.pos), 0.0);
   Vec2 home = to_global(v, f.get(s).home_position(r.unum, ball_own));
   if (phase == Phase::OppSetPlay) {
     // Keep the set-play distance from the ball (a home on the ball: towards our goal).
@@ -45,7 +44,7 @@ Vec2 home_of(const TeamView& v, const Mate& r, Phase phase, const FormationSet& 
     const Vec2 off = home - v.ball.pos;
     if (off.length() < clearance)
       home = v.ball.pos + (off.length() > kMinOffset ? off : own_goal(v) - v.ball.pos).with_length(clearance);
-    home = clamp_field(home, -p.setplay_home_outside);
+    home = clamp_to_field(home, -p.setplay_home_outside);
   }
   return home;
 }
@@ -71,7 +70,7 @@ std::vector<Slot> priority_list(const TeamView& v, Phase phase, const CostModel&
         Vec2 o{std::min(ball_own.x + p.offer_ahead, line), ball_own.y + side};
         if (std::fabs(o.y) > Pitch::kHalfWidth - p.offer_inside)
           o.y = ball_own.y - side * p.offer_mirror_share;  // mirrored inside the field
-        o = to_global(v, clamp_field(o, p.offer_inside));
+        o = to_global(v, clamp_to_field(o, p.offer_inside));
         s.push_back({Task::Offer4Pass, i, stand_at(o, v.ball.pos)});
       }
       break;
@@ -79,7 +78,7 @@ std::vector<Slot> priority_list(const TeamView& v, Phase phase, const CostModel&
     case Phase::Defense: {
       s.push_back({Task::Go2Ball, 0, std::nullopt});
       const Vec2 b2 = sim::ball_position_after(v.ball, p.block_lead_cycles, m.prm().server.ball_decay);
-      const Vec2 blk = clamp_field(b2 + (own_goal(v) - b2).with_length(p.block_dist), p.block_inside);
+      const Vec2 blk = clamp_to_field(b2 + (own_goal(v) - b2).with_length(p.block_dist), p.block_inside);
       s.push_back({Task::Block, 0, stand_at(blk, v.ball.pos)});
       // Mark the opponents in our half nearest to our goal, but not the one at the ball.
       std::vector<const Opponent*> cand;
@@ -105,7 +104,7 @@ std::vector<Slot> priority_list(const TeamView& v, Phase phase, const CostModel&
         Vec2 o{ball_own.x + p.offer_ahead, ball_own.y + side};
         if (std::fabs(o.y) > Pitch::kHalfWidth - p.offer_inside)
           o.y = ball_own.y - side * p.offer_mirror_share;
-        o = to_global(v, clamp_field(o, p.offer_inside));
+        o = to_global(v, clamp_to_field(o, p.offer_inside));
         // Set plays: the offer point stays outside the 9.15 m circle the opponents keep.
         s.push_back({Task::Offer4Pass, i, stand_at(o, v.ball.pos)});
       }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "pitch_helpers.hpp"
 #include "unison/coordination/assignment.hpp"
 #include "unison/coordination/feasibility.hpp"
 #include "unison/coordination/situation.hpp"
@@ -133,7 +132,7 @@ double SlotCosts::cost(int ri, int a, const std::vector<int>& robot_of_slot) {
       if (holds && !said_pass && feasible_dribble(v_, r, m_, p_)) {
         c = at_ball();
         const Vec2 ahead = to_global(
-            v_, clamp_field(to_own(v_, r.state.pos) + Vec2{p_.dribble_step, 0.0}, p_.dribble_inside));
+            v_, clamp_to_field(to_own(v_, r.state.pos) + Vec2{p_.dribble_step, 0.0}, p_.dribble_inside));
         q_target_ = stand_at(ahead, opp_goal(v_));
       }
       break;

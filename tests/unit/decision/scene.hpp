@@ -275,13 +275,15 @@ class Scene {
 // ---- what a decision is: the one place that knows Decision's representation
 
 /// The paper's task name ("go2ball", "goalie", "set_play", ...).
-inline std::string task_of(const Decision& d) { return d.task; }
+inline std::string task_of(const Decision& d) {
+  return d.task ? std::string(coordination::task_name(*d.task)) : std::string();
+}
 /// The skill-level action name ("catch", "pass", "move", "setplay_pass", ...).
-inline std::string action_of(const Decision& d) { return d.action; }
+inline std::string action_of(const Decision& d) { return std::string(action_name(d.action)); }
 
 /// The action is `action`, in open play or as our set play's ("setplay_pass" is "pass").
 inline bool does(const Decision& d, std::string_view action) {
-  std::string_view a = d.action;
+  std::string_view a = action_name(d.action);
   if (a.rfind("setplay_", 0) == 0) a.remove_prefix(8);
   return a == action;
 }

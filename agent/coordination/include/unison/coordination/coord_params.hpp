@@ -16,6 +16,7 @@ struct CoordParams {
   double pass_max = 32.0;           ///< [m]
   double lane_width = 1.6;          ///< [m] an opponent closer to the pass line blocks it ...
   double lane_growth = 0.09;        ///< [m/m] ... plus this per metre along the line
+  double lane_beyond = 1.0;         ///< [m] ... up to this far past the receiver
   double receiver_free = 2.5;       ///< [m] a receiver with an opponent this close is not a target
   double pass_gain = 4.0;           ///< [m] a pass must advance the ball this much (own-frame x) ...
   double pressure_dist = 4.0;       ///< [m] ... unless an opponent is this close to the holder
