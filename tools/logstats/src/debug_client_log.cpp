@@ -125,7 +125,12 @@ Expected<DecisionRecord> parse_debug_client_line(std::string_view line) {
     if (!c.skip_comment() || !c.eat(")")) return unexpected("self: no closing '(c \"...\"))'");
     right = r.side == Side::Right;
     const double sg = right ? -1.0 : 1.0;
-    r.self = SelfEstimate{sg * v[0], sg * v[1], sg * v[2], sg * v[3], right ? turn_half(v[4]) : v[4]};
+    r.self.emplace();
+    r.self->x = sg * v[0];
+    r.self->y = sg * v[1];
+    r.self->vx = sg * v[2];
+    r.self->vy = sg * v[3];
+    r.self->body = right ? turn_half(v[4]) : v[4];
   }
   if (c.eat("(b ")) {
     double v[4] = {0, 0, 0, 0};
@@ -146,16 +151,16 @@ Expected<DecisionRecord> parse_debug_client_line(std::string_view line) {
       return unexpected("ball: bad counters, 'gGrRvV' expected");
     // Which frame: only the self block says which side the player is on. A line with a ball but no
     // self cannot be put in the global frame here; the reader flips it once it knows the side.
-    BallEstimate b;
+    logio::BallRecord b;
     b.x = v[0];
     b.y = v[1];
     b.vx = v[2];
     b.vy = v[3];
-    b.vel_known = given == 4;
     b.age = static_cast<int>(*rc);
     b.vel_age = static_cast<int>(*vc);
     if (right) detail::mirror(b);
     r.ball = b;
+    r.ball_vel_known = given == 4;
   }
   return r;
 }

@@ -15,7 +15,7 @@ std::string team_from_log_name(const std::string& path, std::initializer_list<st
   return dash != std::string::npos && dash > 0 ? name.substr(0, dash) : std::string();
 }
 
-void mirror(BallEstimate& b) {
+void mirror(logio::BallRecord& b) {
   b.x = -b.x;
   b.y = -b.y;
   b.vx = -b.vx;

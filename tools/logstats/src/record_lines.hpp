@@ -19,7 +19,7 @@ namespace unison::logstats::detail {
 std::string team_from_log_name(const std::string& path, std::initializer_list<std::string_view> exts);
 
 /// The ball seen from the other half: librcsc writes a right-side player's estimates in its own frame.
-void mirror(BallEstimate& b);
+void mirror(logio::BallRecord& b);
 
 /// A line's parse: a record, an error (the line is bad), or nullopt (a line that carries no record).
 using LineParse = std::function<std::optional<Expected<DecisionRecord>>(std::string_view line)>;

@@ -99,7 +99,7 @@ std::vector<WmErrorGroup> world_model_error(const GameLog& game, const std::vect
       }
       if (r.ball && r.ball->age <= kBallSeenMaxAge) {
         s.ball_pos.push_back(std::hypot(r.ball->x - f.ball.x, r.ball->y - f.ball.y));
-        if (r.ball->vel_known) {
+        if (r.ball_vel_known) {
           const double e = std::hypot(r.ball->vx - f.ball.vx, r.ball->vy - f.ball.vy);
           s.ball_vel.push_back(e);
           const double dist = std::hypot(p.x - f.ball.x, p.y - f.ball.y);

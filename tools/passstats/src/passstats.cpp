@@ -16,7 +16,6 @@ namespace fs = std::filesystem;
 using logstats::DecisionRecord;
 using logstats::Event;
 using logstats::EventType;
-using logstats::Task;
 
 // ------------------------------------------------------------------ finding games
 
@@ -298,7 +297,7 @@ void count_go2ball(const std::vector<Cycle>& play_on, const TeamLogs& logs, Go2B
     for (Unum u = 1; u <= kMaxPlayers; ++u) {
       const DecisionRecord* r = rec[static_cast<std::size_t>(u)];
       const auto i = static_cast<std::size_t>(u);
-      const bool h = r && logstats::is_ball_handling(r->task);
+      const bool h = r && r->task && is_ball_handling(*r->task);
       const bool gb = r && r->task == Task::Go2Ball;
       handling += h;
       go += gb;
@@ -317,14 +316,14 @@ void count_go2ball(const std::vector<Cycle>& play_on, const TeamLogs& logs, Go2B
         go_run[i] = 0;
       }
       if (!r) continue;
-      if (r->has_assignment) any_assignment = true;
+      if (r->assignment) any_assignment = true;
       if (r->stuck.value_or(false)) {
         any_stuck = true;
         if (gb) stuck_self = true;
         for (Unum v = 1; v <= kMaxPlayers && !stuck_chosen; ++v) {
           const DecisionRecord* o = rec[static_cast<std::size_t>(v)];
-          if (v == u || !o) continue;
-          for (const auto& a : o->assignment)
+          if (v == u || !o || !o->assignment) continue;
+          for (const auto& a : *o->assignment)
             if (a.unum == u && a.task == Task::Go2Ball) stuck_chosen = true;
         }
       }
@@ -405,7 +404,7 @@ Expected<GameResult> analyse_files(const GameFiles& files, const AnalysisOptions
   const auto touches = logstats::detect_touches(*game);
   const auto events = logstats::extract_events(*game, touches);
   std::vector<DecisionLog> logs;
-  logstats::DecisionReadOptions ro;
+  logstats::DecisionReadOptions ro = logstats::kStatisticsRead;
   ro.world = false;
   for (const auto& path : files.decision_logs) {
     auto l = logstats::read_decision_log(path, ro);

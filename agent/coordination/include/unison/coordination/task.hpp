@@ -1,39 +1,18 @@
 #pragma once
-// The paper's actions (section 4: A = {shoot2goal, pass2player, dribble, receive_pass, go2ball,
-// offer4pass, gohome} in simulation, plus clear_ball and get_unstuck of the real robots) and the
-// defensive/goalie/set-play actions a complete team needs. The names are the decision log's
-// `task` values (agent/decision-log.md).
+// The paper's actions as the coordination uses them: the one Task of core/model (whose names are
+// the decision log's `task` values) plus what only the assignment needs to know about them.
 
-#include <optional>
 #include <string_view>
 
-#include "unison/base/expected.hpp"
+#include "unison/model/task.hpp"
 
 namespace unison::coordination {
 
-enum class Task {
-  NoOperation,  ///< the algorithm's initial value (eq. 3): nothing assigned
-  GetUnstuck,   ///< the only action feasible for a stuck robot
-  Shoot2Goal,
-  Pass2Player,  ///< partner: the receiver
-  Dribble,
-  ClearBall,
-  Go2Ball,      ///< intercept the ball
-  ReceivePass,  ///< partner: the passer
-  Offer4Pass,
-  Block,    ///< stand between the ball and our goal
-  Mark,     ///< partner: none (the marked opponent is not a teammate); target: the marking point
-  Goalie,   ///< goalie-only: guard the goal
-  GoHome,   ///< formation home
-  SetPlay,  ///< any non-play-on positioning or restart
-};
+using Task = unison::Task;
+using unison::is_ball_handling;
+using unison::parse_task;
+using unison::task_name;
 
-/// The decision-log name ("go2ball", "pass2player", ...); "no_operation" for NoOperation.
-std::string_view task_name(Task t);
-/// Inverse of task_name; the error names the token.
-Expected<Task> parse_task(std::string_view s);
-/// go2ball, shoot2goal, pass2player, dribble, clear_ball: "going to / handling the ball".
-bool is_ball_handling(Task t);
 /// Tasks a robot can only do when it controls the ball.
 bool needs_ball(Task t);
 

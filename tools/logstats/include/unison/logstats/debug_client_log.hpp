@@ -13,7 +13,7 @@
 //  - self, when librcsc trusts its own position: SIDE, UNUM, position [m], velocity [m/cycle], body
 //    [deg]; the neck and the comment are not read;
 //  - ball, when librcsc has a position: position, velocity only when librcsc trusts it
-//    (vel_known = false otherwise), and the comment's counters: g = cycles since the ball position
+//    (ball_vel_known = false otherwise), and the comment's counters: g = cycles since the ball position
 //    was last updated (also by a heard ball), r = cycles since the player last *saw* the ball
 //    (record.ball->age, the "seen in the last 3 cycles" of wm_error), v = cycles since the velocity
 //    was last observed (vel_age).

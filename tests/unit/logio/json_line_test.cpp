@@ -1,5 +1,5 @@
 // JsonLine, the decision log's writer: what it writes is JSON that nlohmann parses back to the same values.
-#include "unison/app/json_line.hpp"
+#include "unison/logio/json_line.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-namespace unison {
+namespace unison::logio {
 namespace {
 
 TEST(JsonLine, NestedValuesRoundTrip) {
@@ -68,4 +68,4 @@ TEST(JsonLine, StringsAreEscaped) {
 }
 
 }  // namespace
-}  // namespace unison
+}  // namespace unison::logio

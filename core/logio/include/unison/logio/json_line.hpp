@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-namespace unison {
+namespace unison::logio {
 
 class JsonLine {
  public:
@@ -160,4 +160,4 @@ class JsonLine {
   bool after_key_ = false;  ///< a key was written; its value needs no comma
 };
 
-}  // namespace unison
+}  // namespace unison::logio
