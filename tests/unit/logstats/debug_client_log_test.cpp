@@ -63,7 +63,7 @@ TEST(DebugClientLog, LeftSideLineIsGlobalAsWritten) {
   EXPECT_DOUBLE_EQ(r->ball->y, -0.89);
   EXPECT_DOUBLE_EQ(r->ball->vx, 0.1);
   EXPECT_DOUBLE_EQ(r->ball->vy, -0.38);
-  EXPECT_TRUE(r->ball->vel_known);
+  EXPECT_TRUE(r->ball_vel_known);
   EXPECT_EQ(r->ball->age, 3);  // r: cycles since seen (g = 1 includes heard balls)
   EXPECT_EQ(r->ball->vel_age, 2);
 }
@@ -97,7 +97,7 @@ TEST(DebugClientLog, BallWithoutVelocityAndLineWithoutSelf) {
   auto r = parse_debug_client_line(line("116,0", " (s l 2 11 -2.52 -5.85 -0 -0 4 -50 (c \"p0v0(-0 -0)f0\"))",
                                         " (b 33.93 -2.02 (c \"g0r0v10\"))"));
   ASSERT_TRUE(r) << r.error().message;
-  EXPECT_FALSE(r->ball->vel_known);
+  EXPECT_FALSE(r->ball_vel_known);
   EXPECT_DOUBLE_EQ(r->ball->x, 33.93);
   EXPECT_EQ(r->ball->age, 0);
   EXPECT_EQ(r->ball->vel_age, 10);
@@ -106,7 +106,7 @@ TEST(DebugClientLog, BallWithoutVelocityAndLineWithoutSelf) {
   EXPECT_EQ(stopped->stopped, 2);
   EXPECT_FALSE(stopped->self);
   EXPECT_EQ(stopped->side, Side::Neutral);
-  EXPECT_TRUE(stopped->ball->vel_known);
+  EXPECT_TRUE(stopped->ball_vel_known);
 }
 
 TEST(DebugClientLog, BadLinesNameTheProblem) {
@@ -196,7 +196,7 @@ TEST(DebugClientLog, RealHeliosBaseLines) {
   ASSERT_EQ(left->records.size(), 16u);
   std::size_t no_vel = 0, stopped = 0;
   for (const auto& r : left->records) {
-    no_vel += r.ball && !r.ball->vel_known;
+    no_vel += r.ball && !r.ball_vel_known;
     stopped += r.stopped.value_or(0) > 0;
   }
   EXPECT_EQ(no_vel, 12u);
@@ -214,7 +214,7 @@ TEST(DebugClientLog, RealHeliosBaseLines) {
   // (time 122,0) ... (b 37.76 -1.61 (c "g2r2v16")): no velocity
   const auto* c = left->at(122);
   ASSERT_NE(c, nullptr);
-  EXPECT_FALSE(c->ball->vel_known);
+  EXPECT_FALSE(c->ball_vel_known);
   EXPECT_EQ(c->ball->age, 2);
   EXPECT_EQ(c->ball->vel_age, 16);
   // Two lines of cycle 128 in a stoppage (128,1 and 128,2): at() gives the last.
@@ -235,7 +235,7 @@ TEST(DebugClientLog, RealHeliosBaseLines) {
   EXPECT_DOUBLE_EQ(b.ball->y, -34.44);
   EXPECT_DOUBLE_EQ(b.ball->vx, 0.01);
   EXPECT_DOUBLE_EQ(b.ball->vy, -0.47);
-  EXPECT_FALSE(right->at(1117)->ball->vel_known);
+  EXPECT_FALSE(right->at(1117)->ball_vel_known);
   std::printf("[dcl] real lines: left %zu records (%zu without ball velocity, %zu stopped), right %zu\n",
               left->records.size(), no_vel, stopped, right->records.size());
 }

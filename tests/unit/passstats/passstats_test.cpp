@@ -479,14 +479,15 @@ TEST(DecisionLog, ParsesTheSchemaFields) {
   EXPECT_EQ(r->stuck, true);
   EXPECT_EQ(r->comm, false);
   EXPECT_EQ(r->version, 19);
-  ASSERT_EQ(r->assignment.size(), 2u);
-  EXPECT_EQ(r->assignment[1].task, Task::Pass2Player);
+  ASSERT_TRUE(r->assignment);
+  ASSERT_EQ(r->assignment->size(), 2u);
+  EXPECT_EQ((*r->assignment)[1].task, Task::Pass2Player);
   EXPECT_EQ(r->dead, (std::vector<int>{2, 11}));
   ASSERT_TRUE(r->self && r->ball);
   EXPECT_EQ(r->self->body, -170);
   EXPECT_EQ(r->ball->age, 2);
-  EXPECT_EQ(task_from_string("set_play"), Task::SetPlay);
-  EXPECT_EQ(task_from_string("juggle"), Task::Other);
+  EXPECT_EQ(parse_decision_line(R"({"t":1,"side":"l","unum":1,"task":"set_play"})")->task, Task::SetPlay);
+  EXPECT_EQ(parse_decision_line(R"({"t":1,"side":"l","unum":1,"task":"juggle"})")->task, std::nullopt);
   EXPECT_FALSE(parse_decision_line(R"({"t":1,"side":"x","unum":1})"));
   EXPECT_FALSE(parse_decision_line(R"({"t":1,"side":"l","unum":12})"));
   EXPECT_EQ(parse_decision_line(R"({"t":1,"side":"l","unum":1,"stuck":"yes"})").error().message,
