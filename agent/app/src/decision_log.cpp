@@ -6,7 +6,7 @@
 
 namespace unison {
 namespace {
-/// Decision::task holds a task_name; any other text (none is written today) logs as null.
+/// Decision::task holds a task_name, or is empty when nothing was decided (unison-wmreplay).
 std::optional<Task> task_of(const std::string& name) {
   const auto t = parse_task(name);
   return t ? std::optional<Task>(*t) : std::nullopt;
@@ -32,13 +32,15 @@ void DecisionLog::fill_record(logio::DecisionRecord& r, const WorldModel& wm, co
   r.unum = wm.unum();
   r.version = wm.config().protocol_version;
   const auto& s = wm.self();
-  r.self = logio::SelfRecord{s.state.pos.x, s.state.pos.y, s.state.vel.x,   s.state.vel.y,  s.state.body.deg(),
-                             s.state.neck.deg(), s.state.stamina, s.state.effort, s.pos_sigma, s.last_fix};
+  r.self = logio::SelfRecord{s.state.pos.x,      s.state.pos.y,      s.state.vel.x,   s.state.vel.y,
+                             s.state.body.deg(), s.state.neck.deg(), s.state.stamina, s.state.effort,
+                             s.pos_sigma,        s.last_fix};
   const auto& b = wm.ball();
   if (b.known)
-    r.ball = logio::BallRecord{b.state.pos.x, b.state.pos.y, b.state.vel.x, b.state.vel.y,
-                               b.pos_age,     b.vel_age,     b.pos_sigma,   b.vel_sigma,
-                               std::min(b.heard_age, 1000), b.from_heard};
+    r.ball = logio::BallRecord{b.state.pos.x, b.state.pos.y, b.state.vel.x,
+                               b.state.vel.y, b.pos_age,     b.vel_age,
+                               b.pos_sigma,   b.vel_sigma,   std::min(b.heard_age, 1000),
+                               b.from_heard};
   else
     r.ball.reset();
   r.players.clear();
@@ -54,7 +56,8 @@ void DecisionLog::fill_record(logio::DecisionRecord& r, const WorldModel& wm, co
   if (d.assignment) {
     if (!r.assignment) r.assignment.emplace();
     r.assignment->clear();
-    for (const auto& e : *d.assignment) r.assignment->push_back({e.unum, task_of(e.task), e.partner, e.cost, e.target});
+    for (const auto& e : *d.assignment)
+      r.assignment->push_back({e.unum, task_of(e.task), e.partner, e.cost, e.target});
   } else {
     r.assignment.reset();
   }

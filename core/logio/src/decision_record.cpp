@@ -23,12 +23,9 @@ void write_xy(JsonLine& j, const char* name, const std::optional<Vec2>& v) {
   j.begin_array().value(r3(v->x)).value(r3(v->y)).end_array();
 }
 
+/// No task is "" (the schema's `task` is a string; unison-wmreplay's records have no decision).
 void write_task(JsonLine& j, const std::optional<Task>& t) {
-  j.key("task");
-  if (t)
-    j.value(task_name(*t));
-  else
-    j.null();
+  j.field("task", t ? task_name(*t) : std::string_view());
 }
 
 }  // namespace

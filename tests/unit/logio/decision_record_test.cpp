@@ -40,13 +40,14 @@ class RandomRecords {
     r.unum = integer(1, kMaxPlayers);
     r.version = maybe(integer(15, 19));
     if (coin(0.9))
-      r.self = SelfRecord{real(), real(), real(), real(), real(), real(), real(), real(), real(), integer(-1, 6000)};
+      r.self = SelfRecord{real(), real(), real(), real(), real(),
+                          real(), real(), real(), real(), integer(-1, 6000)};
     if (coin(0.8))
-      r.ball = BallRecord{real(),          real(),          real(), real(), integer(0, 1000), integer(0, 1000),
-                          real(),          real(),          integer(0, 1000), coin()};
+      r.ball = BallRecord{real(),           real(), real(), real(),           integer(0, 1000),
+                          integer(0, 1000), real(), real(), integer(0, 1000), coin()};
     for (int i = integer(0, 21); i > 0; --i)
-      r.players.push_back({pick({Side::Left, Side::Right, Side::Neutral}), coin(0.1), real(), real(), integer(0, 100),
-                           maybe(integer(1, kMaxPlayers))});
+      r.players.push_back({pick({Side::Left, Side::Right, Side::Neutral}), coin(0.1), real(), real(),
+                           integer(0, 100), maybe(integer(1, kMaxPlayers))});
     r.strategy = text();
     r.comm = maybe(coin());
     r.action = text();
@@ -58,8 +59,8 @@ class RandomRecords {
     if (coin()) {
       r.assignment.emplace();
       for (int i = integer(0, 11); i > 0; --i)
-        r.assignment->push_back({integer(1, kMaxPlayers), maybe(task()), maybe(integer(1, kMaxPlayers)), maybe(real()),
-                                 maybe(Vec2{real(), real()})});
+        r.assignment->push_back({integer(1, kMaxPlayers), maybe(task()), maybe(integer(1, kMaxPlayers)),
+                                 maybe(real()), maybe(Vec2{real(), real()})});
       r.rule = text();  // written only with an assignment
     }
     r.stuck = maybe(coin());
@@ -136,8 +137,8 @@ TEST(DecisionRecord, OlderAndNewerPlayersRecordsRead) {
   EXPECT_EQ(old->task, std::nullopt);
   EXPECT_EQ(old->stuck, std::nullopt);
   // A ball without vel_age has it equal to age; a task this reader does not know is no task.
-  const auto newer =
-      parse_decision_record(R"({"t":2,"side":"r","unum":3,"task":"juggle","ball":{"x":1,"y":2,"vx":0,"vy":0,"age":4}})");
+  const auto newer = parse_decision_record(
+      R"({"t":2,"side":"r","unum":3,"task":"juggle","ball":{"x":1,"y":2,"vx":0,"vy":0,"age":4}})");
   ASSERT_TRUE(newer) << newer.error().to_string();
   EXPECT_EQ(newer->task, std::nullopt);
   ASSERT_TRUE(newer->ball);
@@ -177,7 +178,8 @@ TEST(DecisionLogWriter, WritesTheLinesPlainOrGzip) {
     expected += to_json_line(records.back()) + '\n';
   }
   for (const Compression c : {Compression::None, Compression::Gzip}) {
-    const std::string path = (test::temp_dir() / (c == Compression::Gzip ? "d.jsonl.gz" : "d.jsonl")).string();
+    const std::string path =
+        (test::temp_dir() / (c == Compression::Gzip ? "d.jsonl.gz" : "d.jsonl")).string();
     {
       auto w = DecisionLogWriter::open(path, c);
       ASSERT_TRUE(w) << w.error().to_string();

@@ -67,7 +67,7 @@ struct ReachRecord {
 /// One entry of `assignment`: what this player believes teammate `unum` does.
 struct AssignmentRecord {
   Unum unum = 0;
-  std::optional<Task> task{};  ///< nullopt: no task, or a name this reader does not know
+  std::optional<Task> task{};  ///< nullopt: no task (written ""), or a name this reader does not know
   std::optional<Unum> partner{};
   std::optional<double> cost{};  ///< [cycles] null when not predicted
   std::optional<Vec2> target{};  ///< [m, global]
@@ -87,13 +87,13 @@ struct DecisionRecord {
   std::string strategy{};  ///< "paper" | "default" | "solo"; empty when not logged
   std::optional<bool> comm{};
   std::string action{};        ///< the skill-level action ("intercept", "pass", ...)
-  std::optional<Task> task{};  ///< nullopt: no task field, or a name this reader does not know
+  std::optional<Task> task{};  ///< nullopt: no task (written ""), or a name this reader does not know
   std::optional<Unum> partner{};
   std::optional<Vec2> target{};  ///< [m, global] where the action goes
   std::optional<Unum> receiver{};
   ReachRecord reach{};
   std::optional<std::vector<AssignmentRecord>> assignment{};  ///< paper only
-  std::string rule{};  ///< written only with an assignment
+  std::string rule{};                                         ///< written only with an assignment
   std::optional<bool> stuck{};
   std::vector<Unum> dead{};
   std::string commands{};  ///< the datagram sent this cycle
@@ -114,13 +114,15 @@ struct DecisionReadOptions {
 
 /// Parses one line. Errors name the field ("field 'stuck' is not a boolean", "no integer field
 /// 't'", "not a JSON object: ..."); the caller adds file:line.
-Expected<DecisionRecord> parse_decision_record(std::string_view line, const DecisionReadOptions& options = {});
+Expected<DecisionRecord> parse_decision_record(std::string_view line,
+                                               const DecisionReadOptions& options = {});
 
 /// Writes a decision log, plain or gzip. Whole lines are buffered and written in batches, and the
 /// file is flushed after each batch, so a player killed at any moment leaves complete lines only.
 class DecisionLogWriter {
  public:
-  static Expected<DecisionLogWriter> open(const std::string& path, Compression compression = Compression::None);
+  static Expected<DecisionLogWriter> open(const std::string& path,
+                                          Compression compression = Compression::None);
   DecisionLogWriter(DecisionLogWriter&&) noexcept = default;
   DecisionLogWriter& operator=(DecisionLogWriter&& o) noexcept;
   ~DecisionLogWriter();

@@ -62,7 +62,8 @@ inline constexpr DecisionReadOptions kStatisticsRead{.world = true, .details = f
 
 /// Reads one decision log (plain or gzip). Errors: the file cannot be opened or holds no valid
 /// record ("x.jsonl: no decision records (3 bad lines)"); bad lines are warnings.
-Expected<DecisionLog> read_decision_log(const std::string& path, const DecisionReadOptions& options = kStatisticsRead);
+Expected<DecisionLog> read_decision_log(const std::string& path,
+                                        const DecisionReadOptions& options = kStatisticsRead);
 
 /// Parses one line into a record (exposed for tests). Error messages name the field.
 Expected<DecisionRecord> parse_decision_line(std::string_view line,
