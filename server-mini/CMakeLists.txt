@@ -5,12 +5,20 @@ unison_add_library(server
     src/match.cpp
     src/session.cpp
     src/player_types.cpp
+    src/net/admission.cpp
+    src/game_log.cpp
+    src/player_sessions.cpp
+    src/handshake.cpp
+    src/command_executor.cpp
+    src/hearing.cpp
+    src/cycle_scheduler.cpp
     src/server.cpp
     src/coach/coach_view.cpp
+    src/coach/coach_commands.cpp
     src/coach/substitution.cpp
-    src/coach/trainer.cpp
-    src/coach/online_coach.cpp
-    src/monitor/monitor.cpp
+    src/coach/trainer_port.cpp
+    src/coach/online_coach_port.cpp
+    src/monitor/monitor_port.cpp
     src/sensors/sensors.cpp
     src/referee/time_rule.cpp
     src/referee/auto_kick_off_rule.cpp

@@ -100,6 +100,15 @@ inline bool command_char(char c) {
   }
 }
 
+/// [-0-9a-zA-Z ().+*/?<>_]: rcssserver's say character set (player.cpp say, the trainer's
+/// SAY_MESSAGE_SCAN_FORMAT): the command-name set plus the space and the parentheses.
+inline bool say_char(char c) { return command_char(c) || c == ' ' || c == '(' || c == ')'; }
+
+/// %15[^ ()]: an on/off mode word.
+inline bool mode_char(char c) {
+  return c != ' ' && c != '(' && c != ')' && !std::isspace(static_cast<unsigned char>(c));
+}
+
 /// The head word of a command: " ( %127[-0-9a-zA-Z.+*/?<>_] "; nullopt when rcssserver's
 /// sscanf would fail (the reply is then (error illegal_command_form)).
 inline std::optional<std::string> command_name(std::string_view text) {

@@ -1,16 +1,21 @@
 // The online coach of rcssserver 19 (Stadium::parseOnlineCoachInit, coach.cpp
-// OnlineCoach::parse_command): init on port 6002 with a port of its own afterwards,
-// change_player_type under the substitution rules, say (clang / freeform) within the coach
-// message rules, eye (see_global every cycle), look, team_names, check_ball, team_graphic, done.
+// OnlineCoach::parse_command).
+#include "online_coach_port.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
-#include "../server_internal.hpp"
+#include "unison/server/match_control.hpp"
+#include "../player_sessions.hpp"
+#include "../protocol_versions.hpp"
+#include "coach_commands.hpp"
 #include "scan.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/coach_view.hpp"
+#include "unison/server/net/admission.hpp"
 
 namespace unison::server {
 
@@ -18,14 +23,27 @@ using detail::Scan;
 
 namespace {
 
+/// rcssserver's default (and minimum) online coach version.
+constexpr double kMinCoachVersion = 5.0;
+/// [characters] %15[+-_a-zA-Z0-9]: the longest team name read.
+constexpr std::size_t kTeamScanMax = 15;
+/// [characters] the longest coach name read.
+constexpr std::size_t kCoachNameScanMax = 127;
+/// [characters] %15[^ ()]: the longest word read after a uniform number (goalie).
+constexpr std::size_t kModeScanMax = 15;
+/// The clang versions (ver 7 8) our coaches' messages need a player to understand.
+constexpr int kClangVersionMin = 7, kClangVersionMax = 8;
+/// team_graphic: the tile grid of rcssserver's 256x64 team graphic, in 8x8-pixel tiles.
+constexpr long kGraphicTilesX = 32, kGraphicTilesY = 8;
+constexpr int kGraphicTileSize = 8;  ///< [pixels] the only tile size rcssserver takes
+/// Numbers read for a uniform number or a player type are clamped to these before the
+/// substitution checks (which refuse them anyway), so that the casts cannot overflow.
+constexpr long kMaxUnumRead = 99, kMaxTypeRead = 1000;
+
 /// rcssserver's team-name scanset [+-_a-zA-Z0-9]: a range 0x2B..0x5F, letters and digits.
 bool team_char(char c) {
   const auto u = static_cast<unsigned char>(c);
   return std::isalnum(u) || (u >= 0x2B && u <= 0x5F);
-}
-
-bool mode_char(char c) {
-  return c != ' ' && c != '(' && c != ')' && !std::isspace(static_cast<unsigned char>(c));
 }
 
 /// The clang message types rcssserver's coach language parser knows.
@@ -97,25 +115,75 @@ std::optional<std::pair<ClangKind, std::string>> read_clang_say(std::string_view
 
 }  // namespace
 
-void Server::send_coach(Coach& co, std::string_view text) {
-  if (co.connected && co.socket) send(*co.socket, co.peer, text);
+std::string clang_announcement(const PlayerSession& c) {
+  return fmt::format("(clang (ver (p \"{}\" {}{}) {} {}))", c.team, c.id.unum, c.goalie ? " goalie" : "",
+                     c.clang->min, c.clang->max);
 }
 
-void Server::handle_coach_port(const net::Datagram& d) {
-  ++stats_.datagrams;
-  if (d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) {
-    ++stats_.dropped_oversized;
-    return;
+OnlineCoachPort::OnlineCoachPort(const Options& options, Match& match, const std::vector<PlayerType>& types,
+                                 PlayerSessions& sessions, std::array<TypeBook, 2>& books, MatchControl& control,
+                                 const SocketFactory& new_socket, ServerStats& stats)
+    : options_(options),
+      match_(match),
+      types_(types),
+      sessions_(sessions),
+      books_(books),
+      control_(control),
+      new_socket_(new_socket),
+      stats_(stats) {}
+
+void OnlineCoachPort::send(OnlineCoach& co, std::string_view text) {
+  if (co.connected && co.socket) send_message(*co.socket, co.peer, text);
+}
+
+void OnlineCoachPort::illegal(OnlineCoach& co) {
+  ++stats_.bad_commands;
+  send(co, "(error illegal_command_form)");
+}
+
+void OnlineCoachPort::hear(std::string_view message) {
+  for (auto& co : coaches_)
+    if (co->connected) send(*co, message);
+}
+
+void OnlineCoachPort::announce_clang(const PlayerSession& c) {
+  for (auto& co : coaches_)
+    if (co->connected) send(*co, clang_announcement(c));
+}
+
+void OnlineCoachPort::announce_substitution(PlayerId id, int type) {
+  for (auto& co : coaches_) {
+    if (!co->connected || co->version < kVersionChangePlayerType) continue;
+    if (co->side == id.side)
+      send(*co, fmt::format("(change_player_type {} {})", id.unum, type));
+    else
+      send(*co, fmt::format("(change_player_type {})", id.unum));
   }
-  std::string_view text = protocol::truncate_at_nul(d.data);
-  if (detail::is_binary(text)) {
-    ++stats_.dropped_binary;
-    return;
-  }
-  auto reply = [&](std::string_view msg) { send(*coach_port_, d.from, msg); };
+}
+
+bool OnlineCoachPort::all_done() const {
+  return std::all_of(coaches_.begin(), coaches_.end(),
+                     [](const auto& co) { return !co->connected || !co->eye || co->wait.done; });
+}
+
+int OnlineCoachPort::end_synch_cycle(int max_misses) {
+  int gone = 0;
+  for (auto& co : coaches_)
+    if (co->connected && co->wait.end_cycle(co->eye, max_misses)) {
+      co->eye = false;
+      ++gone;
+    }
+  return gone;
+}
+
+void OnlineCoachPort::handle_port(const net::Datagram& d) {
+  const auto admitted = admit_datagram(d, static_cast<std::size_t>(options_.mini.max_datagram), stats_);
+  if (!admitted) return;
+  std::string_view text = admitted->text;
+  auto reply = [&](std::string_view msg) { send_message(*port_, d.from, msg); };
   for (auto& co : coaches_)
     if (co->connected && co->peer == d.from) {
-      send_coach(*co, "(error only_init_allowed_on_init_port)");
+      send(*co, "(error only_init_allowed_on_init_port)");
       return;
     }
   if (!text.empty() && text.back() == '\n') text.remove_suffix(1);
@@ -128,17 +196,17 @@ void Server::handle_coach_port(const net::Datagram& d) {
   s.lit('(');
   s.word("init");
   s.ws();
-  auto team = s.set(team_char, 15);
+  auto team = s.set(team_char, kTeamScanMax);
   if (!team) {
     reply("(error illegal_command_form)");
     return;
   }
   s.ws();
-  double version = 5.0;  // rcssserver's default (and minimum) online coach version
+  double version = kMinCoachVersion;
   std::string_view rest = s.rest();
   if (!rest.empty() && rest.front() != '(') {
     Scan c(rest);
-    auto coach_name = c.set(team_char, 127);
+    auto coach_name = c.set(team_char, kCoachNameScanMax);
     if (!coach_name) {
       reply("(error illegal_command_form)");
       return;
@@ -170,13 +238,13 @@ void Server::handle_coach_port(const net::Datagram& d) {
       reply("(error illegal_client_version)");
       return;
     }
-    if (*num < 5.0) {
+    if (*num < kMinCoachVersion) {
       reply("(error illegal_client_version)");
       return;
     }
     version = *num;
   }
-  const auto side = registry_.side_of(*team);
+  const auto side = sessions_.registry().side_of(*team);
   if (!side) {
     reply("(error no_such_team)");
     return;
@@ -191,161 +259,135 @@ void Server::handle_coach_port(const net::Datagram& d) {
     reply("(error connection_failed)");
     return;
   }
-  auto nc = std::make_unique<Coach>();
+  auto nc = std::make_unique<OnlineCoach>();
   nc->side = *side;
   nc->version = version;
   nc->peer = d.from;
   nc->socket = std::move(*sock);
-  nc->freeform_allowed = options_.server.say_coach_cnt_max;
-  Coach& co = *nc;
+  if (options_.server.say_coach_cnt_max >= 0) nc->freeform_limit = options_.server.say_coach_cnt_max;
+  OnlineCoach& co = *nc;
   coaches_.push_back(std::move(nc));
-  send_coach_init(co);
+  send_init(co);
 }
 
-void Server::send_coach_init(Coach& co) {
+void OnlineCoachPort::send_init(OnlineCoach& co) {
   // InitSenderOnlineCoach: (init l ok), the parameters, the substitutions so far, then the clang
   // versions of every player that announced them.
-  send_coach(co, fmt::format("(init {} ok)", side_char(co.side)));
-  if (co.version >= 7.0) {
-    const int pversion = co.version >= 19.0 ? 19 : 18;
-    send_coach(co, protocol::serialize(options_.server, pversion));
-    send_coach(co, protocol::serialize(options_.player));
-    for (const PlayerType& t : types_) send_coach(co, protocol::serialize(t, pversion));
-    for (const PlayerState& q : match_->players()) {
-      if (!type_book(q.id.side).substituted(q.id.unum)) continue;
+  send(co, fmt::format("(init {} ok)", side_char(co.side)));
+  if (co.version >= kVersionChangePlayerType) {
+    const int pversion = params_version(co.version);
+    send(co, protocol::serialize(options_.server, pversion));
+    send(co, protocol::serialize(options_.player));
+    for (const PlayerType& t : types_) send(co, protocol::serialize(t, pversion));
+    for (const PlayerState& q : match_.players()) {
+      if (!books_[q.id.side == Side::Left ? 0 : 1].substituted(q.id.unum)) continue;
       if (q.id.side == co.side)
-        send_coach(co, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
+        send(co, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
       else
-        send_coach(co, fmt::format("(change_player_type {})", q.id.unum));
+        send(co, fmt::format("(change_player_type {})", q.id.unum));
     }
   }
-  if (co.version >= 8.0) {
-    for (const auto& c : clients_)
-      if (c->connected && c->clang_max > 0)
-        send_coach(co, fmt::format("(clang (ver (p \"{}\" {}{}) {} {}))", c->team, c->id.unum,
-                                   c->goalie ? " goalie" : "", c->clang_min, c->clang_max));
+  if (co.version >= kVersionNulWarning) {
+    for (const auto& c : sessions_.all())
+      if (c->connected && c->clang && c->clang->max > 0) send(co, clang_announcement(*c));
   }
 }
 
-void Server::handle_coach(Coach& co, const net::Datagram& d) {
-  ++stats_.datagrams;
+void OnlineCoachPort::handle(OnlineCoach& co, const net::Datagram& d) {
   if (!co.connected) return;  // said bye
-  if (d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) {
-    ++stats_.dropped_oversized;
-    return;
-  }
-  const bool nul_terminated = d.data.find('\0') != std::string::npos;
-  const std::string_view text = protocol::truncate_at_nul(d.data);
-  if (detail::is_binary(text)) {
-    ++stats_.dropped_binary;
-    return;
-  }
-  if (!nul_terminated && co.version >= 8.0) send_coach(co, "(warning message_not_null_terminated)");
-  coach_command(co, text);
+  const auto admitted = admit_datagram(d, static_cast<std::size_t>(options_.mini.max_datagram), stats_);
+  if (!admitted) return;
+  if (!admitted->nul_terminated && co.version >= kVersionNulWarning)
+    send(co, "(warning message_not_null_terminated)");
+  command(co, admitted->text);
 }
 
-void Server::coach_command(Coach& co, std::string_view text) {
-  Match& m = *match_;
+void OnlineCoachPort::command(OnlineCoach& co, std::string_view text) {
+  Match& m = match_;
   const auto name = detail::command_name(text);
   if (!name) {
-    ++stats_.bad_commands;
-    send_coach(co, "(error illegal_command_form)");
+    illegal(co);
     return;
   }
   const std::string& com = *name;
   if (com == "check_ball") {
-    send_coach(co, fmt::format("(ok check_ball {} {})", m.time(),
-                               to_string(ball_position(options_.server, m.ball().pos))));
+    send(co, check_ball_reply(options_.server, m));
   } else if (com == "look") {
-    send_coach(co, serialize_global_view(m, true, static_cast<int>(co.version),
-                                         [this](PlayerId id) { return pointing_dir(id); }));
+    send(co, serialize_global_view(m, true, static_cast<int>(co.version),
+                                   [this](PlayerId id) { return sessions_.pointing_dir(id); }));
   } else if (com == "team_names") {
-    std::string out = "(ok team_names";
-    if (!m.team(Side::Left).name.empty()) out += fmt::format(" (team l {})", m.team(Side::Left).name);
-    if (!m.team(Side::Right).name.empty()) out += fmt::format(" (team r {})", m.team(Side::Right).name);
-    out += ")\n";
-    send_coach(co, out);
+    send(co, team_names_reply(m));
   } else if (com == "say") {
-    coach_say(co, text);
+    say(co, text);
   } else if (com == "bye") {
     co.connected = false;
   } else if (com == "eye") {
-    Scan s(text);
-    std::optional<std::string_view> mode;
-    if (s.lit('(') && s.word("eye")) {
-      s.ws();
-      mode = s.set(mode_char, 15);
-    }
-    if (!mode || (*mode != "on" && *mode != "off")) {
-      ++stats_.bad_commands;
-      send_coach(co, "(error illegal_command_form)");
+    const auto on = read_on_off(text, "eye");
+    if (!on) {
+      illegal(co);
       return;
     }
-    co.eye = *mode == "on";
-    send_coach(co, co.eye ? "(ok eye on)" : "(ok eye off)");
+    co.eye = *on;
+    send(co, co.eye ? "(ok eye on)" : "(ok eye off)");
   } else if (com == "change_player_type") {
-    coach_change_player_type(co, text);
+    change_player_type(co, text);
   } else if (com == "done") {
-    co.done = true;
+    co.wait.done = true;
   } else if (com == "compression") {
-    Scan s(text);
-    std::optional<long> level;
-    if (s.lit('(') && s.word("compression")) level = s.integer();
-    if (!level || *level > 9) {
-      ++stats_.bad_commands;
-      send_coach(co, "(error illegal_command_form)");
+    const auto level = read_compression(text);
+    if (!level) {
+      illegal(co);
       return;
     }
-    if (*level <= 0)
-      send_coach(co, fmt::format("(ok compression {})", *level));
-    else
-      send_coach(co, "(warning compression_unsupported)");
+    send(co, compression_reply(*level));
   } else if (com == "team_graphic") {
-    if (m.mode() != PlayMode::BeforeKickOff) {
-      send_coach(co, "(warning only_before_kick_off)");
-      return;
-    }
-    Scan s(text);
-    std::optional<long> x, y;
-    if (s.lit('(') && s.word("team_graphic") && s.lit('(')) {
-      x = s.integer();
-      if (x) y = s.integer();
-    }
-    if (!x || !y || *x < 0 || *y < 0) {
-      ++stats_.bad_commands;
-      send_coach(co, "(error illegal_command_form)");
-      return;
-    }
-    if (*x >= 32 || *y >= 8) send_coach(co, "(warning invalid_tile_location)");
-    // XPM tile: quoted rows, the first "W H NCOLORS CPP"; rcssserver wants 8x8 tiles.
-    std::vector<std::string_view> rows;
-    std::string_view rest = s.rest();
-    for (std::size_t q = rest.find('"'); q != std::string_view::npos; q = rest.find('"')) {
-      const auto e = rest.find('"', q + 1);
-      if (e == std::string_view::npos) break;
-      rows.push_back(rest.substr(q + 1, e - q - 1));
-      rest = rest.substr(e + 1);
-    }
-    int w = 0, h = 0, ncolors = 0, cpp = 0;
-    if (rows.empty() ||
-        std::sscanf(std::string(rows[0]).c_str(), "%d %d %d %d", &w, &h, &ncolors, &cpp) != 4 ||
-        static_cast<int>(rows.size()) != 1 + ncolors + h) {
-      send_coach(co, "(error invalid_xpm_data)");
-      return;
-    }
-    if (w != 8 || h != 8) {
-      send_coach(co, "(warning invalid_tile_size)");
-      return;
-    }
-    send_coach(co, fmt::format("(ok team_graphic {} {})", *x, *y));
+    team_graphic(co, text);
   } else {
     ++stats_.bad_commands;
-    send_coach(co, "(error unknown_command)");
+    send(co, "(error unknown_command)");
   }
 }
 
-void Server::coach_change_player_type(Coach& co, std::string_view text) {
-  Match& m = *match_;
+void OnlineCoachPort::team_graphic(OnlineCoach& co, std::string_view text) {
+  if (match_.mode() != PlayMode::BeforeKickOff) {
+    send(co, "(warning only_before_kick_off)");
+    return;
+  }
+  Scan s(text);
+  std::optional<long> x, y;
+  if (s.lit('(') && s.word("team_graphic") && s.lit('(')) {
+    x = s.integer();
+    if (x) y = s.integer();
+  }
+  if (!x || !y || *x < 0 || *y < 0) {
+    illegal(co);
+    return;
+  }
+  if (*x >= kGraphicTilesX || *y >= kGraphicTilesY) send(co, "(warning invalid_tile_location)");
+  // XPM tile: quoted rows, the first "W H NCOLORS CPP".
+  std::vector<std::string_view> rows;
+  std::string_view rest = s.rest();
+  for (std::size_t q = rest.find('"'); q != std::string_view::npos; q = rest.find('"')) {
+    const auto e = rest.find('"', q + 1);
+    if (e == std::string_view::npos) break;
+    rows.push_back(rest.substr(q + 1, e - q - 1));
+    rest = rest.substr(e + 1);
+  }
+  int w = 0, h = 0, ncolors = 0, cpp = 0;
+  if (rows.empty() || std::sscanf(std::string(rows[0]).c_str(), "%d %d %d %d", &w, &h, &ncolors, &cpp) != 4 ||
+      static_cast<int>(rows.size()) != 1 + ncolors + h) {
+    send(co, "(error invalid_xpm_data)");
+    return;
+  }
+  if (w != kGraphicTileSize || h != kGraphicTileSize) {
+    send(co, "(warning invalid_tile_size)");
+    return;
+  }
+  send(co, fmt::format("(ok team_graphic {} {})", *x, *y));
+}
+
+void OnlineCoachPort::change_player_type(OnlineCoach& co, std::string_view text) {
+  Match& m = match_;
   Scan s(text);
   std::optional<long> unum, type;
   bool goalie = false;
@@ -356,7 +398,7 @@ void Server::coach_change_player_type(Coach& co, std::string_view text) {
       type = s.integer();
       if (!type) {
         after.ws();
-        auto word = after.set([](char c) { return c != ' ' && c != '(' && c != ')'; }, 15);
+        auto word = after.set([](char c) { return c != ' ' && c != '(' && c != ')'; }, kModeScanMax);
         goalie = word && word->starts_with("goalie") && after.lit(')');
       } else if (!s.lit(')')) {
         type.reset();
@@ -364,8 +406,7 @@ void Server::coach_change_player_type(Coach& co, std::string_view text) {
     }
   }
   if (!unum || (!type && !goalie)) {
-    ++stats_.bad_commands;
-    send_coach(co, "(error illegal_command_form)");
+    illegal(co);
     return;
   }
   TypeBook& book = books_[co.side == Side::Left ? 0 : 1];
@@ -373,84 +414,74 @@ void Server::coach_change_player_type(Coach& co, std::string_view text) {
     // OnlineCoach::change_player_type_goalie: not in play_on / a penalty kick; only when the
     // team has no goalie; the player becomes the goalie.
     if (m.mode() == PlayMode::PlayOn) {
-      send_coach(co, "(warning cannot_change_goalie_while_playon)");
+      send(co, "(warning cannot_change_goalie_while_playon)");
       return;
     }
     if (m.mode() == PlayMode::PenaltyReadyLeft || m.mode() == PlayMode::PenaltyReadyRight ||
         m.mode() == PlayMode::PenaltyTakenLeft || m.mode() == PlayMode::PenaltyTakenRight) {
-      send_coach(co, "(warning cannot_change_goalie_while_penalty_taken)");
+      send(co, "(warning cannot_change_goalie_while_penalty_taken)");
       return;
     }
     PlayerState* target = nullptr;
     for (PlayerState& p : m.players()) {
       if (p.id.side != co.side || !p.enabled) continue;
       if (p.goalie) {
-        send_coach(co, "(error goalie_already_exists)");
+        send(co, "(error goalie_already_exists)");
         return;
       }
       if (p.id.unum == *unum) target = &p;
     }
     if (!target) {
-      send_coach(co, "(warning no_such_player)");
+      send(co, "(warning no_such_player)");
       return;
     }
     target->goalie = true;
-    for (auto& c : clients_)
+    for (const auto& c : sessions_.all())
       if (c->id == target->id) c->goalie = true;
-    send_coach(co, fmt::format("(ok change_player_type {} goalie)", *unum));
+    send(co, fmt::format("(ok change_player_type {} goalie)", *unum));
     return;
   }
   if (auto refusal = online_substitution_refusal(book, options_.player, options_.server, m.mode(), m.time(),
-                                                 static_cast<Unum>(std::clamp<long>(*unum, -1, 99)),
-                                                 static_cast<int>(std::clamp<long>(*type, -1, 1000)))) {
-    send_coach(co, *refusal);
+                                                 static_cast<Unum>(std::clamp<long>(*unum, -1, kMaxUnumRead)),
+                                                 static_cast<int>(std::clamp<long>(*type, -1, kMaxTypeRead)))) {
+    send(co, *refusal);
     return;
   }
-  substitute(PlayerId{co.side, static_cast<Unum>(*unum)}, static_cast<int>(*type));
-  send_coach(co, fmt::format("(ok change_player_type {} {})", *unum, *type));
+  control_.substitute(PlayerId{co.side, static_cast<Unum>(*unum)}, static_cast<int>(*type));
+  send(co, fmt::format("(ok change_player_type {} {})", *unum, *type));
 }
 
-void Server::coach_say(Coach& co, std::string_view text) {
-  Match& m = *match_;
+void OnlineCoachPort::say(OnlineCoach& co, std::string_view text) {
+  Match& m = match_;
   const ServerParams& sp = options_.server;
-  if (co.version < 7.0) {
+  if (co.version < kVersionChangePlayerType) {
     // Protocol < 7: an unquoted freeform message, only outside play_on.
     if (m.mode() == PlayMode::PlayOn) {
-      send_coach(co, "(warning cannot_say_while_playon)");
+      send(co, "(warning cannot_say_while_playon)");
       return;
     }
-    if (co.freeform_allowed >= 0 && co.freeform_said >= co.freeform_allowed) {
-      send_coach(co, "(error said_too_many_messages)");
+    if (co.freeform_limit && co.freeform_said >= *co.freeform_limit) {
+      send(co, "(error said_too_many_messages)");
       return;
     }
-    Scan s(text);
-    std::optional<std::string_view> msg;
-    if (s.lit('(') && s.nonspace()) {
-      s.ws();
-      msg = s.set([](char c) { return c == ' ' || c == '(' || c == ')' || detail::command_char(c); }, 8192);
-    }
+    const auto msg = read_unquoted_say(text);
     if (!msg) {
-      send_coach(co, "(error illegal_command_form)");
+      send(co, "(error illegal_command_form)");
       return;
     }
-    std::string said(*msg);
-    if (said.size() > static_cast<std::size_t>(sp.say_coach_msg_size))
-      said.resize(static_cast<std::size_t>(sp.say_coach_msg_size));
-    else if (!said.empty() && said.back() == ')')
-      said.pop_back();
     ++co.freeform_said;
-    co.queue.push_back(CoachMessage{m.time(), said});
-    send_coach(co, "(ok say)");
+    co.queue.push_back(CoachMessage{m.time(), fit_coach_say(*msg, sp.say_coach_msg_size)});
+    send(co, "(ok say)");
     return;
   }
   auto parsed = read_clang_say(text);
   if (!parsed) {
-    send_coach(co, "(error could_not_parse_say)");
+    send(co, "(error could_not_parse_say)");
     return;
   }
   const bool play_on = m.mode() == PlayMode::PlayOn;
   // OnlineCoach::update_messages_left: the clang windows refill every clang_win_size cycles.
-  if (co.window_start < 0 || m.time() - co.window_start >= sp.clang_win_size) {
+  if (!co.window_start || m.time() - *co.window_start >= sp.clang_win_size) {
     co.define_left = sp.clang_define_win;
     co.meta_left = sp.clang_meta_win;
     co.advice_left = sp.clang_advice_win;
@@ -465,7 +496,7 @@ void Server::coach_say(Coach& co, std::string_view text) {
       --left;
       return true;
     }
-    send_coach(co, error);
+    send(co, error);
     return false;
   };
   bool queue = false;
@@ -482,12 +513,12 @@ void Server::coach_say(Coach& co, std::string_view text) {
         }
       }
       if (!can) {
-        send_coach(co, "(error cannot_say_freeform_while_playon)");
-      } else if (co.freeform_said < co.freeform_allowed || co.freeform_allowed < 0) {
+        send(co, "(error cannot_say_freeform_while_playon)");
+      } else if (!co.freeform_limit || co.freeform_said < *co.freeform_limit) {
         ++co.freeform_said;
         queue = true;
       } else {
-        send_coach(co, "(error said_too_many_freeform_messages)");
+        send(co, "(error said_too_many_freeform_messages)");
       }
       break;
     }
@@ -500,12 +531,12 @@ void Server::coach_say(Coach& co, std::string_view text) {
   }
   if (queue) {
     co.queue.push_back(CoachMessage{m.time(), parsed->second});
-    send_coach(co, "(ok say)");
+    send(co, "(ok say)");
   }
 }
 
-void Server::deliver_coach_messages(std::string& buf) {
-  const Match& m = *match_;
+void OnlineCoachPort::deliver_messages(std::string& buf) {
+  const Match& m = match_;
   for (auto& co : coaches_) {
     // OnlineCoach::check_message_queue: in order, each one once play is stopped or
     // clang_mess_delay cycles after it was said (rcssserver's loop does not stop at
@@ -514,40 +545,28 @@ void Server::deliver_coach_messages(std::string& buf) {
       const CoachMessage& msg = co->queue.front();
       if (m.mode() == PlayMode::PlayOn && m.time() - msg.received < options_.server.clang_mess_delay) break;
       const std::string sender = co->side == Side::Left ? "online_coach_left" : "online_coach_right";
-      for (auto& c : clients_) {
+      for (const auto& c : sessions_.all()) {
         if (!c->connected || c->id.side != co->side) continue;
         // A player that never announced a clang version range including 7 gets
         // (unsupported_clang) instead of the message (E1.128).
-        const bool supported = co->version < 7.0 || (c->clang_min <= 8 && c->clang_max >= 7);
+        const bool supported = co->version < kVersionChangePlayerType ||
+                               (c->clang && c->clang->min <= kClangVersionMax && c->clang->max >= kClangVersionMin);
         buf = fmt::format("(hear {} {} {})", m.time(), sender, supported ? msg.text : "(unsupported_clang)");
-        send(*c, buf);
+        c->send(buf);
       }
       co->queue.pop_front();
     }
   }
 }
 
-void Server::send_global_views(bool think) {
-  const Match& m = *match_;
-  auto pointing = [this](PlayerId id) { return pointing_dir(id); };
-  if (trainer_ && trainer_->eye && trainer_->peer.port != 0) {
-    send_trainer(serialize_global_view(m, false, static_cast<int>(trainer_->version), pointing));
-    if (think) send_trainer("(think)");
-  }
+void OnlineCoachPort::send_global_views(bool think) {
+  const Match& m = match_;
   for (auto& co : coaches_) {
     if (!co->connected || !co->eye) continue;
-    send_coach(*co, serialize_global_view(m, false, static_cast<int>(co->version), pointing));
-    if (think) send_coach(*co, "(think)");
+    send(*co, serialize_global_view(m, false, static_cast<int>(co->version),
+                                    [this](PlayerId id) { return sessions_.pointing_dir(id); }));
+    if (think) send(*co, "(think)");
   }
-}
-
-void Server::observers_hear_say(const Client& c, const std::string& message) {
-  const Cycle t = match_->time();
-  const std::string h = fmt::format("(hear {} (p \"{}\" {}{}) \"{}\")", t, c.team, c.id.unum,
-                                    c.goalie ? " goalie" : "", message);
-  if (trainer_ && trainer_->ear) send_trainer(h);
-  for (auto& co : coaches_)
-    if (co->connected) send_coach(*co, h);
 }
 
 }  // namespace unison::server

@@ -1,20 +1,21 @@
-// Monitors (rcssserver monitor.cpp, dispsender.cpp): after (dispinit [version N]) on the player
-// port a monitor gets the parameters and then one (show ...) per step from a port of its own
-// (versions 3-5 as core/protocol writes them), and may send rcssserver's monitor commands:
-// (dispstart), (dispbye), (dispfoul X Y SIDE), (dispplayer SIDE UNUM X Y ANG),
-// (dispdiscard SIDE UNUM), (dispcard SIDE UNUM yellow|red), (compression N), and in coach mode
-// the trainer's start/change_mode/move/recover/check_ball. Replies come as (msg T 1 "...").
+#include "monitor_port.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "../coach/coach_commands.hpp"
 #include "../coach/scan.hpp"
-#include "../server_internal.hpp"
+#include "../coach/trainer_port.hpp"
+#include "../game_log.hpp"
+#include "unison/server/match_control.hpp"
+#include "../player_sessions.hpp"
+#include "../protocol_versions.hpp"
 #include "unison/model/pitch.hpp"
 #include "unison/protocol/monitor.hpp"
 #include "unison/protocol/sexpr.hpp"
-#include "unison/server/coach_view.hpp"
+#include "unison/server/net/admission.hpp"
 
 namespace unison::server {
 
@@ -23,6 +24,12 @@ using detail::Scan;
 namespace {
 /// dispinfo coordinates are scaled by rcssserver's SHOWINFO_SCALE.
 constexpr double kShowInfoScale = 16.0;
+/// The show formats core/protocol writes (a monitor asking for another gets the nearest).
+constexpr int kMinShowVersion = 3, kMaxShowVersion = 5;
+/// A uniform number read from a monitor command is clamped to this before the Match looks it up.
+constexpr long kMaxUnumRead = 99;
+/// [characters] %7[^)]: the longest card word read.
+constexpr std::size_t kCardScanMax = 7;
 
 /// rcssserver's side numbers in monitor commands: LEFT 1, NEUTRAL 0, RIGHT -1.
 std::optional<Side> monitor_side(long v) {
@@ -39,56 +46,71 @@ Vec2 truncate_to_pitch(Vec2 p) {
 }
 }  // namespace
 
-void Server::send_monitor_shows() {
+MonitorPort::MonitorPort(const Options& options, Match& match, const std::vector<PlayerType>& types,
+                         PlayerSessions& sessions, TrainerPort& trainer, MatchControl& control, ServerStats& stats)
+    : options_(options),
+      match_(match),
+      types_(types),
+      sessions_(sessions),
+      trainer_(trainer),
+      control_(control),
+      stats_(stats) {}
+
+void MonitorPort::send(Monitor& mon, std::string_view text) {
+  if (mon.peer && mon.peer->port != 0) send_message(*mon.socket, *mon.peer, text);
+}
+
+void MonitorPort::add(int version, const net::Endpoint& peer, std::unique_ptr<net::Transport> socket) {
+  auto mon = std::make_unique<Monitor>();
+  mon->version = version;
+  mon->peer = peer;
+  mon->socket = std::move(socket);
+  // The parameters go out even to a monitor without a port number (as rcssserver's init).
+  send_message(*mon->socket, peer, protocol::serialize(options_.server, kParamsForMonitor));
+  send_message(*mon->socket, peer, protocol::serialize(options_.player));
+  for (const PlayerType& t : types_) send_message(*mon->socket, peer, protocol::serialize(t, kParamsForMonitor));
+  monitors_.push_back(std::move(mon));
+}
+
+void MonitorPort::send_shows() {
   if (monitors_.empty()) return;
-  protocol::ShowRecord show = build_show();
-  show.playmode = match_->mode();
-  show.teams = team_scores();
+  protocol::ShowRecord show = build_show(match_, sessions_);
+  show.playmode = match_.mode();
+  show.teams = team_scores(match_);
   for (auto& mon : monitors_) {
-    if (mon->peer.port == 0) continue;
-    const int v = std::clamp(mon->version, 3, 5);
-    send(*mon->socket, mon->peer, protocol::serialize_show(show, protocol::ShowFormat{v, true}));
+    const int v = std::clamp(mon->version, kMinShowVersion, kMaxShowVersion);
+    send(*mon, protocol::serialize_show(show, protocol::ShowFormat{v, true}));
   }
 }
 
-void Server::send_monitor_msg(Monitor& mon, std::string_view text) {
-  if (mon.peer.port == 0) return;
-  send(*mon.socket, mon.peer,
-       protocol::serialize_msg(protocol::MsgRecord{match_->time(), 1, std::string(text)}));
+void MonitorPort::send_msg(Monitor& mon, std::string_view text) {
+  send(mon, protocol::serialize_msg(protocol::MsgRecord{match_.time(), 1, std::string(text)}));
 }
 
-void Server::handle_monitor(Monitor& mon, const net::Datagram& d) {
-  ++stats_.datagrams;
-  if (mon.peer.port == 0) return;
-  if (d.data.size() > static_cast<std::size_t>(options_.mini.max_datagram)) {
-    ++stats_.dropped_oversized;
-    return;
-  }
-  const std::string_view text = protocol::truncate_at_nul(d.data);
-  if (detail::is_binary(text)) {
-    ++stats_.dropped_binary;
-    return;
-  }
-  monitor_command(mon, text);
+void MonitorPort::handle(Monitor& mon, const net::Datagram& d) {
+  if (!mon.peer || mon.peer->port == 0) return;
+  const auto admitted = admit_datagram(d, static_cast<std::size_t>(options_.mini.max_datagram), stats_);
+  if (!admitted) return;
+  command(mon, admitted->text);
 }
 
-void Server::monitor_command(Monitor& mon, std::string_view text) {
-  Match& m = *match_;
+void MonitorPort::command(Monitor& mon, std::string_view text) {
+  Match& m = match_;
   auto bad = [&] {
     ++stats_.bad_commands;
-    send_monitor_msg(mon, "(error illegal_command_form)");
+    send_msg(mon, "(error illegal_command_form)");
   };
   // Monitor::parseCommand compares (dispbye) and (dispstart) exactly, the rest by prefix.
   if (text == "(dispbye)") {
-    mon.peer = net::Endpoint{"", 0};
+    mon.peer.reset();
     return;
   }
   if (text == "(dispstart)") {
     // Stadium::kickOff from the monitor's "kick off" button.
     if (m.mode() == PlayMode::BeforeKickOff) {
       m.start_half_kick_off(m.kick_off_side());
-      publish_events(true);
-      assign_types_at_kick_off();
+      control_.publish_events(true);
+      control_.assign_types_at_kick_off();
     }
     return;
   }
@@ -126,17 +148,14 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
     if (!side || *side == Side::Neutral) return;
     // Stadium::discardPlayer -> Player::discard: the player leaves the field and its client is
     // closed.
-    m.discard_player(PlayerId{*side, static_cast<Unum>(std::clamp<long>((*v)[1], 0, 99))});
-    close_discarded_clients();
+    m.discard_player(PlayerId{*side, static_cast<Unum>(std::clamp<long>((*v)[1], 0, kMaxUnumRead))});
+    sessions_.close_discarded();
     return;
   }
   if (text.starts_with("(compression")) {
     auto v = scan_ints("compression", 1);
-    if (!v || (*v)[0] > 9) return bad();
-    if ((*v)[0] <= 0)
-      send_monitor_msg(mon, fmt::format("(ok compression {})", (*v)[0]));
-    else
-      send_monitor_msg(mon, "(warning compression_unsupported)");
+    if (!v || (*v)[0] > kMaxCompressionLevel) return bad();
+    send_msg(mon, compression_reply((*v)[0]));
     return;
   }
   if (text.starts_with("(dispfoul")) {
@@ -157,7 +176,7 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
       m.place_ball(pos);
       m.change_mode(*side == Side::Left ? PlayMode::FreeKickLeft : PlayMode::FreeKickRight);
     }
-    publish_events(true);
+    control_.publish_events(true);
     return;
   }
   if (text.starts_with("(dispcard")) {
@@ -169,7 +188,7 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
       if (side) unum = s.integer();
       if (unum) {
         s.ws();
-        card = s.set([](char c) { return c != ')'; }, 7);
+        card = s.set([](char c) { return c != ')'; }, kCardScanMax);
       }
     }
     if (!card || (*card != "yellow" && *card != "red")) return bad();
@@ -177,50 +196,25 @@ void Server::monitor_command(Monitor& mon, std::string_view text) {
     if (!card_side || *card_side == Side::Neutral) return;
     // Stadium::yellowCard / redCard: the referee's message, and a red card (or a second yellow)
     // sends the player off.
-    const PlayerId who{*card_side, static_cast<Unum>(std::clamp<long>(*unum, 0, 99))};
+    const PlayerId who{*card_side, static_cast<Unum>(std::clamp<long>(*unum, 0, kMaxUnumRead))};
     if (*card == "yellow")
       m.yellow_card(who);
     else
       m.red_card(who);
-    close_discarded_clients();
-    publish_events(true);
+    sessions_.close_discarded();
+    control_.publish_events(true);
     return;
   }
   if (options_.server.coach || options_.server.coach_w_referee) {
-    // The trainer's commands from a monitor, answered on the message board. A trainer-less
-    // monitor reuses the trainer code with its replies redirected.
+    // The trainer's commands from a monitor, answered on the message board.
     const auto name = detail::command_name(text);
     if (name && (*name == "start" || *name == "change_mode" || *name == "move" || *name == "recover" ||
                  *name == "check_ball")) {
-      std::unique_ptr<Trainer> saved = std::move(trainer_);
-      auto capture = std::make_unique<Trainer>();
-      trainer_ = std::move(capture);
-      trainer_->version = 18.0;
-      // The replies go to a memory buffer: collect them via a local socket-less trainer.
-      std::vector<std::string> replies;
-      {
-        struct Collect final : net::Transport {
-          std::vector<std::string>* out;
-          explicit Collect(std::vector<std::string>* o) : out(o) {}
-          Expected<void> send(const net::Endpoint&, std::string_view data) override {
-            out->emplace_back(protocol::truncate_at_nul(data));
-            return {};
-          }
-          std::optional<net::Datagram> try_receive() override { return std::nullopt; }
-          std::optional<net::Datagram> receive(std::chrono::milliseconds) override { return std::nullopt; }
-          [[nodiscard]] net::Endpoint local_endpoint() const override { return net::Endpoint{"monitor", 1}; }
-          [[nodiscard]] net::TransportStats stats() const override { return {}; }
-        };
-        trainer_->socket = std::make_unique<Collect>(&replies);
-        trainer_->peer = net::Endpoint{"monitor", 1};
-        trainer_command(text);
-      }
-      trainer_ = std::move(saved);
-      for (const std::string& r : replies) {
+      for (const std::string& r : trainer_.command_for_monitor(text)) {
         std::string_view rv = r;
         while (!rv.empty() && rv.back() == '\n') rv.remove_suffix(1);
         if (rv.starts_with("(hear")) continue;  // referee messages reach everyone else already
-        send_monitor_msg(mon, rv);
+        send_msg(mon, rv);
       }
       return;
     }

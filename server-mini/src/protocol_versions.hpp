@@ -1,0 +1,22 @@
+#pragma once
+// The client protocol versions at which rcssserver 19 changes what it sends, named once for the
+// player, trainer and online-coach front ends. Private to server-mini.
+
+namespace unison::server {
+
+/// v7+: (change_player_type ...) messages, the parameter messages after a coach's init.
+inline constexpr double kVersionChangePlayerType = 7.0;
+/// v8+: (warning message_not_null_terminated), the players' clang versions sent to a coach.
+inline constexpr double kVersionNulWarning = 8.0;
+/// v18+: a player is always in synch_see mode (Player::initObservationMode) and may change focus.
+inline constexpr double kVersionSynchSee = 18.0;
+/// v19: the parameter messages in their v19 form (earlier clients get the v18 form).
+inline constexpr double kVersionParamsV19 = 19.0;
+
+/// The form of server_param / player_type sent to a client of protocol `version`.
+inline int params_version(double version) { return version >= kVersionParamsV19 ? 19 : 18; }
+
+/// The highest gzip level a (compression N) names: above it the command is illegal.
+inline constexpr long kMaxCompressionLevel = 9;
+
+}  // namespace unison::server
