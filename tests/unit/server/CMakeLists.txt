@@ -1,6 +1,8 @@
 unison_add_test(server_options_test SOURCES options_test.cpp DEPS unison::server)
 unison_add_test(server_referee_test SOURCES referee_test.cpp DEPS unison::server)
 unison_add_test(server_session_test SOURCES session_test.cpp DEPS unison::server unison::test_support)
+# Datagram admission: size check, NUL cut, binary check and their counters (every server socket).
+unison_add_test(server_admission_test SOURCES admission_test.cpp DEPS unison::server)
 unison_add_test(server_server_test SOURCES server_test.cpp DEPS unison::server unison::net unison::test_support)
 unison_add_test(server_referee_golden_test SOURCES referee_golden_test.cpp DEPS unison::server unison::test_support)
 unison_add_test(server_referee_rules_test SOURCES referee_rules_test.cpp DEPS unison::server)
