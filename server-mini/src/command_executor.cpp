@@ -54,8 +54,9 @@ bool split_commands(std::string_view text, std::vector<std::string_view>& groups
 
 }  // namespace
 
-CommandExecutor::CommandExecutor(const Options& options, Match& match, PlayerSessions& sessions, Hearing& hearing,
-                                 TrainerPort& trainer, OnlineCoachPort& coaches, GameLog& log, ServerStats& stats)
+CommandExecutor::CommandExecutor(const Options& options, Match& match, PlayerSessions& sessions,
+                                 Hearing& hearing, TrainerPort& trainer, OnlineCoachPort& coaches,
+                                 GameLog& log, ServerStats& stats)
     : options_(options),
       match_(match),
       sessions_(sessions),

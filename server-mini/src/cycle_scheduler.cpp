@@ -8,10 +8,10 @@
 #include "command_executor.hpp"
 #include "handshake.hpp"
 #include "hearing.hpp"
-#include "unison/server/match_control.hpp"
 #include "monitor/monitor_port.hpp"
 #include "player_sessions.hpp"
 #include "unison/protocol/server_messages.hpp"
+#include "unison/server/match_control.hpp"
 
 namespace unison::server {
 
@@ -32,9 +32,14 @@ double view_width_factor(ViewWidth w) {
 constexpr double kLowQualityFactor = 0.5;
 }  // namespace
 
-CycleScheduler::CycleScheduler(const Options& options, const Clock& clock, Match& match,
-                               ScheduledParts parts, Rng& sensor_rng, ServerStats& stats)
-    : options_(options), clock_(clock), match_(match), parts_(parts), sensor_rng_(sensor_rng), stats_(stats) {}
+CycleScheduler::CycleScheduler(const Options& options, const Clock& clock, Match& match, ScheduledParts parts,
+                               Rng& sensor_rng, ServerStats& stats)
+    : options_(options),
+      clock_(clock),
+      match_(match),
+      parts_(parts),
+      sensor_rng_(sensor_rng),
+      stats_(stats) {}
 
 int CycleScheduler::poll() {
   int handled = 0;
@@ -93,8 +98,10 @@ void CycleScheduler::wait_for_datagrams(Clock::TimePoint until) {
   wait_list_.push_back(&parts_.handshake.init_port());
   for (const auto& c : parts_.sessions.all()) wait_list_.push_back(c->socket.get());
   wait_list_.push_back(parts_.coaches.port());
-  for (std::size_t i = 0; i < parts_.monitors.size(); ++i) wait_list_.push_back(parts_.monitors[i].socket.get());
-  for (std::size_t i = 0; i < parts_.coaches.size(); ++i) wait_list_.push_back(parts_.coaches[i].socket.get());
+  for (std::size_t i = 0; i < parts_.monitors.size(); ++i)
+    wait_list_.push_back(parts_.monitors[i].socket.get());
+  for (std::size_t i = 0; i < parts_.coaches.size(); ++i)
+    wait_list_.push_back(parts_.coaches[i].socket.get());
   wait_list_.push_back(parts_.trainer.port());
   if (parts_.trainer.connected()) wait_list_.push_back(parts_.trainer.socket());
   const auto left = std::chrono::duration_cast<std::chrono::microseconds>(until - clock_.now());
@@ -154,7 +161,8 @@ void CycleScheduler::send_sensors(bool think) {
     c.hold = true;
     parts_.hearing.hear_referee(c);
     c.send(protocol::to_string(protocol::ServerMessage{make_sense_body(m, *p, c.sensor)}));
-    const bool fullstate = c.id.side == Side::Left ? options_.server.fullstate_l : options_.server.fullstate_r;
+    const bool fullstate =
+        c.id.side == Side::Left ? options_.server.fullstate_l : options_.server.fullstate_r;
     if (fullstate)
       c.send(protocol::to_string(protocol::ServerMessage{make_fullstate(m, *p, c.sensor, arms_)}));
     parts_.hearing.hear_says(c, buf);
@@ -174,7 +182,8 @@ bool CycleScheduler::all_done() const {
   // of players to wait for before sending): one that connects during the wait gets its first
   // (think) next cycle and would otherwise stall this one for synch_timeout_ms.
   const auto& all = parts_.sessions.all();
-  if (!std::all_of(all.begin(), all.end(), [](const auto& c) { return !c->connected || !c->waited || c->done; }))
+  if (!std::all_of(all.begin(), all.end(),
+                   [](const auto& c) { return !c->connected || !c->waited || c->done; }))
     return false;
   // The trainer and the online coaches are waited for while their eye is on (they get (think)).
   if (parts_.trainer.awaited()) return false;
@@ -223,7 +232,8 @@ void CycleScheduler::finish_synch_cycle(Clock::TimePoint start) {
   }
   // A trainer or coach that stays silent is given up the same way (no longer waited for).
   if (parts_.trainer.end_synch_cycle(options_.mini.synch_max_misses)) ++stats_.clients_gone;
-  stats_.clients_gone += static_cast<std::uint64_t>(parts_.coaches.end_synch_cycle(options_.mini.synch_max_misses));
+  stats_.clients_gone +=
+      static_cast<std::uint64_t>(parts_.coaches.end_synch_cycle(options_.mini.synch_max_misses));
   parts_.executor.execute_queued();
   // Stadium::doSendThink sleeps before_kick_off_step_ms per cycle only while time() <= 0
   // (players still connecting), not in the before_kick_off of the second half.

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "player_sessions.hpp"
+#include "protocol_versions.hpp"
 #include "unison/server/server.hpp"
 
 namespace unison::server {
@@ -142,7 +143,8 @@ Expected<void> GameLog::open(std::chrono::system_clock::time_point start) {
     logio::RcgWriterOptions wo;
     wo.version = sp.game_log_version == 5 ? 5 : 6;
     wo.compression = sp.game_log_compression > 0 ? logio::Compression::Gzip : logio::Compression::None;
-    if (sp.game_log_compression > 0) wo.gzip_level = std::clamp(sp.game_log_compression, 1, 9);
+    if (sp.game_log_compression > 0)
+      wo.gzip_level = std::clamp(sp.game_log_compression, 1, static_cast<int>(kMaxCompressionLevel));
     auto w = logio::RcgWriter::open(rcg_tmp_path_, wo);
     if (!w) return unexpected(w.error());
     rcg_.emplace(std::move(*w));

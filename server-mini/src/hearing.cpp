@@ -16,8 +16,8 @@ namespace {
 constexpr double kMsPerSecond = 1000.0;
 }  // namespace
 
-Hearing::Hearing(const Options& options, Match& match, PlayerSessions& sessions, GameLog& log,
-                 Rng& fault_rng, ServerStats& stats)
+Hearing::Hearing(const Options& options, Match& match, PlayerSessions& sessions, GameLog& log, Rng& fault_rng,
+                 ServerStats& stats)
     : options_(options), match_(match), sessions_(sessions), log_(log), fault_rng_(fault_rng), stats_(stats) {
   if (options_.mini.comm_breakdown_every > 0.0)
     next_breakdown_ = static_cast<Cycle>(

@@ -39,12 +39,12 @@ struct PlayerSession {
   bool ear_our = true, ear_opp = true;
   bool partial_our = false, partial_opp = false;  ///< (ear (on ... partial)): short forms only
   int hear_cap_our = 1, hear_cap_opp = 1;         ///< hear capacity per team (hear_max)
-  double see_acc_ms = 0.0;  ///< real-time mode without synch_see: time towards the next see [ms]
-  int see_count = 0;        ///< synch_see: cycles since the last see (rcssserver M_sendcnt)
-  bool hold = false;        ///< send_sensors: messages go to the outbox until flush()
-  std::vector<std::string> outbox;      ///< NUL-terminated messages held (buffers reused)
-  std::size_t outbox_n = 0;             ///< how many of outbox are held
-  std::optional<ClangVersions> clang;   ///< (clang (ver MIN MAX)); none = never sent
+  double see_acc_ms = 0.0;             ///< real-time mode without synch_see: time towards the next see [ms]
+  int see_count = 0;                   ///< synch_see: cycles since the last see (rcssserver M_sendcnt)
+  bool hold = false;                   ///< send_sensors: messages go to the outbox until flush()
+  std::vector<std::string> outbox;     ///< NUL-terminated messages held (buffers reused)
+  std::size_t outbox_n = 0;            ///< how many of outbox are held
+  std::optional<ClangVersions> clang;  ///< (clang (ver MIN MAX)); none = never sent
   /// Synch mode: the cycle's commands, executed at the end of the cycle in player order (see
   /// CommandExecutor::execute_queued) so that the same commands give the same match.
   std::vector<protocol::PlayerCommand> queued;

@@ -16,7 +16,7 @@ inline constexpr double kVersionParamsV19 = 19.0;
 /// The form of server_param / player_type sent to a client of protocol `version`.
 inline int params_version(double version) { return version >= kVersionParamsV19 ? 19 : 18; }
 
-/// The highest gzip level a (compression N) names: above it the command is illegal.
+/// The highest gzip level: a (compression N) above it is illegal, a log compression above it is cut.
 inline constexpr long kMaxCompressionLevel = 9;
 
 }  // namespace unison::server

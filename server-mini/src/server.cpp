@@ -66,12 +66,12 @@ Server::Server(const Options& options, std::unique_ptr<net::Transport> player_po
   monitors_ = std::make_unique<MonitorPort>(options_, m, types_, *sessions_, *trainer_, control, stats_);
   handshake_ = std::make_unique<Handshake>(options_, m, *sessions_, *monitors_, books_, *log_,
                                            std::move(player_port), new_socket_, stats_);
-  executor_ =
-      std::make_unique<CommandExecutor>(options_, m, *sessions_, *hearing_, *trainer_, *coaches_, *log_, stats_);
-  scheduler_ = std::make_unique<CycleScheduler>(
-      options_, clock_, m,
-      ScheduledParts{*handshake_, *sessions_, *executor_, *hearing_, *trainer_, *coaches_, *monitors_, control},
-      sensor_rng_, stats_);
+  executor_ = std::make_unique<CommandExecutor>(options_, m, *sessions_, *hearing_, *trainer_, *coaches_,
+                                                *log_, stats_);
+  scheduler_ = std::make_unique<CycleScheduler>(options_, clock_, m,
+                                                ScheduledParts{*handshake_, *sessions_, *executor_, *hearing_,
+                                                               *trainer_, *coaches_, *monitors_, control},
+                                                sensor_rng_, stats_);
 }
 
 Server::~Server() { (void)close_logs(); }
@@ -200,7 +200,8 @@ void Server::step() {
   }
   // rcssserver writes no show for a step that starts or ends before the kick-off: the log
   // starts at "(show 1", has no show 3000 (half time) and resumes at "(playmode 3001 kick_off_r)".
-  if (mode_before != PlayMode::BeforeKickOff && m.mode() != PlayMode::BeforeKickOff) log_->write_show(*sessions_);
+  if (mode_before != PlayMode::BeforeKickOff && m.mode() != PlayMode::BeforeKickOff)
+    log_->write_show(*sessions_);
   monitors_->send_shows();
 }
 

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "../protocol_versions.hpp"
 #include "scan.hpp"
 #include "unison/server/coach_view.hpp"
-#include "../protocol_versions.hpp"
 
 namespace unison::server {
 

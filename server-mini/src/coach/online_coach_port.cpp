@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "unison/server/match_control.hpp"
 #include "../player_sessions.hpp"
 #include "../protocol_versions.hpp"
 #include "coach_commands.hpp"
 #include "scan.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/coach_view.hpp"
+#include "unison/server/match_control.hpp"
 #include "unison/server/net/admission.hpp"
 
 namespace unison::server {
@@ -121,8 +121,8 @@ std::string clang_announcement(const PlayerSession& c) {
 }
 
 OnlineCoachPort::OnlineCoachPort(const Options& options, Match& match, const std::vector<PlayerType>& types,
-                                 PlayerSessions& sessions, std::array<TypeBook, 2>& books, MatchControl& control,
-                                 const SocketFactory& new_socket, ServerStats& stats)
+                                 PlayerSessions& sessions, std::array<TypeBook, 2>& books,
+                                 MatchControl& control, const SocketFactory& new_socket, ServerStats& stats)
     : options_(options),
       match_(match),
       types_(types),
@@ -441,9 +441,10 @@ void OnlineCoachPort::change_player_type(OnlineCoach& co, std::string_view text)
     send(co, fmt::format("(ok change_player_type {} goalie)", *unum));
     return;
   }
-  if (auto refusal = online_substitution_refusal(book, options_.player, options_.server, m.mode(), m.time(),
-                                                 static_cast<Unum>(std::clamp<long>(*unum, -1, kMaxUnumRead)),
-                                                 static_cast<int>(std::clamp<long>(*type, -1, kMaxTypeRead)))) {
+  if (auto refusal =
+          online_substitution_refusal(book, options_.player, options_.server, m.mode(), m.time(),
+                                      static_cast<Unum>(std::clamp<long>(*unum, -1, kMaxUnumRead)),
+                                      static_cast<int>(std::clamp<long>(*type, -1, kMaxTypeRead)))) {
     send(co, *refusal);
     return;
   }
@@ -549,8 +550,9 @@ void OnlineCoachPort::deliver_messages(std::string& buf) {
         if (!c->connected || c->id.side != co->side) continue;
         // A player that never announced a clang version range including 7 gets
         // (unsupported_clang) instead of the message (E1.128).
-        const bool supported = co->version < kVersionChangePlayerType ||
-                               (c->clang && c->clang->min <= kClangVersionMax && c->clang->max >= kClangVersionMin);
+        const bool supported =
+            co->version < kVersionChangePlayerType ||
+            (c->clang && c->clang->min <= kClangVersionMax && c->clang->max >= kClangVersionMin);
         buf = fmt::format("(hear {} {} {})", m.time(), sender, supported ? msg.text : "(unsupported_clang)");
         c->send(buf);
       }

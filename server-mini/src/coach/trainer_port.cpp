@@ -10,13 +10,13 @@
 
 #include "../game_log.hpp"
 #include "../hearing.hpp"
-#include "unison/server/match_control.hpp"
 #include "../player_sessions.hpp"
 #include "../protocol_versions.hpp"
 #include "coach_commands.hpp"
 #include "scan.hpp"
 #include "unison/protocol/sexpr.hpp"
 #include "unison/server/coach_view.hpp"
+#include "unison/server/match_control.hpp"
 #include "unison/server/net/admission.hpp"
 
 namespace unison::server {
@@ -32,6 +32,8 @@ constexpr double kMinTrainerVersion = 1.0;
 constexpr double kMonitorTrainerVersion = 18.0;
 /// [characters] %127[^)]: the longest object name of a (move (OBJECT) ...).
 constexpr std::size_t kObjectScanMax = 127;
+/// [ms/s] server::extra_half_time is in seconds.
+constexpr int kMsPerSecond = 1000;
 }  // namespace
 
 /// The connected trainer.
@@ -64,7 +66,8 @@ net::Transport* TrainerPort::socket() const { return trainer_ ? trainer_->socket
 bool TrainerPort::reachable() const { return trainer_ && trainer_->peer.port != 0; }
 
 void TrainerPort::send(std::string_view text) {
-  if (trainer_ && trainer_->socket && trainer_->peer.port != 0) send_message(*trainer_->socket, trainer_->peer, text);
+  if (trainer_ && trainer_->socket && trainer_->peer.port != 0)
+    send_message(*trainer_->socket, trainer_->peer, text);
 }
 
 void TrainerPort::illegal(std::string_view error) {
@@ -209,7 +212,7 @@ void TrainerPort::command(std::string_view text) {
     const ServerParams& sp = options_.server;
     const int half = sp.half_time_cycles();
     const int normal = half * sp.nr_normal_halfs;
-    const int extra = sp.extra_half_time * 1000 / sp.simulator_step;
+    const int extra = sp.extra_half_time * kMsPerSecond / sp.simulator_step;
     const Cycle t = m.time();
     if (half <= 0 || (t <= normal && t % half == 0) ||
         (t > normal && extra > 0 && (t - normal) % extra == 0)) {
@@ -251,7 +254,8 @@ void TrainerPort::command(std::string_view text) {
   } else if (com == "move") {
     move(text);
   } else if (com == "look") {
-    send(serialize_global_view(m, true, static_cast<int>(trainer_ ? trainer_->version : kMonitorTrainerVersion),
+    send(serialize_global_view(m, true,
+                               static_cast<int>(trainer_ ? trainer_->version : kMonitorTrainerVersion),
                                [this](PlayerId id) { return sessions_.pointing_dir(id); }));
   } else if (com == "team_names") {
     send(team_names_reply(m));

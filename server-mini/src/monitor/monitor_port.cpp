@@ -9,12 +9,12 @@
 #include "../coach/scan.hpp"
 #include "../coach/trainer_port.hpp"
 #include "../game_log.hpp"
-#include "unison/server/match_control.hpp"
 #include "../player_sessions.hpp"
 #include "../protocol_versions.hpp"
 #include "unison/model/pitch.hpp"
 #include "unison/protocol/monitor.hpp"
 #include "unison/protocol/sexpr.hpp"
+#include "unison/server/match_control.hpp"
 #include "unison/server/net/admission.hpp"
 
 namespace unison::server {
@@ -47,7 +47,8 @@ Vec2 truncate_to_pitch(Vec2 p) {
 }  // namespace
 
 MonitorPort::MonitorPort(const Options& options, Match& match, const std::vector<PlayerType>& types,
-                         PlayerSessions& sessions, TrainerPort& trainer, MatchControl& control, ServerStats& stats)
+                         PlayerSessions& sessions, TrainerPort& trainer, MatchControl& control,
+                         ServerStats& stats)
     : options_(options),
       match_(match),
       types_(types),
@@ -68,7 +69,8 @@ void MonitorPort::add(int version, const net::Endpoint& peer, std::unique_ptr<ne
   // The parameters go out even to a monitor without a port number (as rcssserver's init).
   send_message(*mon->socket, peer, protocol::serialize(options_.server, kParamsForMonitor));
   send_message(*mon->socket, peer, protocol::serialize(options_.player));
-  for (const PlayerType& t : types_) send_message(*mon->socket, peer, protocol::serialize(t, kParamsForMonitor));
+  for (const PlayerType& t : types_)
+    send_message(*mon->socket, peer, protocol::serialize(t, kParamsForMonitor));
   monitors_.push_back(std::move(mon));
 }
 

@@ -15,7 +15,8 @@ bool is_binary(std::string_view s) {
   return false;
 }
 
-std::optional<AdmittedDatagram> admit_datagram(const net::Datagram& d, std::size_t max_bytes, ServerStats& stats) {
+std::optional<AdmittedDatagram> admit_datagram(const net::Datagram& d, std::size_t max_bytes,
+                                               ServerStats& stats) {
   if (d.data.size() > max_bytes) {
     ++stats.dropped_oversized;
     return std::nullopt;

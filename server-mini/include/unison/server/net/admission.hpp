@@ -24,7 +24,8 @@ bool is_binary(std::string_view s);
 /// Longer than `max_bytes` (mini::max_datagram; rcssserver 19 crashes on those) -> dropped and
 /// counted in stats.dropped_oversized; binary before the first NUL -> dropped and counted in
 /// stats.dropped_binary; otherwise the text up to the first NUL. The text views `d.data`.
-std::optional<AdmittedDatagram> admit_datagram(const net::Datagram& d, std::size_t max_bytes, ServerStats& stats);
+std::optional<AdmittedDatagram> admit_datagram(const net::Datagram& d, std::size_t max_bytes,
+                                               ServerStats& stats);
 
 /// Sends `text` NUL-terminated, as rcssserver sends every message; a failed UDP send is counted
 /// by the transport, never fatal.
