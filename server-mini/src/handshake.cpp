@@ -130,10 +130,7 @@ void Handshake::init(const net::Datagram& d, std::string_view text) {
   if (ref.sensor.version >= kVersionChangePlayerType) {
     for (const PlayerState& q : match_.players()) {
       if (q.id == ref.id || !books_[q.id.side == Side::Left ? 0 : 1].substituted(q.id.unum)) continue;
-      if (q.id.side == ref.id.side)
-        ref.send(fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
-      else
-        ref.send(fmt::format("(change_player_type {})", q.id.unum));
+      ref.send(change_player_type_message(q.id, q.type_id, ref.id.side));
     }
   }
   if (ref.sensor.version >= kVersionSynchSee) {

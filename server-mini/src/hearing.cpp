@@ -11,6 +11,10 @@
 
 namespace unison::server {
 
+std::string referee_hear_message(const RefereeEvent& e) {
+  return fmt::format("(hear {} referee {})", e.time, e.message);
+}
+
 namespace {
 /// [ms/s] mini::comm_breakdown_every / _max are in seconds of game time.
 constexpr double kMsPerSecond = 1000.0;
@@ -44,7 +48,7 @@ void Hearing::end_step() {
 void Hearing::hear_referee(PlayerSession& c) const {
   for (const RefereeEvent& e : referee_) {
     if (!e.heard) continue;
-    c.send(fmt::format("(hear {} referee {})", e.time, e.message));
+    c.send(referee_hear_message(e));
   }
 }
 

@@ -19,6 +19,9 @@ class GameLog;
 class PlayerSessions;
 struct PlayerSession;
 
+/// (hear T referee MSG): a referee message as players and online coaches hear it.
+std::string referee_hear_message(const RefereeEvent& e);
+
 class Hearing {
  public:
   /// `fault_rng` draws the comm faults (the Server restarts it at the kick-off).

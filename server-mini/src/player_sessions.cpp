@@ -72,10 +72,7 @@ const SensorState* PlayerSessions::sensor_state(PlayerId id) const {
 }
 
 void PlayerSessions::send_init_params(PlayerSession& s) {
-  const int pversion = params_version(s.sensor.version);
-  s.send(protocol::serialize(options_.server, pversion));
-  s.send(protocol::serialize(options_.player));
-  for (const PlayerType& t : types_) s.send(protocol::serialize(t, pversion));
+  send_parameters(options_, types_, params_version(s.sensor.version), [&](std::string_view m) { s.send(m); });
 }
 
 void PlayerSessions::leave(PlayerSession& s) {

@@ -114,14 +114,14 @@ void Server::publish_events(bool immediate) {
       // The trainer hears the referee as (hear referee T msg) with its ear on; online coaches
       // as (hear T referee msg), both at once.
       trainer_->hear_referee(e);
-      coaches_->hear(fmt::format("(hear {} referee {})", e.time, e.message));
+      coaches_->hear(referee_hear_message(e));
     }
     if (immediate) {
       // A trainer's or monitor's change is heard by the players at once (between their
       // (think) and the next sense_body), not with the next sensors.
       if (e.heard)
         for (const auto& c : sessions_->all())
-          if (c->connected) c->send(fmt::format("(hear {} referee {})", e.time, e.message));
+          if (c->connected) c->send(referee_hear_message(e));
     } else {
       hearing_->referee_spoke(std::move(e));
     }
@@ -168,10 +168,7 @@ void Server::substitute(PlayerId id, int type) {
   for (const auto& c : sessions_->all()) {
     if (c->id == id) c->hear_cap_our = c->hear_cap_opp = options_.server.hear_max;
     if (!c->connected || c->sensor.version < kVersionChangePlayerType) continue;
-    if (c->id.side == id.side)
-      c->send(fmt::format("(change_player_type {} {})", id.unum, type));
-    else
-      c->send(fmt::format("(change_player_type {})", id.unum));
+    c->send(change_player_type_message(id, type, c->id.side));
   }
   coaches_->announce_substitution(id, type);
 }

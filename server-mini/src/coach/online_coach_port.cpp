@@ -154,10 +154,7 @@ void OnlineCoachPort::announce_clang(const PlayerSession& c) {
 void OnlineCoachPort::announce_substitution(PlayerId id, int type) {
   for (auto& co : coaches_) {
     if (!co->connected || co->version < kVersionChangePlayerType) continue;
-    if (co->side == id.side)
-      send(*co, fmt::format("(change_player_type {} {})", id.unum, type));
-    else
-      send(*co, fmt::format("(change_player_type {})", id.unum));
+    send(*co, change_player_type_message(id, type, co->side));
   }
 }
 
@@ -275,16 +272,10 @@ void OnlineCoachPort::send_init(OnlineCoach& co) {
   // versions of every player that announced them.
   send(co, fmt::format("(init {} ok)", side_char(co.side)));
   if (co.version >= kVersionChangePlayerType) {
-    const int pversion = params_version(co.version);
-    send(co, protocol::serialize(options_.server, pversion));
-    send(co, protocol::serialize(options_.player));
-    for (const PlayerType& t : types_) send(co, protocol::serialize(t, pversion));
+    send_parameters(options_, types_, params_version(co.version), [&](std::string_view m) { send(co, m); });
     for (const PlayerState& q : match_.players()) {
       if (!books_[q.id.side == Side::Left ? 0 : 1].substituted(q.id.unum)) continue;
-      if (q.id.side == co.side)
-        send(co, fmt::format("(change_player_type {} {})", q.id.unum, q.type_id));
-      else
-        send(co, fmt::format("(change_player_type {})", q.id.unum));
+      send(co, change_player_type_message(q.id, q.type_id, co.side));
     }
   }
   if (co.version >= kVersionNulWarning) {

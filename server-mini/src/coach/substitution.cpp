@@ -1,8 +1,15 @@
 #include "unison/server/substitution.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 
 namespace unison::server {
+
+std::string change_player_type_message(PlayerId id, int type, Side told) {
+  if (told == id.side) return fmt::format("(change_player_type {} {})", id.unum, type);
+  return fmt::format("(change_player_type {})", id.unum);
+}
 
 void TypeBook::add_player(Unum u) {
   if (members_.count(u)) return;

@@ -148,10 +148,7 @@ void TrainerPort::handle_port(const net::Datagram& d) {
   trainer_->peer = d.from;
   send("(init ok)");
   if (version >= kVersionChangePlayerType) {
-    const int pversion = params_version(version);
-    send(protocol::serialize(options_.server, pversion));
-    send(protocol::serialize(options_.player));
-    for (const PlayerType& t : types_) send(protocol::serialize(t, pversion));
+    send_parameters(options_, types_, params_version(version), [&](std::string_view m) { send(m); });
   }
 }
 

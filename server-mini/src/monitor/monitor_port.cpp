@@ -66,11 +66,9 @@ void MonitorPort::add(int version, const net::Endpoint& peer, std::unique_ptr<ne
   mon->version = version;
   mon->peer = peer;
   mon->socket = std::move(socket);
-  // The parameters go out even to a monitor without a port number (as rcssserver's init).
-  send_message(*mon->socket, peer, protocol::serialize(options_.server, kParamsForMonitor));
-  send_message(*mon->socket, peer, protocol::serialize(options_.player));
-  for (const PlayerType& t : types_)
-    send_message(*mon->socket, peer, protocol::serialize(t, kParamsForMonitor));
+  // The parameters at once (rcssserver parseMonitorInit sends no init reply).
+  send_parameters(options_, types_, kParamsForMonitor,
+                  [&](std::string_view m) { send_message(*mon->socket, peer, m); });
   monitors_.push_back(std::move(mon));
 }
 

@@ -63,4 +63,8 @@ std::optional<std::string> online_substitution_refusal(const TypeBook& book, con
                                                        const ServerParams& sp, PlayMode mode, Cycle time,
                                                        Unum unum, int type);
 
+/// What a client of side `told` hears of player `id` becoming type `type`
+/// (Stadium::substitute): its own side `(change_player_type U T)`, the other `(change_player_type U)`.
+std::string change_player_type_message(PlayerId id, int type, Side told);
+
 }  // namespace unison::server
