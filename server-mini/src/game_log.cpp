@@ -58,6 +58,16 @@ std::string teams_stem(const Match& m) {
   return fmt::format("{}_{}-vs-{}_{}", ln, l.score, r.name, r.score);
 }
 
+/// Renames a finished log from its temporary path to `dir`/`name`; returns the final path.
+Expected<std::string> rename_log(const std::string& tmp_path, const std::string& dir,
+                                 const std::string& name) {
+  const std::string final_path = (std::filesystem::path(dir) / name).string();
+  std::error_code ec;
+  std::filesystem::rename(tmp_path, final_path, ec);
+  if (ec) return unexpected(fmt::format("cannot rename {} to {}: {}", tmp_path, final_path, ec.message()));
+  return final_path;
+}
+
 }  // namespace
 
 std::string log_stem(const ServerParams& sp, std::chrono::system_clock::time_point start, const Match& m,
@@ -181,25 +191,18 @@ Expected<std::string> GameLog::close() {
     rcg_.reset();
     if (!r) return unexpected(r.error());
     if (!c) return unexpected(c.error());
-    final_rcg = (std::filesystem::path(rcg_dir_) /
-                 (log_stem(options_.server, start_time_, m, false) + log_suffix_rcg_))
-                    .string();
-    std::error_code ec;
-    std::filesystem::rename(rcg_tmp_path_, final_rcg, ec);
-    if (ec)
-      return unexpected(fmt::format("cannot rename {} to {}: {}", rcg_tmp_path_, final_rcg, ec.message()));
+    auto renamed = rename_log(rcg_tmp_path_, rcg_dir_,
+                              log_stem(options_.server, start_time_, m, false) + log_suffix_rcg_);
+    if (!renamed) return unexpected(renamed.error());
+    final_rcg = *renamed;
   }
   if (rcl_) {
     auto c = rcl_->close();
     rcl_.reset();
     if (!c) return unexpected(c.error());
-    const std::string final_rcl = (std::filesystem::path(rcl_dir_) /
-                                   (log_stem(options_.server, start_time_, m, true) + log_suffix_rcl_))
-                                      .string();
-    std::error_code ec;
-    std::filesystem::rename(rcl_tmp_path_, final_rcl, ec);
-    if (ec)
-      return unexpected(fmt::format("cannot rename {} to {}: {}", rcl_tmp_path_, final_rcl, ec.message()));
+    auto renamed = rename_log(rcl_tmp_path_, rcl_dir_,
+                              log_stem(options_.server, start_time_, m, true) + log_suffix_rcl_);
+    if (!renamed) return unexpected(renamed.error());
   }
   return final_rcg;
 }

@@ -61,23 +61,14 @@ std::optional<std::pair<ClangKind, std::string>> read_clang_say(std::string_view
   s.ws();
   auto head = s.set(detail::command_char);
   if (!head) return std::nullopt;
-  ClangKind kind{};
-  if (*head == "freeform")
-    kind = ClangKind::Freeform;
-  else if (*head == "info")
-    kind = ClangKind::Info;
-  else if (*head == "advice")
-    kind = ClangKind::Advice;
-  else if (*head == "define")
-    kind = ClangKind::Define;
-  else if (*head == "meta")
-    kind = ClangKind::Meta;
-  else if (*head == "delete")
-    kind = ClangKind::Del;
-  else if (*head == "rule")
-    kind = ClangKind::Rule;
-  else
-    return std::nullopt;
+  static constexpr std::pair<std::string_view, ClangKind> kHeads[] = {
+      {"freeform", ClangKind::Freeform}, {"info", ClangKind::Info}, {"advice", ClangKind::Advice},
+      {"define", ClangKind::Define},     {"meta", ClangKind::Meta}, {"delete", ClangKind::Del},
+      {"rule", ClangKind::Rule}};
+  const auto known =
+      std::find_if(std::begin(kHeads), std::end(kHeads), [&](const auto& h) { return h.first == *head; });
+  if (known == std::end(kHeads)) return std::nullopt;
+  const ClangKind kind = known->second;
   // Balanced to the closing parenthesis of the message (quotes hide parentheses).
   std::string_view rest = text.substr(s.pos());
   int depth = 1;
