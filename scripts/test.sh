@@ -6,7 +6,8 @@
 # It ends with one line per skipped test and why (scripts/test_summary.py), then
 # "tests: N passed, N failed, N skipped" over steps 1 and 2.
 # The tests against the real systems run when these name them (skipped, saying so, otherwise):
-#   RCSSSERVER=/path/to/rcssserver  HELIOS_BASE_DIR=/path/to/helios-base (its src/ holds the binaries).
+#   RCSSSERVER=/path/to/rcssserver  HELIOS_BASE_DIR=/path/to/helios-base (or its src/), with
+#   LD_LIBRARY_PATH reaching librcsc's lib/ (README.md, "Testing against the real systems").
 # Options: --fast  only step 1.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -27,7 +28,8 @@ run_ctest() {
   shift
   local report="$dir/Testing/$(basename "$dir").xml" status=0
   rm -f "$report"
-  ctest --test-dir "$dir" --output-on-failure --output-junit "$report" "$@" || status=$?
+  # Whole outputs in the report (ctest keeps 1 KB of a passed test's): its skipped cases are listed.
+  ctest --test-dir "$dir" --output-on-failure --test-output-size-passed 4000000 --output-junit "$report" "$@" || status=$?
   reports+=("$report")
   if [ $status -ne 0 ]; then
     python3 "$root/scripts/test_summary.py" "${reports[@]}"

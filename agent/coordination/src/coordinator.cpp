@@ -1,7 +1,10 @@
 #include "unison/coordination/coordinator.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
+
+#include "unison/coordination/assignment.hpp"
 
 namespace unison::coordination {
 namespace {
@@ -12,7 +15,7 @@ bool same_inputs(const TeamView& a, const TeamView& b) {
 
 /// a's claim on the ball is better than b's (lower cost in the claimant's own view, then number).
 bool better_claim(const Entry& a, const Entry& b) {
-  const double ca = a.cost.value_or(1e9), cb = b.cost.value_or(1e9);
+  const double ca = a.cost.value_or(kInfeasible), cb = b.cost.value_or(kInfeasible);
   return ca < cb || (ca == cb && a.unum < b.unum);
 }
 
@@ -155,7 +158,7 @@ TeamDecision simulate_team(const TeamView& own, std::span<const TeamView> mate_v
     };
     const bool i_win = i_claimed && std::none_of(claimants.begin(), claimants.end(), beats);
     if (d.mine.task == Task::Go2Ball) {
-      const double my_cost = d.mine.cost.value_or(1e9);
+      const double my_cost = d.mine.cost.value_or(kInfeasible);
       for (const Mate* c : claimants) {
         bool yield = false;
         if (i_claimed) {
@@ -443,7 +446,7 @@ void Coordinator::update_restart_kicker(const WorldModel& wm, TeamView& own, boo
   if (began) {
     mem_.restart_kicker = 0;
     mem_.restart_left = false;
-    double best = 1e9;
+    double best = std::numeric_limits<double>::infinity();
     for (const auto& x : own.mates) {
       if (!is_ball_handling(mem_.previous[static_cast<std::size_t>(x.unum)]) || !(x.known || x.unum == me))
         continue;

@@ -34,11 +34,7 @@ void append_json_line(std::string& out, const DecisionRecord& r) {
   JsonLine j(out);
   j.begin_object();
   j.field("t", r.t);
-  j.key("mode");
-  if (r.mode)
-    j.value(to_string(*r.mode));
-  else
-    j.null();
+  j.field("mode", r.mode ? std::optional<std::string_view>(to_string(*r.mode)) : std::nullopt);
   j.field("side", side_str(r.side)).field("unum", r.unum).field("version", r.version);
   j.key("self");
   if (const auto& s = r.self) {
@@ -86,11 +82,7 @@ void append_json_line(std::string& out, const DecisionRecord& r) {
       j.field("unum", e.unum);
       write_task(j, e.task);
       j.field("partner", e.partner);
-      j.key("cost");
-      if (e.cost)
-        j.value(r3(*e.cost));
-      else
-        j.null();
+      j.field("cost", e.cost ? std::optional<JsonLine::Milli>(r3(*e.cost)) : std::nullopt);
       write_xy(j, "target", e.target);
       j.end_object();
     }

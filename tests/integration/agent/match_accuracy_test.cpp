@@ -49,49 +49,15 @@ struct Series {
   }
 };
 
-/// Plays Unison vs Solo on this build's unison-server into `dir` (rcg at the top, decision logs
-/// under logs/); false with the reason in `why` when the match did not finish.
-bool play_short_match(const fs::path& dir, std::string& why) {
-  fs::remove_all(dir);
-  fs::create_directories(dir / "pids");
-  const int port = test::free_port_triple();
-  if (port <= 0) {
-    why = "no free port triple";
-    return false;
-  }
-  const std::string src = UNISON_SOURCE_DIR;
-  for (const auto& [file, team, extra] :
-       {std::tuple{"left.sh", "Unison", ""}, std::tuple{"right.sh", "Solo", " --strategy solo"}}) {
-    test::write_script(dir / file, std::string("#!/bin/sh\n") + "UNISON_PLAYER='" + UNISON_PLAYER_BIN +
-                                       "' UNISON_COACH='" + UNISON_COACH_BIN + "' UNISON_PID_DIR='" +
-                                       (dir / "pids").string() + "' exec '" + src +
-                                       "/scripts/start-team.sh' -h 127.0.0.1 -p " + std::to_string(port) +
-                                       " -t " + team + extra + " --log-dir '" + (dir / "logs").string() +
-                                       "' > '" + (dir / team).string() + ".out' 2>&1\n");
-  }
-  const test::Child server = test::spawn(
-      {UNISON_SERVER_BIN, "server::synch_mode=true", "server::auto_mode=true", "server::half_time=30",
-       "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false", "server::port=" + std::to_string(port),
-       "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
-       "server::team_l_start=" + (dir / "left.sh").string(),
-       "server::team_r_start=" + (dir / "right.sh").string(), "server::game_log_dir=" + dir.string(),
-       "server::text_log_dir=" + dir.string()},
-      {}, (dir / "server.out").string());
-  const auto status = test::wait_for(server, std::chrono::minutes(5));
-  if (!status) test::end_group(server);
-  std::system(
-      ("UNISON_PID_DIR='" + (dir / "pids").string() + "' '" + src + "/scripts/kill-team.sh' >/dev/null 2>&1")
-          .c_str());
-  if (!status) why = "unison-server did not finish the short match; see " + dir.string();
-  return status.has_value();
-}
-
 TEST(MatchAccuracy, DecisionLogsAgainstTheRcg) {
   const char* env = std::getenv("UNISON_MATCH_DIR");
   const fs::path played = fs::temp_directory_path() / ("unison_match_accuracy_" + std::to_string(getpid()));
   if (!env || !*env) {
     std::string why;
-    ASSERT_TRUE(play_short_match(played, why)) << why;
+    ASSERT_TRUE(test::play_unison_vs_solo(
+        played, {UNISON_SERVER_BIN, UNISON_PLAYER_BIN, UNISON_COACH_BIN, UNISON_SOURCE_DIR}, 30,
+        std::chrono::minutes(5), why))
+        << why;
   }
   const fs::path dir = env && *env ? fs::path(env) : played;
   std::string rcg;

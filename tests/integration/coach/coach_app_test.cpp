@@ -161,34 +161,11 @@ TEST(CoachApp, HelpAndBadOptions) {
 TEST(CoachApp, ShortSynchMatchOnUnisonServer) {
   if (!fs::exists(unison_server_bin())) GTEST_SKIP() << unison_server_bin() << " is not built: skipped";
   const fs::path dir = fs::temp_directory_path() / ("unison_coach_userver_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "pids");
-  const int port = test::free_port_triple();
-  ASSERT_GT(port, 0);
-  const std::string src = UNISON_SOURCE_DIR;
-  for (const auto& [file, team, extra] :
-       {std::tuple{"left.sh", "Unison", ""}, std::tuple{"right.sh", "Solo", " --strategy solo"}}) {
-    test::write_script(dir / file, std::string("#!/bin/sh\n") + "UNISON_PLAYER='" + UNISON_PLAYER_BIN +
-                                       "' UNISON_COACH='" + UNISON_COACH_BIN + "' UNISON_PID_DIR='" +
-                                       (dir / "pids").string() + "' exec '" + src +
-                                       "/scripts/start-team.sh' -h 127.0.0.1 -p " + std::to_string(port) +
-                                       " -t " + team + extra + " --log-dir '" + (dir / "logs").string() +
-                                       "' > '" + (dir / team).string() + ".out' 2>&1\n");
-  }
-  const test::Child server = test::spawn(
-      {unison_server_bin(), "server::synch_mode=true", "server::auto_mode=true", "server::half_time=10",
-       "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false", "server::port=" + std::to_string(port),
-       "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
-       "server::team_l_start=" + (dir / "left.sh").string(),
-       "server::team_r_start=" + (dir / "right.sh").string(), "server::game_log_dir=" + dir.string(),
-       "server::text_log_dir=" + dir.string()},
-      {}, (dir / "server.out").string());
-  const auto status = test::wait_for(server, std::chrono::minutes(3));
-  if (!status) test::end_group(server);
-  std::system(
-      ("UNISON_PID_DIR='" + (dir / "pids").string() + "' '" + src + "/scripts/kill-team.sh' >/dev/null 2>&1")
-          .c_str());
-  ASSERT_TRUE(status) << "unison-server did not finish the short match; see " << dir;
+  std::string why;
+  ASSERT_TRUE(test::play_unison_vs_solo(
+      dir, {unison_server_bin(), UNISON_PLAYER_BIN, UNISON_COACH_BIN, UNISON_SOURCE_DIR}, 10,
+      std::chrono::minutes(3), why))
+      << why;
   fs::path rcg;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".rcg") rcg = e.path();

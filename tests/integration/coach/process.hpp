@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 namespace unison::test {
@@ -112,6 +113,52 @@ inline int free_port_triple() {
     if (ok) return base;
   }
   return 0;
+}
+
+/// The programs of a short match: this build's binaries and the checkout (scripts/start-team.sh).
+struct MatchPrograms {
+  std::string server, player, coach, source_dir;
+};
+
+/// Plays Unison vs Solo on `progs.server` in synch mode, `half_time` [s] a half, into `dir` (the
+/// rcg/rcl at its top, the teams' logs under logs/, each team's output in TEAM.out); the players
+/// are stopped by their recorded PIDs afterwards. False, with the reason in `why`, when the match
+/// did not finish within `timeout`.
+inline bool play_unison_vs_solo(const std::filesystem::path& dir, const MatchPrograms& progs, int half_time,
+                                std::chrono::milliseconds timeout, std::string& why) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "pids");
+  const int port = free_port_triple();
+  if (port <= 0) {
+    why = "no free port triple";
+    return false;
+  }
+  for (const auto& [file, team, extra] :
+       {std::tuple{"left.sh", "Unison", ""}, std::tuple{"right.sh", "Solo", " --strategy solo"}}) {
+    write_script(dir / file, "#!/bin/sh\nUNISON_PLAYER='" + progs.player + "' UNISON_COACH='" + progs.coach +
+                                 "' UNISON_PID_DIR='" + (dir / "pids").string() + "' exec '" +
+                                 progs.source_dir + "/scripts/start-team.sh' -h 127.0.0.1 -p " +
+                                 std::to_string(port) + " -t " + team + extra + " --log-dir '" +
+                                 (dir / "logs").string() + "' > '" + (dir / team).string() + ".out' 2>&1\n");
+  }
+  const Child server = spawn(
+      {progs.server, "server::synch_mode=true", "server::auto_mode=true",
+       "server::half_time=" + std::to_string(half_time), "server::nr_extra_halfs=0",
+       "server::penalty_shoot_outs=false", "server::port=" + std::to_string(port),
+       "server::coach_port=" + std::to_string(port + 1), "server::olcoach_port=" + std::to_string(port + 2),
+       "server::team_l_start=" + (dir / "left.sh").string(),
+       "server::team_r_start=" + (dir / "right.sh").string(), "server::game_log_dir=" + dir.string(),
+       "server::text_log_dir=" + dir.string()},
+      {}, (dir / "server.out").string());
+  const auto status = wait_for(server, timeout);
+  if (!status) end_group(server);
+  const std::string kill = "UNISON_PID_DIR='" + (dir / "pids").string() + "' '" + progs.source_dir +
+                           "/scripts/kill-team.sh' >/dev/null 2>&1";
+  if (std::system(kill.c_str()) != 0) {
+    // kill-team.sh reports players that had already ended; the match result is what counts.
+  }
+  if (!status) why = "unison-server did not finish the short match; see " + dir.string();
+  return status.has_value();
 }
 
 }  // namespace unison::test

@@ -8,17 +8,11 @@
 #include "unison/coordination/team_assignment.hpp"
 #include "unison/formation/formation.hpp"
 #include "unison/predictor/projector.hpp"
+#include "unison/test_support/formations.hpp"
 
 namespace unison::coordination::test {
 
-inline const FormationSet& formations() {
-  static const FormationSet f = [] {
-    auto r = load_formation_set(std::string(UNISON_SOURCE_DIR) + "/formations");
-    if (!r) throw std::runtime_error(r.error().to_string());
-    return std::move(*r);
-  }();
-  return f;
-}
+inline const FormationSet& formations() { return test_support::shipped_formations(); }
 
 struct Env {
   ServerParams sp{};

@@ -54,7 +54,7 @@ TEST(Goalie, TheDefaultGoaliesCatchIsItsGoalieTask) {
 }
 
 TEST(Goalie, ThePaperGoalieThatCatchesAnnouncesNoPass) {
-  GTEST_SKIP() << "bug (paper.cpp execute_task / play_paper): with the ball in its kickable area the "
+  GTEST_SKIP() << "bug (paper_strategy.cpp: execute_task / play): with the ball in its kickable area the "
                   "coordinator assigns the goalie pass2player (partner 2); execute_task catches instead, "
                   "but Decision::task stays \"pass2player\" with partner 2 and paper_say says "
                   "intent pass_to 2, so teammate 2 goes to receive a pass that never comes";
@@ -136,16 +136,17 @@ void expect_restart_pass(Strategy strategy) {
 }
 
 TEST(RestartKicker, DefaultPassesRatherThanDribblesIntoTheWall) {
-  GTEST_SKIP() << "bug (brain.cpp with_ball): the restart pass to 10 is a two-kick plan; its first "
-                  "kick (setplay_pass) starts play_on, and in the next cycle with_ball decides anew: no "
-                  "opponent within dribble_space 6 m (the wall keeps 9.15 m) so the cone is free and "
-                  "the kicker dribbles towards (20, -28) into opponent 6 instead of finishing the pass "
-                  "(and the taker's dash after its own dribble is a free-kick fault in rcssserver)";
+  GTEST_SKIP()
+      << "bug (default_strategy.cpp with_ball): the restart pass to 10 is a two-kick plan; its first "
+         "kick (setplay_pass) starts play_on, and in the next cycle with_ball decides anew: no "
+         "opponent within dribble_space 6 m (the wall keeps 9.15 m) so the cone is free and "
+         "the kicker dribbles towards (20, -28) into opponent 6 instead of finishing the pass "
+         "(and the taker's dash after its own dribble is a free-kick fault in rcssserver)";
   expect_restart_pass(Strategy::Default);
 }
 
 TEST(RestartKicker, PaperPassesRatherThanDribblesIntoTheWall) {
-  GTEST_SKIP() << "bug (coordination OurSetPlay -> Offense list, paper.cpp execute_task Dribble): "
+  GTEST_SKIP() << "bug (coordination OurSetPlay -> Offense list, paper_strategy.cpp execute_task Dribble): "
                   "after setplay_wait the kicker's task is dribble with the target (18, -32), 1.3 m "
                   "from opponent 5 of the wall, while 10 at (8, -14) and 7 at (3, -24) are open; it "
                   "kicks the ball along the touch line into the wall";

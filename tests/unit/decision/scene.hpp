@@ -30,19 +30,13 @@
 #include "unison/server/sensors.hpp"
 #include "unison/sim/closed_form.hpp"
 #include "unison/sim/physics.hpp"
+#include "unison/test_support/formations.hpp"
 #include "unison/worldmodel/say_codec.hpp"
 #include "unison/worldmodel/world_model.hpp"
 
 namespace unison::decision_test {
 
-inline const FormationSet& formations() {
-  static const FormationSet f = [] {
-    auto r = load_formation_set(std::string(UNISON_SOURCE_DIR) + "/formations");
-    if (!r) throw std::runtime_error(r.error().to_string());
-    return std::move(*r);
-  }();
-  return f;
-}
+inline const FormationSet& formations() { return test_support::shipped_formations(); }
 
 /// A Brain of `strategy`; the Paper one with the trained models of learning/models.
 inline Brain make_brain(Strategy strategy) {
