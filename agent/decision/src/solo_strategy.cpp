@@ -33,24 +33,21 @@ void SoloStrategy::play(const PlayContext& ctx, Decision& d) {
 }
 
 void SoloStrategy::with_ball(const PlayContext& ctx, Decision& d) {
-  const WorldModel& wm = ctx.wm;
-  const DecisionParams& dp = ctx.params;
   Execution x(ctx, d);
-  const skills::SkillContext& c = x.skill();
-  const Side us = wm.side();
-  const Vec2 goal = opponent_goal(us);
-  const OpponentsSeen opps = opponents_seen(wm, dp.opponent_max_age);
+  const OpponentsSeen opps = opponents_seen(ctx.wm, ctx.params.opponent_max_age);
   if (x.shoot_in_range(opps.goalie)) return;
   // The nearest teammate in pass range, nothing else.
-  const auto candidates = pass_candidates(wm, c.ball.pos, dp);
+  const auto candidates = pass_candidates(ctx.wm, x.skill().ball.pos, ctx.params);
   const auto nearest_mate =
       std::min_element(candidates.begin(), candidates.end(),
                        [](const PassCandidate& a, const PassCandidate& b) { return a.dist < b.dist; });
   const PlayerEstimate* nearest = nearest_mate == candidates.end() ? nullptr : nearest_mate->mate;
   if (nearest && x.pass(nearest->pos, nearest->unum)) return;
-  const Vec2 t =
-      c.self.pos.dist(goal) < dp.kick_forward_aim_dist ? skills::shoot_target(c.sp(), us, opps.goalie) : goal;
-  if (x.kick_forward(t)) return;
+  // Else forward: at the goal's shot target when near it, else at the goal centre.
+  const Side us = ctx.wm.side();
+  const Vec2 goal = opponent_goal(us);
+  const bool near_goal = x.skill().self.pos.dist(goal) < ctx.params.kick_forward_aim_dist;
+  if (x.kick_forward(near_goal ? skills::shoot_target(x.skill().sp(), us, opps.goalie) : goal)) return;
   x.hold(std::nullopt);
 }
 

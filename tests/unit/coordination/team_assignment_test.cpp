@@ -9,11 +9,7 @@
 namespace unison::coordination {
 namespace {
 
-using test::ball_handlers;
-using test::entry;
-using test::mate;
-using test::team;
-using test::view;
+using namespace test;  // helpers.hpp: team, mate, view, entry, ball_handlers
 
 class TeamAssignmentTest : public ::testing::Test {
  protected:
