@@ -55,10 +55,9 @@ void DefaultStrategy::play(const PlayContext& ctx, Decision& d) {
   const DecisionParams& dp = ctx.params;
   Execution x(ctx, d);
   const skills::SkillContext& c = x.skill();
-  if (!wm.ball().known) return x.search_ball();
+  if (x.search_or_defend_set_play()) return;
   const PlayMode mode = wm.play_mode();
-  const Side us = wm.side(), them = opposite(wm.side());
-  if (is_kick_off_of(mode, them) || is_set_play_of(mode, them)) return x.defend_set_play();
+  const Side us = wm.side();
   if (is_kick_off_of(mode, us) || is_set_play_of(mode, us)) return our_set_play(ctx, d);
   if (wm.goalie() && x.catch_ball(dp.catch_ball_max_age)) return;
   if (x.kickable()) return with_ball(ctx, d);

@@ -132,6 +132,18 @@ void Execution::search_ball() {
   d_.action = Action::SearchBall;
 }
 
+bool Execution::search_or_defend_set_play() {
+  if (!ctx_.wm.ball().known) {
+    search_ball();
+    return true;
+  }
+  const PlayMode mode = ctx_.wm.play_mode();
+  const Side them = opposite(ctx_.wm.side());
+  if (!is_kick_off_of(mode, them) && !is_set_play_of(mode, them)) return false;
+  defend_set_play();
+  return true;
+}
+
 void Execution::face_ball(double max_deg) {
   if (!d_.body && off_body_deg(c_, c_.ball.pos) > max_deg) d_.body = skills::turn_to_point(c_, c_.ball.pos);
 }

@@ -40,6 +40,9 @@ class Execution {
   /// go_to_point towards `point` at chase_tolerance.
   void chase(const Vec2& point);
   void search_ball();
+  /// What the hand-coded strategies do first: without a ball, search it; in the opponents'
+  /// kick-off or set play, defend_set_play. True when that decided.
+  bool search_or_defend_set_play();
 
   // --- positioning
   /// To `home` at a power by distance and stamina, then facing the ball.

@@ -13,10 +13,9 @@ void SoloStrategy::play(const PlayContext& ctx, Decision& d) {
   const WorldModel& wm = ctx.wm;
   Execution x(ctx, d);
   const skills::SkillContext& c = x.skill();
-  if (!wm.ball().known) return x.search_ball();
+  if (x.search_or_defend_set_play()) return;
   const PlayMode mode = wm.play_mode();
-  const Side us = wm.side(), them = opposite(wm.side());
-  if (is_kick_off_of(mode, them) || is_set_play_of(mode, them)) return x.defend_set_play();
+  const Side us = wm.side();
   if (wm.goalie() && mode == PlayMode::PlayOn && x.catch_ball(std::nullopt)) return;
   if (x.kickable()) return with_ball(ctx, d);
   if (closest_teammate_to(wm, c.ball.pos, ctx.params.track_max_age) &&
