@@ -164,12 +164,18 @@ bool detail_key(const json& key) {
   return key == "players" || key == "commands" || key == "reach" || key == "target";
 }
 
+/// The required position and velocity [m, m/cycle] of object `parent` ("self", "ball").
+template <class Record>
+void read_motion(const json& j, const char* parent, Record& r) {
+  r.x = num(j, "x", parent);
+  r.y = num(j, "y", parent);
+  r.vx = num(j, "vx", parent);
+  r.vy = num(j, "vy", parent);
+}
+
 SelfRecord read_self(const json& s) {
   SelfRecord r;
-  r.x = num(s, "x", "self");
-  r.y = num(s, "y", "self");
-  r.vx = num(s, "vx", "self");
-  r.vy = num(s, "vy", "self");
+  read_motion(s, "self", r);
   r.body = num(s, "body", "self");
   r.neck = opt_num(s, "neck").value_or(0.0);
   r.stamina = opt_num(s, "stamina").value_or(0.0);
@@ -181,10 +187,7 @@ SelfRecord read_self(const json& s) {
 
 BallRecord read_ball(const json& b) {
   BallRecord r;
-  r.x = num(b, "x", "ball");
-  r.y = num(b, "y", "ball");
-  r.vx = num(b, "vx", "ball");
-  r.vy = num(b, "vy", "ball");
+  read_motion(b, "ball", r);
   r.age = opt_int(b, "age").value_or(0);
   r.vel_age = opt_int(b, "vel_age").value_or(r.age);
   r.sigma = opt_num(b, "sigma").value_or(0.0);
