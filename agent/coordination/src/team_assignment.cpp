@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "unison/coordination/pitch_rules.hpp"
 #include "slot_costs.hpp"
 #include "unison/coordination/assignment.hpp"
+#include "unison/coordination/pitch_rules.hpp"
 #include "unison/coordination/situation.hpp"
 
 namespace unison::coordination {
@@ -102,7 +102,8 @@ TeamAssignment run(const TeamView& v_in, const CostModel& m, const FormationSet&
   // kicker plays the offense list's ball actions (the restart kick).
   if (phase == Phase::OurSetPlay && v.setplay_elapsed >= p.setplay_wait) {
     for (const auto& r : v.mates)
-      if (has_ball(v, r, m, p) && (!goalie_restart(v.mode, v.side, v.ball.pos) || r.goalie)) phase = Phase::Offense;
+      if (has_ball(v, r, m, p) && (!goalie_restart(v.mode, v.side, v.ball.pos) || r.goalie))
+        phase = Phase::Offense;
   }
   SlotCosts costs(v, m, f, p, phase, excluded, only);
   const AssignResult res = p.method == Method::Greedy ? assign_greedy(v, p, costs) : assign_optimal(v, costs);
