@@ -151,7 +151,7 @@ void Execution::face_ball(double max_deg) {
 void Execution::go_home(const Vec2& home, Action a) {
   const double dist = c_.self.pos.dist(home);
   const double power = c_.self.stamina < p_.low_stamina ? p_.dash_power_tired
-                       : dist > p_.home_far             ? p_.dash_power_far
+                       : dist > p_.home_far             ? c_.sp().maxpower
                                                         : p_.dash_power_near;
   d_.target = home;
   d_.body = skills::go_to_point(c_, home, p_.home_tolerance, power, p_.skills);
@@ -191,10 +191,10 @@ void Execution::defend_set_play() {
   const Vec2 off = home - c_.ball.pos;
   // [m] a home on the ball itself keeps its clearance towards our own goal
   constexpr double kOnTheBall = 1e-6;
-  if (off.length() < p_.setplay_clearance)
-    home =
-        c_.ball.pos +
-        (off.length() > kOnTheBall ? off : Vec2{-side_sign(us) * 1.0, 0.0}).with_length(p_.setplay_clearance);
+  const double clearance = ServerParams::kCenterCircleR + p_.setplay_clear_margin;
+  if (off.length() < clearance)
+    home = c_.ball.pos +
+           (off.length() > kOnTheBall ? off : Vec2{-side_sign(us) * 1.0, 0.0}).with_length(clearance);
   home = clamp_to_field(home, -p_.setplay_overhang);
   d_.target = home;
   d_.body = skills::go_to_point(c_, home, p_.home_tolerance);

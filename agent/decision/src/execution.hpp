@@ -51,7 +51,7 @@ class Execution {
   void go_to_state(const predictor::TargetState& target, Action a);
   /// The formation home of situation `s` for the ball's position.
   void formation_position(Situation s);
-  /// Their set play: the set-play formation, setplay_clearance from the ball (the goalie guards).
+  /// Their set play: the set-play formation, kCenterCircleR + setplay_clear_margin from the ball (the goalie guards).
   void defend_set_play();
   /// The goalie's guard position on the line from the goal centre to the ball.
   void guard_goal();

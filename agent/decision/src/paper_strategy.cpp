@@ -144,7 +144,8 @@ void PaperStrategy::execute_task(const PlayContext& ctx, const coordination::Tea
           nearest = p.pos;
       const Vec2 away = nearest ? c.self.pos - *nearest : Vec2::polar(1.0, c.self.body + Angle::deg(180.0));
       const double rel = (away.dir() - c.self.body).deg();
-      d.body = Dash{dp.unstuck_power, std::round(rel / dp.unstuck_dir_step) * dp.unstuck_dir_step};
+      // At full power (the server's maxpower).
+      d.body = Dash{c.sp().maxpower, std::round(rel / dp.unstuck_dir_step) * dp.unstuck_dir_step};
       d.action = Action::GetUnstuck;
       return;
     }

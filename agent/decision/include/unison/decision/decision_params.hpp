@@ -61,8 +61,8 @@ struct DecisionParams {
 
   // --- positioning
   double home_tolerance = 1.5;     ///< [m] close enough to the formation home
-  double home_far = 6.0;           ///< [m] farther from home than this: dash_power_far, else dash_power_near
-  double dash_power_far = 100.0;   ///< [power] to a far home
+  double home_far = 6.0;           ///< [m] farther from home than this: full power (server maxpower),
+                                   ///  else dash_power_near
   double dash_power_near = 70.0;   ///< [power] to a near home (saves stamina for the last metres)
   double dash_power_tired = 50.0;  ///< [power] to a home or target state below low_stamina
   double low_stamina = 3500.0;     ///< [stamina] below this, return to formation at reduced power
@@ -75,13 +75,13 @@ struct DecisionParams {
   double face_ball_idle_angle = 20.0;  ///< [deg] in their set play and when idle (Paper wait): the same
   double face_ball_goalie_angle = 15.0;  ///< [deg] the goalie at its guard position: the same
   double face_goal_angle = 10.0;         ///< [deg] our set-play kicker waiting: turn to the opponent goal
-  double setplay_clearance = 9.65;  ///< [m] keep this far from the ball in opponent set plays (9.15 + margin)
-  double setplay_overhang = 3.0;    ///< [m] ... where a position may lie this far outside the lines
-  int setplay_wait = 15;            ///< [cycles] our set-play kicker waits this long for the others
-  double kicker_approach = 0.5;     ///< [share of kickable area] our set-play kicker's go_to_point tolerance
+  double setplay_clear_margin = 0.5;     ///< [m] in opponent set plays keep the 9.15 m circle
+                                         ///  (ServerParams::kCenterCircleR) plus this from the ball
+  double setplay_overhang = 3.0;         ///< [m] ... where a position may lie this far outside the lines
+  int setplay_wait = 15;                 ///< [cycles] our set-play kicker waits this long for the others
+  double kicker_approach = 0.5;  ///< [share of kickable area] our set-play kicker's go_to_point tolerance
 
   // --- Paper: get_unstuck
-  double unstuck_power = 100.0;    ///< [power] dash away from what blocks us
   double unstuck_dir_step = 45.0;  ///< [deg] that dash's direction, rounded to this step
 
   // --- neck, view and say
